@@ -33,7 +33,7 @@ export interface Signature {
 
 export type Signatures = Record<string, Signature>;
 
-type Container = "Float32Array" | "Float64Array" | "Array";
+export type Container = "Float32Array" | "Float64Array" | "Array";
 const CONTAINERS: readonly Container[] = ["Float32Array", "Float64Array", "Array"];
 
 function materialize(values: readonly Value[], kinds: readonly Kind[], container: Container): unknown[] {
@@ -130,7 +130,7 @@ function compareReturn(
 }
 
 /** Runs one generated case in one container, optionally with out aliasing an input. */
-function runCase(
+export function runCase(
   ours: AnyFunction,
   theirs: AnyFunction,
   sig: Signature,
@@ -158,14 +158,13 @@ function runCase(
     return "identical";
   }
   let worst = compareReturn(o.returned, t.returned, ourArgs, theirArgs, ulps, `${label} return`);
+  untouched.forEach((before, i) => {
+    if (before === undefined || (alias && alias[1] === i)) return;
+    const after = Array.from(ourArgs[i] as ArrayLike<number>);
+    if (!before.every((x, j) => Object.is(x, after[j]))) throw new Error(`${label}: glmx modified input arg${i}`);
+  });
   theirArgs.forEach((a, i) => {
-    if (!arrayLike(a)) return;
-    worst = Math.max(worst, compareArrays(`${label} arg${i}`, ourArgs[i], a, ulps));
-    const before = untouched[i];
-    if (before !== undefined && !(alias && alias[1] === i)) {
-      const after = Array.from(ourArgs[i] as ArrayLike<number>);
-      if (!before.every((x, j) => Object.is(x, after[j]))) throw new Error(`${label}: glmx modified input arg${i}`);
-    }
+    if (arrayLike(a)) worst = Math.max(worst, compareArrays(`${label} arg${i}`, ourArgs[i], a, ulps));
   });
   return worst === 0 ? "identical" : "within";
 }
