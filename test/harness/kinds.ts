@@ -75,6 +75,11 @@ const anyFinite = fc.oneof(
 const special = fc.oneof({ weight: 3, arbitrary: fc.constantFrom(...SPECIAL_VALUES) }, { weight: 1, arbitrary: small });
 const unitInterval = fc.double({ min: -1, max: 1, noNaN: true });
 
+/** A constant array (typed as a plain number[], not a readonly tuple). */
+function fixed(values: number[]): fc.Arbitrary<number[]> {
+  return fc.constant(values);
+}
+
 function vector(n: number, element: fc.Arbitrary<number>): fc.Arbitrary<number[]> {
   return fc.array(element, { minLength: n, maxLength: n });
 }
@@ -127,9 +132,9 @@ const identity = (n: number): number[] => {
 const scaleVec = fc.oneof(
   vector(3, fc.double({ min: 0.1, max: 10, noNaN: true })),
   fc.double({ min: 0.1, max: 10, noNaN: true }).map((s) => [s, s, s]),
-  fc.constant([1, 1, 1]),
-  fc.constant([2, 0, 1]), // a zero scale: singular
-  fc.constant([-1, 1, 1]), // a reflection
+  fixed([1, 1, 1]),
+  fixed([2, 0, 1]), // a zero scale: singular
+  fixed([-1, 1, 1]), // a reflection
 );
 
 const unitVector = (n: number) => vector(n, unitInterval).map(normalized);
@@ -150,8 +155,8 @@ const structuredVector = (n: number) =>
 
 const structuredQuat = fc.oneof(
   unitQuat,
-  fc.constant([0, 0, 0, 1]),
-  fc.constant([0, 0, 0, -1]),
+  fixed([0, 0, 0, 1]),
+  fixed([0, 0, 0, -1]),
   axisVector(4),
   fc.tuple(fc.integer({ min: 0, max: 2 }), fc.oneof(angle, niceAngle)).map(([axis, a]) => {
     const q = [0, 0, 0, Math.cos(a / 2)];
@@ -164,16 +169,16 @@ const structuredQuat = fc.oneof(
 
 const structuredMat2 = fc.oneof(
   fc.constant(identity(2)),
-  fc.constant([0, 0, 0, 0]),
-  fc.constant([1, 2, 2, 4]), // singular
+  fixed([0, 0, 0, 0]),
+  fixed([1, 2, 2, 4]), // singular
   angle.map((a) => [Math.cos(a), Math.sin(a), -Math.sin(a), Math.cos(a)]),
   vector(2, fc.double({ min: 0.1, max: 10, noNaN: true })).map(([x, y]) => [x as number, 0, 0, y as number]),
   vector(4, small),
 );
 
 const structuredMat2d = fc.oneof(
-  fc.constant([1, 0, 0, 1, 0, 0]),
-  fc.constant([1, 2, 2, 4, 5, 6]), // singular linear part
+  fixed([1, 0, 0, 1, 0, 0]),
+  fixed([1, 2, 2, 4, 5, 6]), // singular linear part
   fc.tuple(angle, vector(2, small), vector(2, fc.double({ min: 0.1, max: 5, noNaN: true }))).map(([a, t, s]) => {
     const [sx, sy] = s as [number, number];
     return [Math.cos(a) * sx, Math.sin(a) * sx, -Math.sin(a) * sy, Math.cos(a) * sy, t[0] as number, t[1] as number];
@@ -187,7 +192,7 @@ const structuredMat3 = fc.oneof(
   unitQuat.map(rotation3),
   fc.tuple(unitQuat, scaleVec).map(([q, s]) => rotation3(q).map((x, i) => x * (s[Math.floor(i / 3)] as number))),
   structuredMat2d.map((m) => [m[0], m[1], 0, m[2], m[3], 0, m[4], m[5], 1] as number[]),
-  fc.constant([1, 2, 3, 2, 4, 6, 0, 1, 1]), // singular
+  fixed([1, 2, 3, 2, 4, 6, 0, 1, 1]), // singular
   vector(9, small),
 );
 
@@ -203,12 +208,12 @@ const structuredMat4 = fc.oneof(
       const f = 1 / Math.tan(fovy / 2);
       return [f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, -1.0002, -1, 0, 0, -0.20002, 0];
     }),
-  fc.constant([1, 2, 3, 4, 2, 4, 6, 8, 0, 1, 0, 0, 0, 0, 1, 1]), // singular: column 1 = 2 · column 0
+  fixed([1, 2, 3, 4, 2, 4, 6, 8, 0, 1, 0, 0, 0, 0, 1, 1]), // singular: column 1 = 2 · column 0
   vector(16, small),
 );
 
 const structuredQuat2 = fc.oneof(
-  fc.constant([0, 0, 0, 1, 0, 0, 0, 0]),
+  fixed([0, 0, 0, 1, 0, 0, 0, 0]),
   fc.tuple(unitQuat, vector(3, small)).map(([q, t]) => {
     const [x, y, z, w] = q as [number, number, number, number];
     const [tx, ty, tz] = t as [number, number, number];

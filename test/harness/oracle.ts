@@ -119,12 +119,12 @@ function compareReturn(
     if (typeof ours !== "number") throw new Error(`${label}: glmx returned ${show(ours)}, gl-matrix ${show(theirs)}`);
     return compareNumbers(label, ours, theirs, "f64", ulps);
   }
-  if (arrayLike(theirs)) return compareArrays(label, ours, theirs, ulps);
-  if (Array.isArray(theirs)) {
+  if (Array.isArray(theirs) && theirs.some((t) => typeof t === "object")) {
     // mat2.LDU: an array of argument arrays
     if (!Array.isArray(ours) || ours.length !== theirs.length) throw new Error(`${label}: array shape differs`);
     return Math.max(0, ...theirs.map((t, i) => compareReturn(ours[i], t, ourArgs, theirArgs, ulps, `${label}[${i}]`)));
   }
+  if (arrayLike(theirs)) return compareArrays(label, ours, theirs, ulps);
   if (!Object.is(ours, theirs)) throw new Error(`${label}: glmx returned ${show(ours)}, gl-matrix ${show(theirs)}`);
   return 0;
 }
