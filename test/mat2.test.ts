@@ -3,8 +3,6 @@ import * as gl from "gl-matrix";
 import { describe, expect, it } from "vitest";
 import * as glMatrix from "../src/common.js";
 import * as mat2 from "../src/mat2.js";
-import { precisionOf, show, ulpDistance } from "./harness/bits.js";
-import { argumentsFor, type Kind, MODES } from "./harness/kinds.js";
 import { describeNamespace, type Signatures } from "./harness/oracle.js";
 import { writeSummaryAfterAll } from "./harness/summary.js";
 
@@ -38,12 +36,11 @@ const signatures: Signatures = {
   equals: { args: [m, m] },
   multiplyScalar: { args: [out, m, n] },
   multiplyScalarAndAdd: { args: [out, m, m, n] },
+  LDU: { args: [out, out, out, m] },
 };
 
 writeSummaryAfterAll("mat2");
-// LDU is custom-tested below: the oracle's compareReturn sends gl-matrix's returned
-// [L, D, U] (a plain Array) to its number-array comparison before its argument-array case.
-describeNamespace("mat2", mat2, gl.mat2, signatures, ["LDU"]);
+describeNamespace("mat2", mat2, gl.mat2, signatures, []);
 
 // uniform in [-10, 10] (fc.double spreads over bit patterns, so mostly tiny values)
 const finite = fc.integer({ min: -1000, max: 1000 }).map((k) => k / 100);
@@ -85,52 +82,6 @@ describe("mat2: properties", () => {
         expect(mat2.equals(r, p)).toBe(true);
       }),
     );
-  });
-
-  describe("LDU matches gl-matrix bit for bit", () => {
-    const kinds: Kind[] = [out, out, out, m];
-    const containers: Array<(v: number[]) => Float32Array | Float64Array | number[]> = [
-      (v: number[]) => new Float32Array(v),
-      (v: number[]) => new Float64Array(v),
-      (v: number[]) => v.slice(),
-    ];
-    for (const mode of MODES) {
-      it(`on ${mode} inputs, in each container, with each out aliasing a`, () => {
-        fc.assert(
-          fc.property(argumentsFor(kinds, mode), (values) => {
-            for (const make of containers) {
-              for (const alias of [undefined, 0, 1, 2]) {
-                const run = () => {
-                  const args = (values as number[][]).map((v) => make(v));
-                  if (alias !== undefined) {
-                    // as the oracle does: the shared object holds a's values
-                    args[alias] = make(values[3] as number[]);
-                    args[3] = args[alias]!;
-                  }
-                  return args;
-                };
-                const ours = run();
-                const theirs = run();
-                const before = Array.from(ours[3] as ArrayLike<number>);
-                const r = mat2.LDU(ours[0]!, ours[1]!, ours[2]!, ours[3]!);
-                const t = gl.mat2.LDU(theirs[0]!, theirs[1]!, theirs[2]!, theirs[3]!) as unknown[];
-                expect(r.length).toBe(t.length);
-                for (let i = 0; i < 3; i++) expect(r[i]).toBe(ours[theirs.indexOf(t[i] as (typeof theirs)[number])]);
-                ours.forEach((a, i) => {
-                  const b = theirs[i] as ArrayLike<number>;
-                  for (let j = 0; j < 4; j++) {
-                    const d = ulpDistance(a[j] as number, b[j] as number, precisionOf(b));
-                    if (d !== 0) throw new Error(`arg${i}[${j}]: glmx ${show(a)} vs gl-matrix ${show(b)}`);
-                  }
-                });
-                if (alias === undefined) expect(Array.from(ours[3] as ArrayLike<number>)).toEqual(before);
-              }
-            }
-          }),
-          { numRuns: 200 },
-        );
-      });
-    }
   });
 
   it("LDU returns its three argument objects and writes only L[2], U[0], U[1], U[3]", () => {
