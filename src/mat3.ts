@@ -803,3 +803,6 @@ export const mul = multiply;
 
 /** Alias for {@link subtract}: `out = a − b`. */
 export const sub = subtract;
+
+// Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
+export * from "./extensions/mat3.js";
