@@ -1,0 +1,208 @@
+// glmx benchmark: `npm run bench` (or `node bench/run.mjs [--quick]`).
+//
+// Bundles bench/suite.mjs's generated suite with esbuild (glmx straight from src/, so no
+// dist is needed; gl-matrix 3.4.4, wgpu-matrix and three.js from node_modules) into a
+// temporary file and runs it: every function on seeded pools of 4096 pre-made inputs
+// cycled by a ring index, results summed into a sink, measured with mitata after a
+// warm-up, in rounds that rotate the order of the libraries; each figure is the median
+// over the rounds. Then the batch transforms: ns per point for 1k, 100k and 10M points.
+// Prints the tables, writes bench/results.json, and renders docs/performance.md and
+// docs/performance.svg from it (bench/chart.mjs).
+import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { cpus, tmpdir } from "node:os";
+import { dirname, join } from "node:path";
+import { fileURLToPath, pathToFileURL } from "node:url";
+import { build } from "esbuild";
+import { measure } from "mitata";
+import { renderDocs } from "./chart.mjs";
+import { INNER, LIBS, suiteSource } from "./suite.mjs";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+const quick = process.argv.includes("--quick");
+/** --batch-only: only the batch rows, printed, nothing written (for tuning the kernels). */
+const batchOnly = process.argv.includes("--batch-only");
+const ROUNDS = quick ? 2 : 5;
+/** Minimum measuring time per (function, library, round), ns. */
+const CPU_TIME = quick ? 6e6 : 20e6;
+const BATCH_SIZES = [1_000, 100_000, 10_000_000];
+/** Measuring time per batch (size, variant, round), ms. */
+const BATCH_MS = quick ? 40 : 120;
+
+const started = performance.now();
+const dir = mkdtempSync(join(tmpdir(), "glmx-bench-"));
+let suite;
+try {
+  writeFileSync(join(dir, "entry.mjs"), suiteSource(root));
+  await build({
+    entryPoints: [join(dir, "entry.mjs")],
+    bundle: true,
+    format: "esm",
+    platform: "node",
+    target: "es2022",
+    outfile: join(dir, "suite.mjs"),
+    nodePaths: [join(root, "node_modules")],
+    // ES module builds of every library (gl-matrix's "main" is its ES5 CommonJS build)
+    mainFields: ["module", "main"],
+    logLevel: "warning",
+  });
+  suite = await import(pathToFileURL(join(dir, "suite.mjs")).href);
+} finally {
+  rmSync(dir, { recursive: true, force: true });
+}
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const n = s.length;
+  return n === 0 ? null : n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+};
+const fmt = (x, d = 1) => (x === null || x === undefined ? "—" : x.toFixed(d));
+
+// --- per call ---
+const cases = batchOnly ? [] : suite.cases.filter((c) => c.libs["gl-matrix"]);
+console.log(
+  `glmx bench${quick ? " (quick)" : ""}: ${cases.length} functions, ${ROUNDS} rounds; glmx namespaces found: ${suite.glmxNamespaces.join(", ") || "none"}`,
+);
+for (const c of cases) for (const fn of Object.values(c.libs)) if (fn) for (let i = 0; i < 300; i++) fn();
+
+const opts = { min_cpu_time: CPU_TIME, batch_samples: 128, batch_unroll: 1, min_samples: 8, warmup_samples: 2 };
+const samples = new Map(cases.map((c) => [c.name, Object.fromEntries(LIBS.map((l) => [l, []]))]));
+for (let round = 0; round < ROUNDS; round++) {
+  for (const c of cases) {
+    const libs = LIBS.filter((l) => c.libs[l]);
+    for (let j = 0; j < libs.length; j++) {
+      const lib = libs[(j + round) % libs.length];
+      const stats = await measure(c.libs[lib], opts);
+      samples.get(c.name)[lib].push(stats.p50 / INNER);
+    }
+  }
+  console.log(`  round ${round + 1}/${ROUNDS} done (${((performance.now() - started) / 1000).toFixed(0)} s)`);
+}
+
+// ratio: the median over rounds of gl-matrix / glmx measured in the same round (paired),
+// with the lowest and highest round as a gauge of the noise
+const functions = cases.map((c) => {
+  const s = samples.get(c.name);
+  const ns = Object.fromEntries(LIBS.map((l) => [l, median(s[l])]));
+  const paired = s.glmx.length ? s.glmx.map((x, i) => s["gl-matrix"][i] / x) : [];
+  const ratio = median(paired);
+  const range = paired.length ? [Math.min(...paired), Math.max(...paired)] : null;
+  return { name: c.name, note: c.note || undefined, ns, ratio, range };
+});
+const ratios = functions.map((f) => f.ratio).filter((r) => r !== null);
+const geomean = ratios.length ? Math.exp(ratios.reduce((a, r) => a + Math.log(r), 0) / ratios.length) : null;
+
+// --- batch ---
+const batch = [];
+if (suite.batch) {
+  const B = suite.batch;
+  const variants = {
+    "glmx wasm": (a, m) => B.glmx(a, m),
+    "glmx js": (a, m) => B.glmx(a, m),
+    "gl-matrix forEach": (a, m) => B.forEach(a, m),
+    "inline JS loop": (a, m) => B.inline(a, m),
+  };
+  const backendOf = { "glmx wasm": "wasm", "glmx js": "js" };
+  const canWasm = (() => {
+    try {
+      B.setBackend("wasm");
+      return true;
+    } catch {
+      return false;
+    }
+  })();
+  const names = Object.keys(variants).filter((v) => v !== "glmx wasm" || canWasm);
+  const rows = [];
+  for (const matrix of ["affine", "projective"]) {
+    for (const n of BATCH_SIZES)
+      rows.push({ matrix, n, a: B.points(n), ns: Object.fromEntries(names.map((v) => [v, []])) });
+  }
+  for (const row of rows)
+    for (const v of names) {
+      B.setBackend(backendOf[v] ?? "auto");
+      variants[v](row.a.subarray(0, 3000), B[row.matrix]); // warm up on a small slice
+    }
+  for (let round = 0; round < ROUNDS; round++) {
+    for (const row of rows) {
+      const m = B[row.matrix];
+      const pristine = row.matrix === "projective" ? row.a.slice() : null;
+      for (let j = 0; j < names.length; j++) {
+        const v = names[(j + round) % names.length];
+        B.setBackend(backendOf[v] ?? "auto");
+        const fn = variants[v];
+        const times = [];
+        const until = performance.now() + BATCH_MS;
+        do {
+          // projective: restore the points before each (timed) call, so repeated divides
+          // don't drift them; the affine matrix is a rotation, so values stay bounded
+          if (pristine) row.a.set(pristine);
+          const t0 = process.hrtime.bigint();
+          fn(row.a, m);
+          times.push(Number(process.hrtime.bigint() - t0) / row.n);
+        } while (performance.now() < until || times.length < 3);
+        row.ns[v].push(median(times));
+      }
+      if (pristine) row.a.set(pristine);
+    }
+  }
+  B.setBackend("auto");
+  for (const row of rows) {
+    const ns = Object.fromEntries(names.map((v) => [v, median(row.ns[v])]));
+    const f = ns["gl-matrix forEach"];
+    batch.push({
+      matrix: row.matrix,
+      points: row.n,
+      nsPerPoint: ns,
+      speedup: {
+        "forEach / glmx wasm": ns["glmx wasm"] ? f / ns["glmx wasm"] : null,
+        "forEach / glmx js": f / ns["glmx js"],
+        "forEach / inline": f / ns["inline JS loop"],
+      },
+    });
+  }
+}
+
+const results = {
+  date: new Date().toISOString(),
+  command: `node bench/run.mjs${quick ? " --quick" : ""}`,
+  node: process.version,
+  cpu: `${cpus()[0]?.model ?? "?"} × ${cpus().length}`,
+  rounds: ROUNDS,
+  pool: 4096,
+  seconds: Math.round((performance.now() - started) / 1000),
+  functions,
+  geomean,
+  slower: functions.filter((f) => f.ratio !== null && f.ratio < 1).map((f) => f.name),
+  slowerEveryRound: functions.filter((f) => f.range && f.range[1] < 1).map((f) => f.name),
+  batch,
+  sink: suite.sink() !== 0,
+};
+
+// --- report ---
+const w = Math.max(...functions.map((f) => f.name.length));
+console.log(`\nns/op (median of ${ROUNDS} rounds)`);
+console.log(`${"function".padEnd(w)}  ${LIBS.map((l) => l.padStart(11)).join(" ")}  gl-matrix/glmx  (rounds)`);
+for (const f of functions) {
+  const range = f.range ? `  (${fmt(f.range[0], 2)}–${fmt(f.range[1], 2)})` : "";
+  console.log(
+    `${f.name.padEnd(w)}  ${LIBS.map((l) => fmt(f.ns[l]).padStart(11)).join(" ")}  ${fmt(f.ratio, 2).padStart(13)}×${range}`,
+  );
+}
+console.log(`geometric mean of gl-matrix/glmx over ${ratios.length} functions: ${fmt(geomean, 3)}×`);
+console.log(`slower than gl-matrix (median): ${results.slower.join(", ") || "none"}`);
+console.log(`slower than gl-matrix in every round: ${results.slowerEveryRound.join(", ") || "none"}`);
+if (batch.length) {
+  const vs = Object.keys(batch[0].nsPerPoint);
+  console.log(`\nbatch: ns/point, points transformed in place by a mat4 (copying in and out of wasm memory included)`);
+  console.log(
+    `${"matrix".padEnd(10)} ${"points".padStart(10)}  ${vs.map((v) => v.padStart(17)).join(" ")}  forEach/wasm  forEach/js`,
+  );
+  for (const b of batch) {
+    console.log(
+      `${b.matrix.padEnd(10)} ${String(b.points).padStart(10)}  ${vs.map((v) => fmt(b.nsPerPoint[v], 2).padStart(17)).join(" ")}  ${fmt(b.speedup["forEach / glmx wasm"], 1).padStart(11)}×  ${fmt(b.speedup["forEach / glmx js"], 1).padStart(9)}×`,
+    );
+  }
+}
+if (batchOnly) process.exit(0);
+writeFileSync(join(root, "bench", "results.json"), `${JSON.stringify(results, null, 2)}\n`);
+renderDocs(results, root);
+console.log(`\nwrote bench/results.json, docs/performance.md, docs/performance.svg (${results.seconds} s)`);

@@ -1,0 +1,53 @@
+// Compiles src/wasm/batch.wat (hand-written WebAssembly SIMD) with wabt into
+// src/wasm/batch-wasm.generated.ts, which embeds the bytes as base64.
+//   node scripts/build-wasm.mjs          write the generated module
+//   node scripts/build-wasm.mjs --check  exit 1 if it is out of date (drift check)
+import { readFileSync, writeFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import wabt from "wabt";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+const watPath = join(root, "src/wasm/batch.wat");
+const outPath = join(root, "src/wasm/batch-wasm.generated.ts");
+
+/** Compiles the .wat text to wasm bytes. */
+export async function compileWat(text) {
+  const w = await wabt();
+  const mod = w.parseWat("batch.wat", text, { simd: true });
+  try {
+    mod.validate();
+    return mod.toBinary({}).buffer;
+  } finally {
+    mod.destroy();
+  }
+}
+
+/** The generated TypeScript module for the given wasm bytes. */
+export function render(bytes) {
+  const b64 = Buffer.from(bytes).toString("base64");
+  return `// Generated from batch.wat by scripts/build-wasm.mjs — edit the .wat, then run \`node scripts/build-wasm.mjs\`.
+
+/** The batch kernels (WebAssembly with SIMD, ${bytes.length} bytes), base64-encoded. */
+export const BATCH_WASM_BASE64 =
+  "${b64}";
+`;
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  const text = render(await compileWat(readFileSync(watPath, "utf8")));
+  if (process.argv.includes("--check")) {
+    let current = "";
+    try {
+      current = readFileSync(outPath, "utf8");
+    } catch {}
+    if (current !== text) {
+      console.error("src/wasm/batch-wasm.generated.ts is out of date: run node scripts/build-wasm.mjs");
+      process.exit(1);
+    }
+    console.log("src/wasm/batch-wasm.generated.ts is up to date");
+  } else {
+    writeFileSync(outPath, text);
+    console.log(`wrote ${outPath}`);
+  }
+}

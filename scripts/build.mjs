@@ -1,0 +1,110 @@
+// Builds dist/ from src/:
+//   dist/esm/*.js + *.d.ts   ES modules, one file per source module (type: module from package.json)
+//   dist/cjs/*.js + *.d.ts   CommonJS, one file per source module (dist/cjs/package.json: type commonjs)
+//   dist/glmx.min.js         minified script-tag bundle defining the global `glMatrix` (like gl-matrix-min.js)
+//   <subpath>/package.json   stubs for resolvers that predate `exports` (TypeScript's node10, webpack 4),
+//                            the same layout gl-matrix 3.4.4 ships
+// JavaScript by esbuild, declarations by tsc. Usage: node scripts/build.mjs
+import { spawnSync } from "node:child_process";
+import { copyFileSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { dirname, join, relative } from "node:path";
+import { fileURLToPath } from "node:url";
+import { build } from "esbuild";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+const src = join(root, "src");
+const dist = join(root, "dist");
+const pkg = JSON.parse(readFileSync(join(root, "package.json"), "utf8"));
+const target = "es2020";
+
+/** Every .ts module under src/, recursively (so modules that others add are built too). */
+function sources(dir) {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) => {
+    const p = join(dir, e.name);
+    if (e.isDirectory()) return sources(p);
+    return e.name.endsWith(".ts") && !e.name.endsWith(".d.ts") ? [p] : [];
+  });
+}
+
+/** Files under dir (recursively) whose names end with ext. */
+function filesEndingWith(dir, ext) {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) => {
+    const p = join(dir, e.name);
+    if (e.isDirectory()) return filesEndingWith(p, ext);
+    return e.name.endsWith(ext) ? [p] : [];
+  });
+}
+
+rmSync(dist, { recursive: true, force: true });
+const entryPoints = sources(src);
+const common = { entryPoints, outbase: src, bundle: false, target, platform: "neutral", logLevel: "warning" };
+
+// 1. JavaScript, module per module: imports stay as written ("./vec4.js"), so each subpath
+//    pulls in only the modules it imports and bundlers can tree-shake across them.
+await build({ ...common, format: "esm", outdir: join(dist, "esm") });
+await build({ ...common, format: "cjs", outdir: join(dist, "cjs") });
+// esbuild reads src/ as Node ESM (package.json "type": "module"), so it wraps each
+// require of a sibling in __toESM(…, 1), which adds a `default` key to the namespace.
+// The siblings are esbuild's own CommonJS output (__esModule set), so the plain require
+// is the namespace: require("glmx").mat4 is then require("glmx/mat4") itself.
+for (const file of filesEndingWith(join(dist, "cjs"), ".js")) {
+  const text = readFileSync(file, "utf8");
+  let fixed = text.replace(/__toESM\((require\("\.{1,2}\/[^"]+\.js"\)), 1\)/g, "$1");
+  if (/__toESM\(require/.test(fixed)) throw new Error(`build: unexpected __toESM call left in ${file}`);
+  // Drop the helper and what only it used, now that nothing calls it.
+  fixed = fixed
+    .replace(/^var __toESM = \(mod, isNodeMode, target\) => [\s\S]*?\n\)\);\n/m, "")
+    .replace(/^var __create = Object\.create;\n/m, "")
+    .replace(/^var __getProtoOf = Object\.getPrototypeOf;\n/m, "");
+  for (const helper of ["__toESM", "__create", "__getProtoOf"]) {
+    if (fixed.includes(helper)) throw new Error(`build: ${helper} left in ${file}`);
+  }
+  writeFileSync(file, fixed);
+}
+writeFileSync(join(dist, "cjs", "package.json"), `${JSON.stringify({ type: "commonjs" }, null, 2)}\n`);
+
+// 2. Declarations by tsc, once, then copied beside the CommonJS files: the same text is
+//    read as ESM declarations next to dist/esm and as CommonJS ones under dist/cjs.
+const tsc = createRequire(import.meta.url).resolve("typescript/bin/tsc");
+const r = spawnSync(process.execPath, [tsc, "-p", join(root, "tsconfig.build.json")], { stdio: "inherit" });
+if (r.status !== 0) {
+  console.error("build: tsc failed");
+  process.exit(1);
+}
+for (const file of filesEndingWith(join(dist, "esm"), ".d.ts")) {
+  const to = join(dist, "cjs", relative(join(dist, "esm"), file));
+  mkdirSync(dirname(to), { recursive: true });
+  copyFileSync(file, to);
+}
+
+// 3. The script-tag bundle: `glMatrix` holds the namespaces, as gl-matrix-min.js's global does.
+await build({
+  entryPoints: [join(src, "index.ts")],
+  bundle: true,
+  format: "iife",
+  globalName: "glMatrix",
+  minify: true,
+  target,
+  platform: "browser",
+  legalComments: "inline",
+  banner: { js: `/*! ${pkg.name} ${pkg.version} | ${pkg.license} | drop-in for gl-matrix 3.4.4 */` },
+  outfile: join(dist, "glmx.min.js"),
+  logLevel: "warning",
+});
+
+// 4. Stub folders for subpaths under resolvers without `exports` support (they are in `files`).
+for (const key of Object.keys(pkg.exports)) {
+  const name = key.slice(2);
+  if (name === "" || name === "package.json") continue;
+  const stub = {
+    main: `../dist/cjs/${name}.js`,
+    module: `../dist/esm/${name}.js`,
+    types: `../dist/cjs/${name}.d.ts`,
+    sideEffects: false,
+  };
+  mkdirSync(join(root, name), { recursive: true });
+  writeFileSync(join(root, name, "package.json"), `${JSON.stringify(stub, null, 2)}\n`);
+}
+
+console.log(`build: ${entryPoints.length} modules → dist/esm, dist/cjs, dist/glmx.min.js`);

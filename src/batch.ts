@@ -1,0 +1,846 @@
+/**
+ * Batch transforms of flat `Float32Array` vertex buffers (`glmx/batch`, also `batch`
+ * from the root): many vec3s or vec4s by one mat4 per call.
+ *
+ * Layout: a buffer holds vectors one after another. The plain functions take packed
+ * vectors (`[x0, y0, z0, x1, y1, z1, …]`); the `…Strided` variants take interleaved
+ * vertex buffers, where vector `i` starts at float `offset + i * stride` (stride and
+ * offset count floats, not bytes; `out` uses the same layout as the input, and only
+ * the vector's own 3 or 4 floats are written, so the other attributes stay as they
+ * were). `count` defaults to, and is clamped to, the number of whole vectors that fit
+ * in both `out` and the input: nothing past `out.length` is ever written. `out` may be
+ * the input itself (in place); other overlapping views of one buffer are not supported.
+ *
+ * Two backends, whose results differ by at most {@link WASM_MAX_ULPS} (see there for
+ * the limits of float32):
+ * - `"wasm"`: a hand-written WebAssembly SIMD kernel (src/wasm/batch.wat, embedded
+ *   at build time; no fetch, no code generated at run time), compiled and
+ *   instantiated synchronously on first use. It computes in float32 (f32x4), so it is
+ *   not bit-identical to gl-matrix, which computes in float64 and rounds once; it reads
+ *   `m` as float32.
+ * - `"js"`: plain JavaScript, bit-identical to the gl-matrix function named in each
+ *   doc comment, point by point.
+ *
+ * `"auto"` (the default) takes `"wasm"` where `WebAssembly.validate` accepts the
+ * kernel (checked once, lazily) and `"js"` elsewhere; {@link setBackend} forces one.
+ *
+ * Memory (wasm backend): each call copies the vectors into the module's own memory in
+ * chunks of up to 128 KiB (so the copies and the kernel stay in cache, 10M points as
+ * well as 1k), runs the kernel there and copies the results back. Callers never hold
+ * a view of wasm memory, and the memory grows once, on first use, to its final size
+ * (about 256 KiB), so no caller can be left with a detached buffer. The subarray
+ * views of a caller's array are made once per array and layout and kept in a WeakMap
+ * (they die with the array): repeated calls on the same arrays allocate nothing.
+ * @module batch
+ */
+import type { ReadonlyMat4 } from "./types.js";
+import { BATCH_WASM_BASE64 } from "./wasm/batch-wasm.generated.js";
+
+/** A backend choice for {@link setBackend}. */
+export type Backend = "auto" | "js" | "wasm";
+
+/**
+ * The bound on the wasm backend's difference from gl-matrix, in float32 ulps of each
+ * component's magnitude scale: the sum of the absolute values of its terms
+ * (`|m0 x| + |m4 y| + |m8 z| + |m12|`; for points divided by |w| and plus the result's
+ * share of w's terms, and for normals relative to the transformed length). Float32
+ * rounding error is bounded by that scale, not by the result: where terms cancel, the
+ * error relative to the result itself is unbounded, as for any float32 evaluation.
+ * Three roundings of ½ ulp on the sum, one on the divide or the normalization, and
+ * gl-matrix's own final rounding give about 2.5; the property tests measured at most
+ * 2 (test/batch.test.ts prints it), so the bound is 4.
+ *
+ * Outside float32's range the bound does not hold: a point whose w is nonzero but
+ * below 2⁻¹²⁶ may get w = 0 in float32 and so be divided by 1, where gl-matrix divides
+ * by the tiny w; a normal whose transformed length is outside [2⁻⁶³, 2⁶³] has a
+ * squared length that underflows or overflows float32, and comes out as (0, 0, 0) (or
+ * less accurate, near the ends). Products beyond float32's range (|m_ij · x| > 3.4e38)
+ * overflow to ±Infinity where gl-matrix's float64 may not.
+ */
+export const WASM_MAX_ULPS = 4;
+
+interface Kernels {
+  memory: WebAssembly.Memory;
+  pointsAffine(src: number, dst: number, n: number, stride: number): void;
+  pointsAffinePacked(p: number, n: number): void;
+  pointsProjective(src: number, dst: number, n: number, stride: number): void;
+  pointsProjectivePacked(p: number, n: number): void;
+  vectors(src: number, dst: number, n: number, stride: number): void;
+  vectorsPacked(p: number, n: number): void;
+  normals(src: number, dst: number, n: number, stride: number): void;
+  vec4s(src: number, dst: number, n: number, stride: number): void;
+}
+
+type Kind = 0 | 1 | 2 | 3;
+const POINTS = 0;
+const VECTORS = 1;
+const NORMALS = 2;
+const VEC4S = 3;
+
+/** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
+const BASE = 16;
+/**
+ * Floats per data region (128 KiB): a call runs in chunks of at most this many floats,
+ * so that the copy in, the kernel and the copy out stay in the core's L2 cache.
+ */
+const CHUNK = 1 << 15;
+/** Byte address where buffers made by {@link allocate} start (after the matrix and the two regions). */
+const HEAP_START = (BASE + 2 * CHUNK) * 4;
+
+let requested: Backend = "auto";
+let simd: boolean | undefined;
+let bytes: Uint8Array<ArrayBuffer> | null = null;
+let kernels: Kernels | null = null;
+let heap: Float32Array | null = null;
+
+function wasmBytes(): Uint8Array<ArrayBuffer> {
+  if (bytes === null) {
+    const s = atob(BATCH_WASM_BASE64);
+    const b = new Uint8Array(s.length);
+    for (let i = 0; i < s.length; i++) b[i] = s.charCodeAt(i);
+    bytes = b;
+  }
+  return bytes;
+}
+
+/** Whether this runtime runs the WebAssembly SIMD kernel (checked once, on first call). */
+export function hasWasmSimd(): boolean {
+  if (simd === undefined) {
+    try {
+      simd = typeof WebAssembly === "object" && WebAssembly.validate(wasmBytes());
+    } catch {
+      simd = false;
+    }
+  }
+  return simd;
+}
+
+/**
+ * Chooses the backend for all later calls: `"wasm"`, `"js"`, or `"auto"` (the default:
+ * wasm where WebAssembly SIMD is available, else js). The js backend is bit-identical
+ * to gl-matrix; the wasm one is faster and within {@link WASM_MAX_ULPS}.
+ * @param backend the backend to use
+ * @throws Error if `"wasm"` is asked for where WebAssembly SIMD is not available
+ */
+export function setBackend(backend: Backend): void {
+  if (backend === "wasm" && !hasWasmSimd()) {
+    throw new Error("glmx/batch: WebAssembly SIMD is not available in this runtime");
+  }
+  requested = backend;
+}
+
+/**
+ * The backend that calls use now (`"auto"` resolved).
+ * @returns `"wasm"` or `"js"`
+ */
+export function getBackend(): "js" | "wasm" {
+  if (requested === "auto") return hasWasmSimd() ? "wasm" : "js";
+  return requested;
+}
+
+function useWasm(): boolean {
+  return requested === "wasm" || (requested === "auto" && hasWasmSimd());
+}
+
+function instance(): Kernels {
+  if (kernels === null) {
+    const inst = new WebAssembly.Instance(new WebAssembly.Module(wasmBytes()), {});
+    kernels = inst.exports as unknown as Kernels;
+  }
+  return kernels;
+}
+
+/** The float32 view of wasm memory, grown once (on first use) to hold the matrix and two data regions. */
+function memory(k: Kernels): Float32Array {
+  if (heap === null || heap.buffer !== k.memory.buffer) {
+    const need = Math.ceil(HEAP_START / 65536);
+    const have = k.memory.buffer.byteLength / 65536;
+    if (need > have) k.memory.grow(need - have);
+    heap = new Float32Array(k.memory.buffer);
+  }
+  return heap;
+}
+
+/** The chunk views of one caller array for one layout, kept while the array lives. */
+interface Chunks {
+  length: number;
+  offset: number;
+  stride: number;
+  count: number;
+  per: number;
+  width: number;
+  views: Float32Array[];
+}
+let chunkCache: WeakMap<Float32Array, Chunks> | null = null;
+
+/**
+ * Subarray views of `a` covering chunks of `per` vectors (the last one shorter), made
+ * once per array and layout: repeated calls on the same array allocate nothing.
+ */
+function chunkViews(
+  a: Float32Array,
+  width: number,
+  stride: number,
+  offset: number,
+  count: number,
+  per: number,
+): Float32Array[] {
+  if (chunkCache === null) chunkCache = new WeakMap();
+  const c = chunkCache.get(a);
+  if (
+    c !== undefined &&
+    c.length === a.length &&
+    c.offset === offset &&
+    c.stride === stride &&
+    c.count === count &&
+    c.per === per &&
+    c.width === width
+  ) {
+    return c.views;
+  }
+  const views: Float32Array[] = [];
+  for (let done = 0; done < count; done += per) {
+    const n = Math.min(count - done, per);
+    const begin = offset + done * stride;
+    const end = begin + (n - 1) * stride + width;
+    views.push(begin === 0 && end === a.length ? a : a.subarray(begin, end));
+  }
+  chunkCache.set(a, { length: a.length, offset, stride, count, per, width, views });
+  return views;
+}
+
+/** A cached subarray view of wasm memory. */
+interface Slot {
+  b: number;
+  e: number;
+  v: Float32Array | null;
+}
+/** Views of wasm memory to copy results out of: region A or B, a full chunk or the last one. */
+const slots: Slot[] = [];
+
+function memView(h: Float32Array, i: number, b: number, e: number): Float32Array {
+  while (slots.length <= i) slots.push({ b: 0, e: 0, v: null });
+  const s = slots[i]!;
+  if (s.v === null || s.b !== b || s.e !== e || s.v.buffer !== h.buffer) {
+    s.b = b;
+    s.e = e;
+    s.v = h.subarray(b, e);
+  }
+  return s.v;
+}
+
+function writeMatrix(h: Float32Array, m: ReadonlyMat4): void {
+  for (let i = 0; i < 16; i++) h[i] = m[i];
+}
+
+/** The normal matrix for the wasm kernel: columns (g0 g1 g2), (g3 g4 g5), (g6 g7 g8). */
+function writeNormalMatrix(h: Float32Array, m: ReadonlyMat4): void {
+  const g = normalMatrix(m);
+  h[0] = g[0];
+  h[1] = g[1];
+  h[2] = g[2];
+  h[3] = 0;
+  h[4] = g[3];
+  h[5] = g[4];
+  h[6] = g[5];
+  h[7] = 0;
+  h[8] = g[6];
+  h[9] = g[7];
+  h[10] = g[8];
+  h[11] = 0;
+}
+
+function isAffine(m: ReadonlyMat4): boolean {
+  return m[3] === 0 && m[7] === 0 && m[11] === 0 && m[15] === 1;
+}
+
+/** Calls the kernel for `kind` (`inPlacePacked`: src = dst and packed vec3s, for the 4-at-a-time kernels). */
+function kernel(
+  k: Kernels,
+  kind: Kind,
+  inPlacePacked: boolean,
+  affine: boolean,
+  sp: number,
+  dp: number,
+  n: number,
+  sb: number,
+): void {
+  if (kind === POINTS) {
+    if (inPlacePacked) {
+      if (affine) k.pointsAffinePacked(sp, n);
+      else k.pointsProjectivePacked(sp, n);
+    } else if (affine) k.pointsAffine(sp, dp, n, sb);
+    else k.pointsProjective(sp, dp, n, sb);
+  } else if (kind === VECTORS) {
+    if (inPlacePacked) k.vectorsPacked(sp, n);
+    else k.vectors(sp, dp, n, sb);
+  } else if (kind === NORMALS) k.normals(sp, dp, n, sb);
+  else k.vec4s(sp, dp, n, sb);
+}
+
+/** Runs one kernel over `count` vectors through wasm memory, in chunks that fit a data region. */
+function runWasm(
+  kind: Kind,
+  out: Float32Array,
+  src: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  count: number,
+): void {
+  const k = instance();
+  const h = memory(k);
+  const width = kind === VEC4S ? 4 : 3;
+  const packed = stride === width;
+  if (src.buffer === k.memory.buffer && out.buffer === k.memory.buffer) {
+    // both live in wasm memory (made by allocate): run the kernel on them, no copies
+    if (kind === NORMALS) writeNormalMatrix(h, m);
+    else writeMatrix(h, m);
+    const sp = src.byteOffset + offset * 4;
+    const dp = out.byteOffset + offset * 4;
+    kernel(k, kind, packed && sp === dp, isAffine(m), sp, dp, count, stride * 4);
+    return;
+  }
+  // when out is another array and interleaved, its other attributes must survive: copy its block in too (region B)
+  const keepOut = out !== src && !packed;
+  const affine = kind === POINTS && isAffine(m);
+  let per = Math.floor((CHUNK - width) / stride) + 1;
+  if (per < 1) per = 1;
+  if (per > count) per = count;
+  const srcViews = chunkViews(src, width, stride, offset, count, per);
+  const outViews = keepOut ? chunkViews(out, width, stride, offset, count, per) : null;
+  if (kind === NORMALS) writeNormalMatrix(h, m);
+  else writeMatrix(h, m);
+  const dst = keepOut ? BASE + CHUNK : BASE;
+  const sp = BASE * 4;
+  const dp = dst * 4;
+  const sb = stride * 4;
+  for (let c = 0, done = 0; done < count; c++, done += per) {
+    const n = Math.min(count - done, per);
+    const len = (n - 1) * stride + width;
+    h.set(srcViews[c]!, BASE);
+    if (outViews !== null) h.set(outViews[c]!, dst);
+    kernel(k, kind, packed && !keepOut, affine, sp, dp, n, sb);
+    out.set(memView(h, (keepOut ? 2 : 0) + (n === per ? 0 : 1), dst, dst + len), offset + done * stride);
+  }
+}
+
+/** Number of whole vectors of `width` floats at `offset + i * stride` that fit in `a`. */
+function fitCount(a: Float32Array, width: number, stride: number, offset: number): number {
+  const room = a.length - offset - width;
+  return room < 0 ? 0 : Math.floor(room / stride) + 1;
+}
+
+function run(
+  kind: Kind,
+  out: Float32Array,
+  src: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  count: number | undefined,
+): void {
+  const width = kind === VEC4S ? 4 : 3;
+  stride = stride >= width ? Math.floor(stride) : width;
+  offset = offset > 0 ? Math.floor(offset) : 0;
+  let n = fitCount(src, width, stride, offset);
+  const no = fitCount(out, width, stride, offset);
+  if (no < n) n = no;
+  if (count !== undefined) n = count < n ? Math.floor(count) : n;
+  if (!(n > 0)) return;
+  if (useWasm()) runWasm(kind, out, src, m, stride, offset, n);
+  else if (kind === POINTS) jsPoints(out, src, m, stride, offset, n);
+  else if (kind === VECTORS) jsVectors(out, src, m, stride, offset, n);
+  else if (kind === NORMALS) jsNormals(out, src, m, stride, offset, n);
+  else jsVec4s(out, src, m, stride, offset, n);
+}
+
+// --- JS backend: gl-matrix's expressions with the matrix in locals, one loop ---
+
+function jsPoints(
+  out: Float32Array,
+  a: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  n: number,
+): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10],
+    m11 = m[11];
+  const m12 = m[12],
+    m13 = m[13],
+    m14 = m[14],
+    m15 = m[15];
+  const end = offset + n * stride;
+  if (m3 === 0 && m7 === 0 && m11 === 0 && m15 === 1) {
+    // w = 0x + 0y + 0z + 1 is 1 for finite input and NaN (so `|| 1` gives 1) otherwise: no divide.
+    // Two points per iteration (measured ~7% faster than one).
+    let i = offset;
+    for (const last = end - stride; i < last; i += 2 * stride) {
+      const j = i + stride;
+      const x = a[i],
+        y = a[i + 1],
+        z = a[i + 2];
+      const u = a[j],
+        v = a[j + 1],
+        w = a[j + 2];
+      out[i] = m0 * x + m4 * y + m8 * z + m12;
+      out[i + 1] = m1 * x + m5 * y + m9 * z + m13;
+      out[i + 2] = m2 * x + m6 * y + m10 * z + m14;
+      out[j] = m0 * u + m4 * v + m8 * w + m12;
+      out[j + 1] = m1 * u + m5 * v + m9 * w + m13;
+      out[j + 2] = m2 * u + m6 * v + m10 * w + m14;
+    }
+    if (i < end) {
+      const x = a[i],
+        y = a[i + 1],
+        z = a[i + 2];
+      out[i] = m0 * x + m4 * y + m8 * z + m12;
+      out[i + 1] = m1 * x + m5 * y + m9 * z + m13;
+      out[i + 2] = m2 * x + m6 * y + m10 * z + m14;
+    }
+  } else {
+    for (let i = offset; i < end; i += stride) {
+      const x = a[i],
+        y = a[i + 1],
+        z = a[i + 2];
+      const w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+      out[i] = (m0 * x + m4 * y + m8 * z + m12) / w;
+      out[i + 1] = (m1 * x + m5 * y + m9 * z + m13) / w;
+      out[i + 2] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    }
+  }
+}
+
+function jsVectors(
+  out: Float32Array,
+  a: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  n: number,
+): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10];
+  const end = offset + n * stride;
+  for (let i = offset; i < end; i += stride) {
+    const x = a[i],
+      y = a[i + 1],
+      z = a[i + 2];
+    out[i] = x * m0 + y * m4 + z * m8;
+    out[i + 1] = x * m1 + y * m5 + z * m9;
+    out[i + 2] = x * m2 + y * m6 + z * m10;
+  }
+}
+
+/** Scratch for the normal matrix (float32, as gl-matrix's default mat3), made on first use. */
+let nm: Float32Array | null = null;
+
+/**
+ * The normal matrix G = (M⁻¹)ᵀ of m's upper-left 3×3 into `nm`, with gl-matrix's
+ * `mat3.fromMat4`, `mat3.invert` and `mat3.transpose` arithmetic on a Float32Array mat3;
+ * where M is singular (det 0 or NaN), G is M's cofactor matrix instead (det · (M⁻¹)ᵀ).
+ */
+function normalMatrix(m: ReadonlyMat4): Float32Array {
+  if (nm === null) nm = new Float32Array(9);
+  const g = nm;
+  const f = Math.fround;
+  const a00 = f(m[0]),
+    a01 = f(m[1]),
+    a02 = f(m[2]);
+  const a10 = f(m[4]),
+    a11 = f(m[5]),
+    a12 = f(m[6]);
+  const a20 = f(m[8]),
+    a21 = f(m[9]),
+    a22 = f(m[10]);
+  const b01 = a22 * a11 - a12 * a21;
+  const b11 = -a22 * a10 + a12 * a20;
+  const b21 = a21 * a10 - a11 * a20;
+  const det = a00 * b01 + a01 * b11 + a02 * b21;
+  const s = det ? 1.0 / det : 1.0;
+  // g = transpose(inverse): g[0], g[3], g[6] = inverse[0], [1], [2]; …
+  g[0] = b01 * s;
+  g[3] = (-a22 * a01 + a02 * a21) * s;
+  g[6] = (a12 * a01 - a02 * a11) * s;
+  g[1] = b11 * s;
+  g[4] = (a22 * a00 - a02 * a20) * s;
+  g[7] = (-a12 * a00 + a02 * a10) * s;
+  g[2] = b21 * s;
+  g[5] = (-a21 * a00 + a01 * a20) * s;
+  g[8] = (a11 * a00 - a01 * a10) * s;
+  return g;
+}
+
+function jsNormals(
+  out: Float32Array,
+  a: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  n: number,
+): void {
+  const g = normalMatrix(m);
+  const g0 = g[0],
+    g1 = g[1],
+    g2 = g[2];
+  const g3 = g[3],
+    g4 = g[4],
+    g5 = g[5];
+  const g6 = g[6],
+    g7 = g[7],
+    g8 = g[8];
+  const f = Math.fround;
+  const end = offset + n * stride;
+  for (let i = offset; i < end; i += stride) {
+    const x = a[i],
+      y = a[i + 1],
+      z = a[i + 2];
+    // vec3.transformMat3 into a Float32Array, then vec3.normalize
+    const vx = f(x * g0 + y * g3 + z * g6);
+    const vy = f(x * g1 + y * g4 + z * g7);
+    const vz = f(x * g2 + y * g5 + z * g8);
+    let len = vx * vx + vy * vy + vz * vz;
+    if (len > 0) len = 1 / Math.sqrt(len);
+    out[i] = vx * len;
+    out[i + 1] = vy * len;
+    out[i + 2] = vz * len;
+  }
+}
+
+function jsVec4s(out: Float32Array, a: Float32Array, m: ReadonlyMat4, stride: number, offset: number, n: number): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10],
+    m11 = m[11];
+  const m12 = m[12],
+    m13 = m[13],
+    m14 = m[14],
+    m15 = m[15];
+  const end = offset + n * stride;
+  for (let i = offset; i < end; i += stride) {
+    const x = a[i],
+      y = a[i + 1],
+      z = a[i + 2],
+      w = a[i + 3];
+    out[i] = m0 * x + m4 * y + m8 * z + m12 * w;
+    out[i + 1] = m1 * x + m5 * y + m9 * z + m13 * w;
+    out[i + 2] = m2 * x + m6 * y + m10 * z + m14 * w;
+    out[i + 3] = m3 * x + m7 * y + m11 * z + m15 * w;
+  }
+}
+
+// --- public API ---
+
+/**
+ * Transforms packed points (x, y, z; w = 1) by m, each as `vec3.transformMat4`: the
+ * homogeneous result divided by its w, where a w of 0 or NaN counts as 1. An affine m
+ * (last row 0 0 0 1) takes a divide-free path, with the same results.
+ * @param out the receiving buffer (may be `points`)
+ * @param points the points, `[x0, y0, z0, x1, …]`
+ * @param m the matrix
+ * @param count how many points (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformPoints<T extends Float32Array>(
+  out: T,
+  points: Float32Array,
+  m: ReadonlyMat4,
+  count?: number,
+): T {
+  run(POINTS, out, points, m, 3, 0, count);
+  return out;
+}
+
+/**
+ * {@link transformPoints} on an interleaved vertex buffer: point i is the 3 floats at
+ * `offset + i * stride` in `points`, and its result goes to the same place in `out`;
+ * the other floats of `out` are not written.
+ * @param out the receiving buffer (may be `points`)
+ * @param points the vertex buffer
+ * @param m the matrix
+ * @param stride floats from one point to the next (at least 3; smaller counts as 3)
+ * @param offset float index of the first point
+ * @param count how many points (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformPointsStrided<T extends Float32Array>(
+  out: T,
+  points: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  count?: number,
+): T {
+  run(POINTS, out, points, m, stride, offset, count);
+  return out;
+}
+
+/**
+ * Transforms packed direction vectors by m's upper-left 3×3 (no translation, no w),
+ * as `vec3.transformMat3(v, v, mat3.fromMat4(mat3.create(), m))`.
+ * @param out the receiving buffer (may be `vectors`)
+ * @param vectors the vectors, `[x0, y0, z0, x1, …]`
+ * @param m the matrix
+ * @param count how many vectors (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformVectors<T extends Float32Array>(
+  out: T,
+  vectors: Float32Array,
+  m: ReadonlyMat4,
+  count?: number,
+): T {
+  run(VECTORS, out, vectors, m, 3, 0, count);
+  return out;
+}
+
+/**
+ * {@link transformVectors} on an interleaved vertex buffer (layout as in
+ * {@link transformPointsStrided}).
+ * @param out the receiving buffer (may be `vectors`)
+ * @param vectors the vertex buffer
+ * @param m the matrix
+ * @param stride floats from one vector to the next (at least 3; smaller counts as 3)
+ * @param offset float index of the first vector
+ * @param count how many vectors (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformVectorsStrided<T extends Float32Array>(
+  out: T,
+  vectors: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  count?: number,
+): T {
+  run(VECTORS, out, vectors, m, stride, offset, count);
+  return out;
+}
+
+/**
+ * Transforms packed normals by the inverse transpose G = (M⁻¹)ᵀ of m's upper-left 3×3 M
+ * and renormalizes them (lecture: "Transforming direction vectors and normals"), so
+ * they stay perpendicular to tangents transformed by {@link transformVectors}. The js
+ * backend gives, bit for bit, `vec3.normalize(v, vec3.transformMat3(v, v, g))` with
+ * `g = mat3.transpose(g, mat3.invert(g, mat3.fromMat4(g, m)))` in a Float32Array.
+ * Degenerate input: where M is singular (det 0), where gl-matrix's `mat3.invert` gives
+ * null, G is M's cofactor matrix (det · (M⁻¹)ᵀ, the limit of the normalized result as
+ * det → 0⁺; e.g. a scale that flattens z maps every normal to ±z, or to zero where it
+ * lay in the flattened plane); a normal that maps to zero stays (0, 0, 0), as in
+ * `vec3.normalize`.
+ * @param out the receiving buffer (may be `normals`)
+ * @param normals the normals, `[x0, y0, z0, x1, …]` (need not be unit length)
+ * @param m the matrix
+ * @param count how many normals (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformNormals<T extends Float32Array>(
+  out: T,
+  normals: Float32Array,
+  m: ReadonlyMat4,
+  count?: number,
+): T {
+  run(NORMALS, out, normals, m, 3, 0, count);
+  return out;
+}
+
+/**
+ * {@link transformNormals} on an interleaved vertex buffer (layout as in
+ * {@link transformPointsStrided}).
+ * @param out the receiving buffer (may be `normals`)
+ * @param normals the vertex buffer
+ * @param m the matrix
+ * @param stride floats from one normal to the next (at least 3; smaller counts as 3)
+ * @param offset float index of the first normal
+ * @param count how many normals (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformNormalsStrided<T extends Float32Array>(
+  out: T,
+  normals: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  count?: number,
+): T {
+  run(NORMALS, out, normals, m, stride, offset, count);
+  return out;
+}
+
+/**
+ * Transforms packed vec4s by m, each as `vec4.transformMat4` (no divide).
+ * @param out the receiving buffer (may be `vectors`)
+ * @param vectors the vectors, `[x0, y0, z0, w0, x1, …]`
+ * @param m the matrix
+ * @param count how many vectors (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformVec4s<T extends Float32Array>(
+  out: T,
+  vectors: Float32Array,
+  m: ReadonlyMat4,
+  count?: number,
+): T {
+  run(VEC4S, out, vectors, m, 4, 0, count);
+  return out;
+}
+
+/**
+ * {@link transformVec4s} on an interleaved vertex buffer (layout as in
+ * {@link transformPointsStrided}).
+ * @param out the receiving buffer (may be `vectors`)
+ * @param vectors the vertex buffer
+ * @param m the matrix
+ * @param stride floats from one vector to the next (at least 4; smaller counts as 4)
+ * @param offset float index of the first vector
+ * @param count how many vectors (default and maximum: as many as fit in both buffers)
+ * @returns out
+ */
+export function transformVec4sStrided<T extends Float32Array>(
+  out: T,
+  vectors: Float32Array,
+  m: ReadonlyMat4,
+  stride: number,
+  offset: number,
+  count?: number,
+): T {
+  run(VEC4S, out, vectors, m, stride, offset, count);
+  return out;
+}
+
+// --- buffers in wasm memory: transforms on them need no copies ---
+
+/**
+ * A Float32Array allocated in glmx/batch's WebAssembly memory by {@link allocate}.
+ * Transforms whose input and output are both such views run the kernel on them
+ * directly, with no copying in and out.
+ */
+export interface BatchBuffer {
+  /**
+   * The floats, as a view that is always current. Memory grows only inside
+   * {@link allocate}, and growing detaches every earlier view of it (they become
+   * empty): keep the handle and read `.view` again after allocating.
+   */
+  readonly view: Float32Array;
+  /** Number of floats. */
+  readonly length: number;
+  /** Gives the memory back; `view` is then an empty Float32Array. */
+  free(): void;
+}
+
+/** Free blocks of the buffer heap, sorted by address (bytes). */
+const freeList: { at: number; size: number }[] = [];
+let heapTop = HEAP_START;
+
+class WasmBuffer implements BatchBuffer {
+  readonly length: number;
+  /** Byte address in wasm memory; -1 when the buffer is a plain array (no SIMD) or freed. */
+  private at: number;
+  private readonly size: number;
+  private v: Float32Array;
+
+  constructor(length: number, at: number, size: number, v: Float32Array) {
+    this.length = length;
+    this.at = at;
+    this.size = size;
+    this.v = v;
+  }
+
+  get view(): Float32Array {
+    if (this.at >= 0 && this.v.buffer !== kernels!.memory.buffer) {
+      this.v = new Float32Array(kernels!.memory.buffer, this.at, this.length);
+    }
+    return this.v;
+  }
+
+  free(): void {
+    if (this.at >= 0) release(this.at, this.size);
+    this.at = -1;
+    this.v = new Float32Array(0);
+  }
+}
+
+function release(at: number, size: number): void {
+  let i = 0;
+  while (i < freeList.length && freeList[i]!.at < at) i++;
+  freeList.splice(i, 0, { at, size });
+  // merge with the next block, then with the previous one
+  if (i + 1 < freeList.length && at + size === freeList[i + 1]!.at) {
+    freeList[i]!.size += freeList[i + 1]!.size;
+    freeList.splice(i + 1, 1);
+  }
+  if (i > 0 && freeList[i - 1]!.at + freeList[i - 1]!.size === at) {
+    freeList[i - 1]!.size += freeList[i]!.size;
+    freeList.splice(i, 1);
+    i--;
+  }
+  const last = freeList[i]!;
+  if (last.at + last.size === heapTop) {
+    heapTop = last.at;
+    freeList.splice(i, 1);
+  }
+}
+
+/**
+ * Allocates a zeroed Float32Array of `length` floats in glmx/batch's WebAssembly memory,
+ * so that transforms on it (input and output both allocated) copy nothing. Where
+ * WebAssembly SIMD is missing it is an ordinary Float32Array, with the same API.
+ * @param length number of floats (negative or NaN: 0)
+ * @returns the buffer's handle; read its `view` after each later `allocate`
+ * @throws RangeError if the memory cannot grow to hold it
+ */
+export function allocate(length: number): BatchBuffer {
+  const n = length > 0 ? Math.floor(length) : 0;
+  if (!hasWasmSimd()) return new WasmBuffer(n, -1, 0, new Float32Array(n));
+  const k = instance();
+  memory(k);
+  const size = Math.max(16, Math.ceil((n * 4) / 16) * 16);
+  let at = -1;
+  for (let i = 0; i < freeList.length; i++) {
+    const b = freeList[i]!;
+    if (b.size >= size) {
+      at = b.at;
+      if (b.size === size) freeList.splice(i, 1);
+      else {
+        b.at += size;
+        b.size -= size;
+      }
+      break;
+    }
+  }
+  if (at < 0) {
+    at = heapTop;
+    const bytes = k.memory.buffer.byteLength;
+    if (at + size > bytes) k.memory.grow(Math.ceil((at + size - bytes) / 65536));
+    heapTop = at + size;
+  }
+  const v = new Float32Array(k.memory.buffer, at, n);
+  v.fill(0);
+  return new WasmBuffer(n, at, size, v);
+}

@@ -1,0 +1,278 @@
+/**
+ * The playground in a real browser: Debian's Chromium (/usr/bin/chromium), headless,
+ * driven by playwright-core. Builds docs/playground/dist, serves docs/ on a free port,
+ * and checks the page against glmx computed here, from src.
+ */
+import { existsSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { type BrowserContext, chromium, type Page } from "playwright-core";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { buildPlayground } from "../../scripts/build-playground.mjs";
+import { serve } from "../../scripts/serve.mjs";
+import * as glMatrix from "../../src/common.js";
+import * as mat4 from "../../src/mat4.js";
+import * as quat from "../../src/quat.js";
+import type { mat4 as Mat4 } from "../../src/types.js";
+
+const CHROMIUM = "/usr/bin/chromium";
+const ARGS = [
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--no-first-run",
+  "--disable-quic",
+];
+const RESULTS = fileURLToPath(new URL("../../test-results", import.meta.url));
+const rad = glMatrix.toRadian;
+
+let context: BrowserContext;
+let server: Awaited<ReturnType<typeof serve>>;
+let profile: string;
+let base: string;
+
+beforeAll(async () => {
+  if (!existsSync(CHROMIUM)) {
+    throw new Error(
+      `Chromium is missing at ${CHROMIUM}: the playground's browser tests need it. ` +
+        "Install it with `apt-get install -y chromium` (.ci/run does this).",
+    );
+  }
+  await buildPlayground();
+  server = await serve({ port: 0 });
+  base = `${server.url}playground/`;
+  profile = mkdtempSync(join(tmpdir(), "glmx-chromium-"));
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ARGS,
+    viewport: { width: 1440, height: 900 },
+  });
+});
+
+afterAll(async () => {
+  await context?.close();
+  await server?.close();
+  if (profile) rmSync(profile, { recursive: true, force: true });
+});
+
+/** Opens the playground at `hash`, collecting every console error and uncaught exception. */
+async function open(hash = ""): Promise<{ page: Page; errors: string[] }> {
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(base + hash);
+  await page.waitForFunction(() => Number(document.body.dataset.frame) > 0);
+  return { page, errors };
+}
+
+/** Runs `action`, then waits until the page has drawn the frame that follows it. */
+async function act(page: Page, action: () => Promise<unknown>): Promise<void> {
+  const before = await page.evaluate(() => Number(document.body.dataset.frame));
+  await action();
+  await page.waitForFunction((n) => Number(document.body.dataset.frame) > n, before);
+}
+
+/** M as the page shows it: its 16 entries in glmx's column-major order, full precision. */
+async function shownMatrix(page: Page): Promise<number[]> {
+  return JSON.parse((await page.getAttribute("#matrix", "data-values")) ?? "null");
+}
+
+/** The entries of M as the page writes them, row by row. */
+async function shownRows(page: Page): Promise<string[][]> {
+  return page.$$eval("#matrix tr", (rows) =>
+    rows.map((r) => Array.from((r as HTMLTableRowElement).cells, (c) => c.textContent ?? "")),
+  );
+}
+
+/** Sets a numeric parameter of the selected step by typing into its box. */
+async function setParam(page: Page, key: string, value: number): Promise<void> {
+  await act(page, () => page.fill(`.selected input[type=number][data-key="${key}"]`, String(value)));
+}
+
+/** Reads the WebGL drawing buffer: how many pixels differ from the background, and a sample. */
+async function pixels(page: Page): Promise<{ width: number; height: number; drawn: number; sample: number[] }> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector<HTMLCanvasElement>("#gl")!;
+    const gl = (canvas.getContext("webgl2") ?? canvas.getContext("webgl")) as WebGLRenderingContext;
+    const { drawingBufferWidth: width, drawingBufferHeight: height } = gl;
+    const data = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    const bg = [data[0], data[1], data[2]];
+    let drawn = 0;
+    const sample: number[] = [];
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - bg[0]) + Math.abs(data[i + 1] - bg[1]) + Math.abs(data[i + 2] - bg[2]) > 12) drawn++;
+      if ((i / 4) % 7 === 0) sample.push(data[i] + data[i + 1] * 256 + data[i + 2] * 65536);
+    }
+    return { width, height, drawn, sample };
+  });
+}
+
+/** Waits for the page to write `hash` into its URL (it does so 150 ms after the last change). */
+async function expectHash(page: Page, hash: string): Promise<void> {
+  await page.waitForFunction((h) => location.hash === h, hash, { timeout: 5000 }).catch(() => undefined);
+  expect(new URL(page.url()).hash).toBe(hash);
+}
+
+function product(...factors: Mat4[]): number[] {
+  const M = mat4.create();
+  for (const S of factors) mat4.multiply(M, S, M);
+  return Array.from(M);
+}
+
+describe("playground in Chromium", () => {
+  it("loads with no console error, draws with WebGL and shows the default M = Ry(45°) · T(1.5, 0, 0)", async () => {
+    const { page, errors } = await open();
+    expect(await page.evaluate(() => document.body.dataset.webgl)).toMatch(/^[12]$/);
+    expect(await page.isHidden("#no-webgl")).toBe(true);
+    const expected = product(
+      mat4.fromTranslation(mat4.create(), [1.5, 0, 0]),
+      mat4.fromYRotation(mat4.create(), rad(45)),
+    );
+    expect(await shownMatrix(page)).toEqual(expected);
+    // Written as the lecture writes it: row i, column j is m[4j + i]; the translation is the last column.
+    const rows = await shownRows(page);
+    expect(rows.map((r) => r[3])).toEqual(["1.061", "0", "-1.061", "1"]);
+    expect(rows[3]).toEqual(["0", "0", "0", "1"]);
+    expect(await page.textContent("#formula")).toBe("M = Ry(45°) · T(1.5, 0, 0)");
+    await expectHash(page, "#T:1.5,0,0/Ry:45");
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("changing a control changes the matrix to what glmx computes, and the canvas's pixels", async () => {
+    const { page, errors } = await open("#Rz:30");
+    expect(await shownMatrix(page)).toEqual(Array.from(mat4.fromZRotation(mat4.create(), rad(30))));
+    const before = await pixels(page);
+    // Not blank: the grid, the axes and the object cover a good part of the view.
+    expect(before.drawn).toBeGreaterThan(before.width * before.height * 0.03);
+
+    await setParam(page, "a", 75);
+    expect(await shownMatrix(page)).toEqual(Array.from(mat4.fromZRotation(mat4.create(), rad(75))));
+    await expectHash(page, "#Rz:75");
+    const after = await pixels(page);
+    const changed = after.sample.filter((p, i) => p !== before.sample[i]).length;
+    expect(changed).toBeGreaterThan(after.sample.length * 0.005);
+
+    // A second step, added from the list, multiplies from the left: M = T · Rz.
+    await page.selectOption("#add-kind", "T");
+    await act(page, () => page.click("#add"));
+    await setParam(page, "ty", 2);
+    const Rz = mat4.fromZRotation(mat4.create(), rad(75));
+    const T = mat4.fromTranslation(mat4.create(), [1.5, 2, 0]);
+    expect(await shownMatrix(page)).toEqual(product(Rz, T));
+    expect(await page.textContent("#formula")).toBe("M = T(1.5, 2, 0) · Rz(75°)");
+
+    // Order matters: moving the translation first gives Rz · T, another matrix.
+    await act(page, () => page.click('li[data-index="1"] button[title^="Move up"]'));
+    expect(await shownMatrix(page)).toEqual(product(T, Rz));
+    expect(await shownMatrix(page)).not.toEqual(product(Rz, T));
+    await expectHash(page, "#T:1.5,2,0/Rz:75");
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("a URL hash restores a state: steps, controls, matrix, quaternion and the gimbal-lock warning", async () => {
+    const { page, errors } = await open("#E:40,90,20/T:0,1,0");
+    expect(await page.$$eval("#steps li.step .label", (l) => l.map((e) => e.textContent))).toEqual([
+      "E(h 40°, p 90°, r 20°)",
+      "T(0, 1, 0)",
+    ]);
+    expect(await page.inputValue('.selected input[data-key="p"]')).toBe("90");
+    const E = mat4.fromHeadingPitchRoll(mat4.create(), rad(40), rad(90), rad(20));
+    expect(await shownMatrix(page)).toEqual(product(E, mat4.fromTranslation(mat4.create(), [0, 1, 0])));
+    const banner = await page.textContent("#banner");
+    expect(banner).toContain("Gimbal lock");
+    expect(await page.textContent(".selected .warning")).toContain("r + h = 60°");
+    // Read back by eq. 31 at the lock: h = 0, and r carries r + h.
+    expect(await page.textContent(".selected .extracted")).toBe("read back (eq. 31): h 0°, p 90°, r 60°");
+    // The quaternion of the selected step is the same rotation as its matrix.
+    const q = JSON.parse((await page.getAttribute("#quat", "data-values")) ?? "null") as number[];
+    const fromQ = mat4.fromQuat(mat4.create(), q);
+    for (let i = 0; i < 16; i++) expect(fromQ[i]).toBeCloseTo(E[i], 5);
+    expect(quat.length(q)).toBeCloseTo(1, 6);
+
+    // Following a link to another state in the same tab restores that one too.
+    await act(page, () =>
+      page.evaluate(() => {
+        location.hash = "#Rx:-30/T:0,0,2";
+      }),
+    );
+    expect(await shownMatrix(page)).toEqual(
+      product(mat4.fromXRotation(mat4.create(), rad(-30)), mat4.fromTranslation(mat4.create(), [0, 0, 2])),
+    );
+    expect(await page.textContent("#formula")).toBe("M = T(0, 0, 2) · Rx(-30°)");
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("the code snippet, run with glmx, reproduces the shown matrix bit for bit", async () => {
+    const hash = "#Ra:-1,0,1,1,2,1,60/Sf:1.5,0.5,1,1,0,1/M:1/Hz:0.5,0.3,0.2/Q:1,0.3,0,0,0,20,160,40/Rx:-30";
+    const { page, errors } = await open(hash);
+    const code = (await page.textContent("#code")) ?? "";
+    expect(code).toMatch(/^import \{ glMatrix, mat4, quat \} from "glmx";/);
+    const body = `${code.replace(/^import .*$/m, "")}\nreturn M;`;
+    const run = new Function("glMatrix", "mat4", "quat", body) as (...ns: unknown[]) => Mat4;
+    expect(await shownMatrix(page)).toEqual(Array.from(run(glMatrix, mat4, quat)));
+    expect(await page.isVisible("#plot-box")).toBe(true);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("slerp against lerp: the plot shows, and Play animates t", async () => {
+    const { page, errors } = await open("#Q:0,0.3,0,-50,0,30,120,40");
+    expect(await page.isVisible("#plot")).toBe(true);
+    await page.click("#play");
+    await page.waitForFunction(() => document.querySelector<HTMLInputElement>('[data-key="t"]')?.value !== "0.3");
+    await page.click("#play");
+    const t = Number(await page.inputValue('.selected input[data-key="t"]'));
+    expect(t).not.toBe(0.3);
+    await expectHash(page, `#Q:0,${t},0,-50,0,30,120,40`);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("says clearly when WebGL is missing, and the matrix still works", async () => {
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on("console", (m) => {
+      if (m.type() === "error") errors.push(m.text());
+    });
+    await page.addInitScript(() => {
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        return /webgl/.test(type) ? null : original.call(this, type as "2d", ...(rest as []));
+      } as typeof original;
+    });
+    await page.goto(`${base}#Ry:90`);
+    await page.waitForFunction(() => Number(document.body.dataset.frame) > 0);
+    expect(await page.isVisible("#no-webgl")).toBe(true);
+    expect(await page.textContent("#no-webgl strong")).toContain("WebGL is not available");
+    expect(await shownMatrix(page)).toEqual(Array.from(mat4.fromYRotation(mat4.create(), rad(90))));
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("saves screenshots to test-results/playground.png and playground-slerp.png", async () => {
+    mkdirSync(RESULTS, { recursive: true });
+    // The axis through p1, p2 and a heading–pitch–roll step at the gimbal lock, selected.
+    const first = await open("#Ra:-1,0,1,1,2,1,60/E:30,90,10");
+    await act(first.page, () => first.page.click('li[data-index="1"] .step-head'));
+    await first.page.screenshot({ path: join(RESULTS, "playground.png") });
+    // Slerp against lerp, with the angular-speed plot.
+    const second = await open("#T:0,0.5,0/Q:1,0.35,0,-50,0,30,120,40");
+    await act(second.page, () => second.page.click('li[data-index="1"] .step-head'));
+    await second.page.screenshot({ path: join(RESULTS, "playground-slerp.png") });
+    expect(existsSync(join(RESULTS, "playground.png"))).toBe(true);
+    expect([...first.errors, ...second.errors]).toEqual([]);
+    await first.page.close();
+    await second.page.close();
+  });
+});
