@@ -757,3 +757,6 @@ export function setAxes<T extends quat>(out: T, view: ReadonlyVec3, right: Reado
   m[8] = -view[2];
   return vec4.normalize(out, fromMat3(out, m));
 }
+
+// Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
+export * from "./extensions/quat.js";

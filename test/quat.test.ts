@@ -1,6 +1,7 @@
 import fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterEach, describe, expect, it, vi } from "vitest";
+import * as quatExtensions from "../src/extensions/quat.js";
 import * as quat from "../src/quat.js";
 import * as vec4 from "../src/vec4.js";
 import { unitQuat } from "./harness/kinds.js";
@@ -80,7 +81,7 @@ const signatures: Signatures = {
 };
 
 writeSummaryAfterAll("quat");
-describeNamespace("quat", quat, gl.quat, signatures, ["random"]);
+describeNamespace("quat", quat, gl.quat, signatures, ["random"], Object.keys(quatExtensions));
 
 /** mulberry32: a small seeded generator of floats in [0, 1). */
 function seeded(seed: number): () => number {
