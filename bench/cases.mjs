@@ -4,10 +4,12 @@
 // for that library (three.js gets its own objects made from the same numbers).
 // `ret: "scalar"` marks functions whose result is the return value.
 
-/** @typedef {{ name: string, out?: string, args: string[], ret?: "scalar", wgpu?: string, three?: string, note?: string }} Case */
+/** @typedef {{ name: string, out?: string, args: string[], ret?: "scalar", wgpu?: string, three?: string, note?: string, baseline?: boolean }} Case */
 
 /** @type {Case[]} */
 export const CASES = [
+  // the harness alone: ring index, pool loads and sink around a call that does nothing
+  { name: "(harness: empty call)", out: "mat4", args: ["mat4", "mat4b"], baseline: true },
   // mat4
   {
     name: "mat4.multiply",

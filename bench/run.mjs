@@ -21,7 +21,7 @@ const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const quick = process.argv.includes("--quick");
 /** --batch-only: only the batch rows, printed, nothing written (for tuning the kernels). */
 const batchOnly = process.argv.includes("--batch-only");
-const ROUNDS = quick ? 2 : 5;
+const ROUNDS = quick ? 2 : 9;
 /** Minimum measuring time per (function, library, round), ns. */
 const CPU_TIME = quick ? 6e6 : 20e6;
 const BATCH_SIZES = [1_000, 100_000, 10_000_000];
@@ -80,14 +80,16 @@ for (let round = 0; round < ROUNDS; round++) {
 
 // ratio: the median over rounds of gl-matrix / glmx measured in the same round (paired),
 // with the lowest and highest round as a gauge of the noise
-const functions = cases.map((c) => {
+const measured = cases.map((c) => {
   const s = samples.get(c.name);
   const ns = Object.fromEntries(LIBS.map((l) => [l, median(s[l])]));
   const paired = s.glmx.length ? s.glmx.map((x, i) => s["gl-matrix"][i] / x) : [];
   const ratio = median(paired);
   const range = paired.length ? [Math.min(...paired), Math.max(...paired)] : null;
-  return { name: c.name, note: c.note || undefined, ns, ratio, range };
+  return { name: c.name, note: c.note || undefined, baseline: c.baseline || undefined, ns, ratio, range };
 });
+const overhead = measured.find((f) => f.baseline)?.ns["gl-matrix"] ?? null;
+const functions = measured.filter((f) => !f.baseline);
 const ratios = functions.map((f) => f.ratio).filter((r) => r !== null);
 const geomean = ratios.length ? Math.exp(ratios.reduce((a, r) => a + Math.log(r), 0) / ratios.length) : null;
 
@@ -95,13 +97,16 @@ const geomean = ratios.length ? Math.exp(ratios.reduce((a, r) => a + Math.log(r)
 const batch = [];
 if (suite.batch) {
   const B = suite.batch;
+  // each variant transforms row.a (a Float32Array the caller made) in place, except
+  // "glmx wasm, allocated", which works on a copy of it made by batch.allocate (zero copy)
   const variants = {
-    "glmx wasm": (a, m) => B.glmx(a, m),
-    "glmx js": (a, m) => B.glmx(a, m),
-    "gl-matrix forEach": (a, m) => B.forEach(a, m),
-    "inline JS loop": (a, m) => B.inline(a, m),
+    "glmx wasm": (row, m) => B.glmx(row.a, m),
+    "glmx wasm, allocated": (row, m) => B.glmx(row.buf, m),
+    "glmx js": (row, m) => B.glmx(row.a, m),
+    "gl-matrix forEach": (row, m) => B.forEach(row.a, m),
+    "inline JS loop": (row, m) => B.inline(row.a, m),
   };
-  const backendOf = { "glmx wasm": "wasm", "glmx js": "js" };
+  const backendOf = { "glmx wasm": "wasm", "glmx wasm, allocated": "wasm", "glmx js": "js" };
   const canWasm = (() => {
     try {
       B.setBackend("wasm");
@@ -110,17 +115,21 @@ if (suite.batch) {
       return false;
     }
   })();
-  const names = Object.keys(variants).filter((v) => v !== "glmx wasm" || canWasm);
+  const names = Object.keys(variants).filter((v) => canWasm || backendOf[v] !== "wasm");
   const rows = [];
   for (const matrix of ["affine", "projective"]) {
-    for (const n of BATCH_SIZES)
-      rows.push({ matrix, n, a: B.points(n), ns: Object.fromEntries(names.map((v) => [v, []])) });
-  }
-  for (const row of rows)
-    for (const v of names) {
-      B.setBackend(backendOf[v] ?? "auto");
-      variants[v](row.a.subarray(0, 3000), B[row.matrix]); // warm up on a small slice
+    for (const n of BATCH_SIZES) {
+      const a = B.points(n);
+      const buf = B.allocate(a.length);
+      rows.push({ matrix, n, a, buf, ns: Object.fromEntries(names.map((v) => [v, []])) });
     }
+  }
+  for (const row of rows) row.buf.set(row.a);
+  for (const v of names) {
+    B.setBackend(backendOf[v] ?? "auto");
+    const small = { a: rows[0].a.subarray(0, 3000), buf: rows[0].buf };
+    for (let i = 0; i < 50; i++) variants[v](small, B.affine); // warm up
+  }
   for (let round = 0; round < ROUNDS; round++) {
     for (const row of rows) {
       const m = B[row.matrix];
@@ -134,14 +143,20 @@ if (suite.batch) {
         do {
           // projective: restore the points before each (timed) call, so repeated divides
           // don't drift them; the affine matrix is a rotation, so values stay bounded
-          if (pristine) row.a.set(pristine);
+          if (pristine) {
+            row.a.set(pristine);
+            row.buf.set(pristine);
+          }
           const t0 = process.hrtime.bigint();
-          fn(row.a, m);
+          fn(row, m);
           times.push(Number(process.hrtime.bigint() - t0) / row.n);
         } while (performance.now() < until || times.length < 3);
         row.ns[v].push(median(times));
       }
-      if (pristine) row.a.set(pristine);
+      if (pristine) {
+        row.a.set(pristine);
+        row.buf.set(pristine);
+      }
     }
   }
   B.setBackend("auto");
@@ -154,6 +169,7 @@ if (suite.batch) {
       nsPerPoint: ns,
       speedup: {
         "forEach / glmx wasm": ns["glmx wasm"] ? f / ns["glmx wasm"] : null,
+        "forEach / glmx wasm, allocated": ns["glmx wasm, allocated"] ? f / ns["glmx wasm, allocated"] : null,
         "forEach / glmx js": f / ns["glmx js"],
         "forEach / inline": f / ns["inline JS loop"],
       },
@@ -168,6 +184,8 @@ const results = {
   cpu: `${cpus()[0]?.model ?? "?"} × ${cpus().length}`,
   rounds: ROUNDS,
   pool: 4096,
+  /** ns/op of the harness around an empty call: part of every figure */
+  overhead,
   seconds: Math.round((performance.now() - started) / 1000),
   functions,
   geomean,
@@ -187,6 +205,7 @@ for (const f of functions) {
     `${f.name.padEnd(w)}  ${LIBS.map((l) => fmt(f.ns[l]).padStart(11)).join(" ")}  ${fmt(f.ratio, 2).padStart(13)}×${range}`,
   );
 }
+console.log(`harness overhead (an empty call in the same loop): ${fmt(overhead)} ns/op, included in every figure`);
 console.log(`geometric mean of gl-matrix/glmx over ${ratios.length} functions: ${fmt(geomean, 3)}×`);
 console.log(`slower than gl-matrix (median): ${results.slower.join(", ") || "none"}`);
 console.log(`slower than gl-matrix in every round: ${results.slowerEveryRound.join(", ") || "none"}`);
@@ -194,11 +213,11 @@ if (batch.length) {
   const vs = Object.keys(batch[0].nsPerPoint);
   console.log(`\nbatch: ns/point, points transformed in place by a mat4 (copying in and out of wasm memory included)`);
   console.log(
-    `${"matrix".padEnd(10)} ${"points".padStart(10)}  ${vs.map((v) => v.padStart(17)).join(" ")}  forEach/wasm  forEach/js`,
+    `${"matrix".padEnd(10)} ${"points".padStart(10)}  ${vs.map((v) => v.padStart(17)).join(" ")}  forEach/wasm  forEach/allocated  forEach/js`,
   );
   for (const b of batch) {
     console.log(
-      `${b.matrix.padEnd(10)} ${String(b.points).padStart(10)}  ${vs.map((v) => fmt(b.nsPerPoint[v], 2).padStart(17)).join(" ")}  ${fmt(b.speedup["forEach / glmx wasm"], 1).padStart(11)}×  ${fmt(b.speedup["forEach / glmx js"], 1).padStart(9)}×`,
+      `${b.matrix.padEnd(10)} ${String(b.points).padStart(10)}  ${vs.map((v) => fmt(b.nsPerPoint[v], 2).padStart(20)).join(" ")}  ${fmt(b.speedup["forEach / glmx wasm"], 1).padStart(11)}×  ${fmt(b.speedup["forEach / glmx wasm, allocated"], 1).padStart(16)}×  ${fmt(b.speedup["forEach / glmx js"], 1).padStart(9)}×`,
     );
   }
 }

@@ -63,9 +63,11 @@ export function suiteSource(root) {
     for (const lib of LIBS) {
       let expr;
       const out = `O${i}_${lib.replace(/\W/g, "")}`;
+      if (c.baseline && lib !== "gl-matrix") continue;
       if (lib === "glmx" || lib === "gl-matrix") {
         const F = `F${i}_${lib === "glmx" ? "x" : "g"}`;
-        L.push(`const ${F} = ${lib === "glmx" ? "X" : "GL"}.${ns}?.${fn};`);
+        if (c.baseline) L.push(`const ${F} = (out) => out;`);
+        else L.push(`const ${F} = ${lib === "glmx" ? "X" : "GL"}.${ns}?.${fn};`);
         const args = c.args.map((a) => `P.${a}[k]`);
         expr = `${F}(${c.out ? [out, ...args].join(", ") : args.join(", ")})`;
         if (c.out) L.push(`const ${out} = new Float32Array(${OUT_SIZE[c.out]});`);
@@ -114,7 +116,7 @@ export function suiteSource(root) {
       return `${JSON.stringify(lib)}: ${ok}`;
     });
     cases.push(
-      `{ name: ${JSON.stringify(c.name)}, note: ${JSON.stringify(c.note ?? "")}, libs: { ${entries.join(", ")} } }`,
+      `{ name: ${JSON.stringify(c.name)}, note: ${JSON.stringify(c.note ?? "")}, baseline: ${!!c.baseline}, libs: { ${entries.join(", ")} } }`,
     );
   });
   L.push(`export const cases = [\n  ${cases.join(",\n  ")},\n];`);
@@ -201,6 +203,7 @@ export const batch = {
   setBackend: (b) => /*BATCH*/.setBackend(b),
   getBackend: () => /*BATCH*/.getBackend(),
   glmx: (a, m) => /*BATCH*/.transformPoints(a, a, m),
+  allocate: (n) => /*BATCH*/.allocate(n),
   forEach: (a, m) => GL.vec3.forEach(a, 0, 0, 0, GL.vec3.transformMat4, m),
   inline(a, m) {
     const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];

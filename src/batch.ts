@@ -22,15 +22,22 @@
  *   doc comment, point by point.
  *
  * `"auto"` (the default) takes `"wasm"` where `WebAssembly.validate` accepts the
- * kernel (checked once, lazily) and `"js"` elsewhere; {@link setBackend} forces one.
+ * kernel (checked once, lazily) and `"js"` elsewhere, and `"js"` for calls on fewer
+ * than 32 vectors, where the wasm call's fixed cost (~0.2 µs) outweighs its speed (so
+ * small calls are bit-identical to gl-matrix); {@link setBackend} forces one backend.
  *
  * Memory (wasm backend): each call copies the vectors into the module's own memory in
  * chunks of up to 128 KiB (so the copies and the kernel stay in cache, 10M points as
- * well as 1k), runs the kernel there and copies the results back. Callers never hold
- * a view of wasm memory, and the memory grows once, on first use, to its final size
- * (about 256 KiB), so no caller can be left with a detached buffer. The subarray
+ * well as 1k), runs the kernel there and copies the results back. That memory is made
+ * at its final size (256 KiB, on first use) and never grows, so no view of it is ever
+ * detached; callers hold none anyway. (Growing a WebAssembly memory detaches its old
+ * ArrayBuffer, and in V8 a single detach anywhere in the process makes every typed-array
+ * access slower from then on, ~30% for gl-matrix's `vec3.forEach` here.) The subarray
  * views of a caller's array are made once per array and layout and kept in a WeakMap
  * (they die with the array): repeated calls on the same arrays allocate nothing.
+ *
+ * Zero copy: {@link allocate} gives a Float32Array in a WebAssembly memory of its own;
+ * transforms on it in place run the kernel on it directly, with no copies.
  * @module batch
  */
 import type { ReadonlyMat4 } from "./types.js";
@@ -60,7 +67,6 @@ export type Backend = "auto" | "js" | "wasm";
 export const WASM_MAX_ULPS = 4;
 
 interface Kernels {
-  memory: WebAssembly.Memory;
   pointsAffine(src: number, dst: number, n: number, stride: number): void;
   pointsAffinePacked(p: number, n: number): void;
   pointsProjective(src: number, dst: number, n: number, stride: number): void;
@@ -84,14 +90,31 @@ const BASE = 16;
  * so that the copy in, the kernel and the copy out stay in the core's L2 cache.
  */
 const CHUNK = 1 << 15;
-/** Byte address where buffers made by {@link allocate} start (after the matrix and the two regions). */
-const HEAP_START = (BASE + 2 * CHUNK) * 4;
+/** Pages (64 KiB) of the memory for copying through: the matrix and two data regions. */
+const PAGES = Math.ceil(((BASE + 2 * CHUNK) * 4) / 65536);
 
 let requested: Backend = "auto";
 let simd: boolean | undefined;
 let bytes: Uint8Array<ArrayBuffer> | null = null;
+let wasmModule: WebAssembly.Module | null = null;
 let kernels: Kernels | null = null;
+/** The float32 view of the copying memory (created at its final size: it never grows). */
 let heap: Float32Array | null = null;
+
+/** The kernel instance and matrix slot of a buffer made by {@link allocate}. */
+interface Owner {
+  k: Kernels;
+  h: Float32Array;
+}
+/** Buffers made by {@link allocate}, by the array returned. */
+let owners: WeakMap<Float32Array, Owner> | null = null;
+
+/** An instance of the kernel on a new memory of `pages` pages; returns its exports and the memory. */
+function instantiate(pages: number): [Kernels, ArrayBuffer] {
+  const memory = new WebAssembly.Memory({ initial: pages });
+  const inst = new WebAssembly.Instance(wasmModule!, { env: { memory } });
+  return [inst.exports as unknown as Kernels, memory.buffer];
+}
 
 function wasmBytes(): Uint8Array<ArrayBuffer> {
   if (bytes === null) {
@@ -103,11 +126,22 @@ function wasmBytes(): Uint8Array<ArrayBuffer> {
   return bytes;
 }
 
-/** Whether this runtime runs the WebAssembly SIMD kernel (checked once, on first call). */
+/**
+ * Whether this runtime runs the WebAssembly SIMD kernel: `WebAssembly.validate` accepts
+ * it and it compiles (a Content Security Policy without `'wasm-unsafe-eval'` forbids
+ * that). Checked once, on first call, which also compiles and instantiates the kernel.
+ * @returns true where the wasm backend is available
+ */
 export function hasWasmSimd(): boolean {
   if (simd === undefined) {
     try {
       simd = typeof WebAssembly === "object" && WebAssembly.validate(wasmBytes());
+      if (simd) {
+        wasmModule = new WebAssembly.Module(wasmBytes());
+        const [k, buffer] = instantiate(PAGES);
+        kernels = k;
+        heap = new Float32Array(buffer);
+      }
     } catch {
       simd = false;
     }
@@ -138,27 +172,15 @@ export function getBackend(): "js" | "wasm" {
   return requested;
 }
 
-function useWasm(): boolean {
-  return requested === "wasm" || (requested === "auto" && hasWasmSimd());
-}
+/**
+ * Below this many vectors, `"auto"` takes the js backend: a wasm call costs ~0.2 µs
+ * (copies, matrix, call), more than js needs for a few dozen points (measured crossover
+ * ~40 points).
+ */
+const AUTO_MIN = 32;
 
-function instance(): Kernels {
-  if (kernels === null) {
-    const inst = new WebAssembly.Instance(new WebAssembly.Module(wasmBytes()), {});
-    kernels = inst.exports as unknown as Kernels;
-  }
-  return kernels;
-}
-
-/** The float32 view of wasm memory, grown once (on first use) to hold the matrix and two data regions. */
-function memory(k: Kernels): Float32Array {
-  if (heap === null || heap.buffer !== k.memory.buffer) {
-    const need = Math.ceil(HEAP_START / 65536);
-    const have = k.memory.buffer.byteLength / 65536;
-    if (need > have) k.memory.grow(need - have);
-    heap = new Float32Array(k.memory.buffer);
-  }
-  return heap;
+function useWasm(n: number): boolean {
+  return requested === "wasm" || (requested === "auto" && n >= AUTO_MIN && hasWasmSimd());
 }
 
 /** The chunk views of one caller array for one layout, kept while the array lives. */
@@ -209,19 +231,19 @@ function chunkViews(
   return views;
 }
 
-/** A cached subarray view of wasm memory. */
+/** A cached subarray view of the copying memory. */
 interface Slot {
   b: number;
   e: number;
   v: Float32Array | null;
 }
-/** Views of wasm memory to copy results out of: region A or B, a full chunk or the last one. */
+/** Views of the copying memory to copy results out of: region A or B, a full chunk or the last one. */
 const slots: Slot[] = [];
 
 function memView(h: Float32Array, i: number, b: number, e: number): Float32Array {
   while (slots.length <= i) slots.push({ b: 0, e: 0, v: null });
   const s = slots[i]!;
-  if (s.v === null || s.b !== b || s.e !== e || s.v.buffer !== h.buffer) {
+  if (s.v === null || s.b !== b || s.e !== e) {
     s.b = b;
     s.e = e;
     s.v = h.subarray(b, e);
@@ -288,19 +310,21 @@ function runWasm(
   offset: number,
   count: number,
 ): void {
-  const k = instance();
-  const h = memory(k);
   const width = kind === VEC4S ? 4 : 3;
   const packed = stride === width;
-  if (src.buffer === k.memory.buffer && out.buffer === k.memory.buffer) {
-    // both live in wasm memory (made by allocate): run the kernel on them, no copies
-    if (kind === NORMALS) writeNormalMatrix(h, m);
-    else writeMatrix(h, m);
-    const sp = src.byteOffset + offset * 4;
-    const dp = out.byteOffset + offset * 4;
-    kernel(k, kind, packed && sp === dp, isAffine(m), sp, dp, count, stride * 4);
-    return;
+  if (owners !== null) {
+    const o = owners.get(src);
+    if (o !== undefined && owners.get(out) === o) {
+      // one buffer made by allocate, in place: run the kernel on it, no copies
+      if (kind === NORMALS) writeNormalMatrix(o.h, m);
+      else writeMatrix(o.h, m);
+      const p = src.byteOffset + offset * 4;
+      kernel(o.k, kind, packed, isAffine(m), p, p, count, stride * 4);
+      return;
+    }
   }
+  const k = kernels!;
+  const h = heap!;
   // when out is another array and interleaved, its other attributes must survive: copy its block in too (region B)
   const keepOut = out !== src && !packed;
   const affine = kind === POINTS && isAffine(m);
@@ -348,7 +372,7 @@ function run(
   if (no < n) n = no;
   if (count !== undefined) n = count < n ? Math.floor(count) : n;
   if (!(n > 0)) return;
-  if (useWasm()) runWasm(kind, out, src, m, stride, offset, n);
+  if (useWasm(n)) runWasm(kind, out, src, m, stride, offset, n);
   else if (kind === POINTS) jsPoints(out, src, m, stride, offset, n);
   else if (kind === VECTORS) jsVectors(out, src, m, stride, offset, n);
   else if (kind === NORMALS) jsNormals(out, src, m, stride, offset, n);
@@ -737,110 +761,23 @@ export function transformVec4sStrided<T extends Float32Array>(
 // --- buffers in wasm memory: transforms on them need no copies ---
 
 /**
- * A Float32Array allocated in glmx/batch's WebAssembly memory by {@link allocate}.
- * Transforms whose input and output are both such views run the kernel on them
- * directly, with no copying in and out.
- */
-export interface BatchBuffer {
-  /**
-   * The floats, as a view that is always current. Memory grows only inside
-   * {@link allocate}, and growing detaches every earlier view of it (they become
-   * empty): keep the handle and read `.view` again after allocating.
-   */
-  readonly view: Float32Array;
-  /** Number of floats. */
-  readonly length: number;
-  /** Gives the memory back; `view` is then an empty Float32Array. */
-  free(): void;
-}
-
-/** Free blocks of the buffer heap, sorted by address (bytes). */
-const freeList: { at: number; size: number }[] = [];
-let heapTop = HEAP_START;
-
-class WasmBuffer implements BatchBuffer {
-  readonly length: number;
-  /** Byte address in wasm memory; -1 when the buffer is a plain array (no SIMD) or freed. */
-  private at: number;
-  private readonly size: number;
-  private v: Float32Array;
-
-  constructor(length: number, at: number, size: number, v: Float32Array) {
-    this.length = length;
-    this.at = at;
-    this.size = size;
-    this.v = v;
-  }
-
-  get view(): Float32Array {
-    if (this.at >= 0 && this.v.buffer !== kernels!.memory.buffer) {
-      this.v = new Float32Array(kernels!.memory.buffer, this.at, this.length);
-    }
-    return this.v;
-  }
-
-  free(): void {
-    if (this.at >= 0) release(this.at, this.size);
-    this.at = -1;
-    this.v = new Float32Array(0);
-  }
-}
-
-function release(at: number, size: number): void {
-  let i = 0;
-  while (i < freeList.length && freeList[i]!.at < at) i++;
-  freeList.splice(i, 0, { at, size });
-  // merge with the next block, then with the previous one
-  if (i + 1 < freeList.length && at + size === freeList[i + 1]!.at) {
-    freeList[i]!.size += freeList[i + 1]!.size;
-    freeList.splice(i + 1, 1);
-  }
-  if (i > 0 && freeList[i - 1]!.at + freeList[i - 1]!.size === at) {
-    freeList[i - 1]!.size += freeList[i]!.size;
-    freeList.splice(i, 1);
-    i--;
-  }
-  const last = freeList[i]!;
-  if (last.at + last.size === heapTop) {
-    heapTop = last.at;
-    freeList.splice(i, 1);
-  }
-}
-
-/**
- * Allocates a zeroed Float32Array of `length` floats in glmx/batch's WebAssembly memory,
- * so that transforms on it (input and output both allocated) copy nothing. Where
- * WebAssembly SIMD is missing it is an ordinary Float32Array, with the same API.
+ * Allocates a zeroed Float32Array of `length` floats in a WebAssembly memory of its own,
+ * so that transforms on it in place (`out` and the input both this very array, not a
+ * subarray; strides and offsets as usual) copy nothing: 1.5–1.8× faster than copying
+ * in bench/ for 100k points and more. The memory is made at its final size and never
+ * grows, so the array is never detached; it is freed with the array (by the garbage
+ * collector). Where WebAssembly SIMD is missing it is an ordinary Float32Array.
  * @param length number of floats (negative or NaN: 0)
- * @returns the buffer's handle; read its `view` after each later `allocate`
- * @throws RangeError if the memory cannot grow to hold it
+ * @returns the array
+ * @throws RangeError if the memory cannot be had (more than 4 GiB)
  */
-export function allocate(length: number): BatchBuffer {
+export function allocate(length: number): Float32Array {
   const n = length > 0 ? Math.floor(length) : 0;
-  if (!hasWasmSimd()) return new WasmBuffer(n, -1, 0, new Float32Array(n));
-  const k = instance();
-  memory(k);
-  const size = Math.max(16, Math.ceil((n * 4) / 16) * 16);
-  let at = -1;
-  for (let i = 0; i < freeList.length; i++) {
-    const b = freeList[i]!;
-    if (b.size >= size) {
-      at = b.at;
-      if (b.size === size) freeList.splice(i, 1);
-      else {
-        b.at += size;
-        b.size -= size;
-      }
-      break;
-    }
-  }
-  if (at < 0) {
-    at = heapTop;
-    const bytes = k.memory.buffer.byteLength;
-    if (at + size > bytes) k.memory.grow(Math.ceil((at + size - bytes) / 65536));
-    heapTop = at + size;
-  }
-  const v = new Float32Array(k.memory.buffer, at, n);
-  v.fill(0);
-  return new WasmBuffer(n, at, size, v);
+  if (!hasWasmSimd()) return new Float32Array(n);
+  // bytes 0..63 hold the matrix; the array starts at byte 64
+  const [k, buffer] = instantiate(Math.max(1, Math.ceil((64 + n * 4) / 65536)));
+  const view = new Float32Array(buffer, 64, n);
+  if (owners === null) owners = new WeakMap();
+  owners.set(view, { k, h: new Float32Array(buffer, 0, 16) });
+  return view;
 }

@@ -17,9 +17,13 @@ import type { mat4, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec
 
 /** Field of view of `perspectiveFromFieldOfView`, each half-angle in degrees from the view axis. */
 export interface FieldOfView {
+  /** Angle from the view axis up to the top plane, in degrees. */
   upDegrees: number;
+  /** Angle from the view axis down to the bottom plane, in degrees. */
   downDegrees: number;
+  /** Angle from the view axis to the left plane, in degrees. */
   leftDegrees: number;
+  /** Angle from the view axis to the right plane, in degrees. */
   rightDegrees: number;
 }
 

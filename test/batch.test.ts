@@ -350,6 +350,18 @@ describe("batch: API", () => {
     expect(Array.from(a.subarray(1))).toEqual(Array.from(b));
   });
 
+  it("auto takes js below 32 vectors (bit-identical to gl-matrix) and wasm from 32 on", () => {
+    const p = gl.mat4.perspective(new Float32Array(16), 1, 1.5, 0.1, 100);
+    const pts = new Float32Array(3 * 64);
+    for (let i = 0; i < pts.length; i++) pts[i] = Math.fround(Math.sin(i) * 10);
+    const by = (b: batch.Backend, n: number) => {
+      batch.setBackend(b);
+      return batch.transformPoints(new Float32Array(pts.length), pts, p, n);
+    };
+    expect(by("auto", 31)).toEqual(by("js", 31));
+    if (batch.hasWasmSimd()) expect(by("auto", 64)).toEqual(by("wasm", 64));
+  });
+
   it("setBackend / getBackend", () => {
     batch.setBackend("js");
     expect(batch.getBackend()).toBe("js");
@@ -434,6 +446,9 @@ describe("batch: API", () => {
       expect(() => fresh.setBackend("wasm")).toThrow(/SIMD/);
       const out = fresh.transformPoints(new Float32Array(3), new Float32Array([1, 2, 3]), m);
       expect(Array.from(out)).toEqual(Array.from(gl.vec3.transformMat4(new Float32Array(3), [1, 2, 3], m)));
+      const buf = fresh.allocate(6);
+      expect(buf).toBeInstanceOf(Float32Array);
+      expect(buf.length).toBe(6);
     } finally {
       validate.mockRestore();
     }
@@ -456,11 +471,93 @@ describe("batch: API", () => {
     },
   );
 
+  it("falls back to js where WebAssembly compiles nothing (a CSP without 'wasm-unsafe-eval')", async () => {
+    vi.resetModules();
+    const compile = vi.spyOn(WebAssembly, "Module").mockImplementation(() => {
+      throw new WebAssembly.CompileError("Refused to compile: blocked by CSP");
+    });
+    try {
+      const fresh = await import("../src/batch.js");
+      expect(fresh.hasWasmSimd()).toBe(false);
+      expect(fresh.getBackend()).toBe("js");
+      const out = fresh.transformPoints(new Float32Array(300), new Float32Array(300).fill(1), m);
+      const want = gl.vec3.transformMat4(new Float32Array(3), [1, 1, 1], m);
+      expect(Array.from(out)).toEqual(Array.from({ length: 300 }, (_, i) => want[i % 3]));
+    } finally {
+      compile.mockRestore();
+    }
+  });
+
   it("normals: a singular matrix maps normals by its cofactor matrix", () => {
     batch.setBackend("js");
     const flat = gl.mat4.fromScaling(new Float32Array(16), [2, 3, 0]);
     const out = batch.transformNormals(new Float32Array(6), new Float32Array([0, 0, 5, 1, 0, 0]), flat);
     expect(Array.from(out)).toEqual([0, 0, 1, 0, 0, 0]);
+  });
+});
+
+describe.skipIf(!batch.hasWasmSimd())("batch: arrays allocated in wasm memory (zero copy)", () => {
+  const p = gl.mat4.perspective(new Float32Array(16), 1, 1.5, 0.1, 100);
+  const a = gl.mat4.fromRotationTranslationScale(new Float32Array(16), [0.1, 0.2, 0.3, 0.927], [1, 2, 3], [2, 2, 2]);
+
+  it("in place on an allocated array gives the copying path's results bit for bit; other pairs copy", () => {
+    batch.setBackend("wasm");
+    const n = 30_001; // several chunks on the copying path, and a tail
+    const data = new Float32Array(n * 4);
+    for (let i = 0; i < data.length; i++) data[i] = ((i * 7919) % 2000) / 100 - 10;
+    const runs: [string, (o: Float32Array, s: Float32Array) => Float32Array][] = [
+      ["points affine", (o, s) => batch.transformPoints(o, s, a)],
+      ["points projective", (o, s) => batch.transformPoints(o, s, p)],
+      ["points strided", (o, s) => batch.transformPointsStrided(o, s, p, 4, 1)],
+      ["vectors", (o, s) => batch.transformVectors(o, s, a)],
+      ["normals strided", (o, s) => batch.transformNormalsStrided(o, s, a, 5, 2)],
+      ["vec4s", (o, s) => batch.transformVec4s(o, s, p)],
+    ];
+    for (const [name, run] of runs) {
+      const want = run(data.slice(), data);
+      const inPlace = batch.allocate(data.length);
+      inPlace.set(data);
+      expect(run(inPlace, inPlace)).toBe(inPlace);
+      // two allocated arrays, and a subarray of one: these take the copying path
+      const src = batch.allocate(data.length);
+      const dst = batch.allocate(data.length);
+      src.set(data);
+      dst.set(data);
+      run(dst, src);
+      const whole = batch.allocate(data.length + 4);
+      whole.set(data, 4);
+      const sub = whole.subarray(4);
+      run(sub, sub);
+      for (const got of [inPlace, dst, sub]) {
+        if (!got.every((v, i) => Object.is(v, want[i]))) throw new Error(`${name}: differs from the copying path`);
+      }
+    }
+  });
+
+  it("nothing ever grows a WebAssembly memory (which would detach an ArrayBuffer)", () => {
+    const grow = vi.spyOn(WebAssembly.Memory.prototype, "grow");
+    try {
+      batch.setBackend("wasm");
+      const kept = batch.allocate(12);
+      kept.set([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]);
+      const big = batch.allocate(3 << 20);
+      batch.transformPoints(big, big, p);
+      batch.transformPoints(new Float32Array(3 << 20), new Float32Array(3 << 20), p);
+      batch.transformVec4sStrided(new Float32Array(1 << 20), new Float32Array(1 << 20), p, 7, 3);
+      expect(grow).not.toHaveBeenCalled();
+      expect(Array.from(kept)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]);
+      expect(big.length).toBe(3 << 20);
+    } finally {
+      grow.mockRestore();
+    }
+  });
+
+  it("allocate gives zeroed arrays of the asked length (negative or NaN: empty)", () => {
+    const x = batch.allocate(100);
+    expect(x.length).toBe(100);
+    expect(x.every((v) => v === 0)).toBe(true);
+    expect(batch.allocate(-5).length).toBe(0);
+    expect(batch.allocate(Number.NaN).length).toBe(0);
   });
 });
 

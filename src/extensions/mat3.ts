@@ -18,6 +18,7 @@ import { headingPitchRollFromEntries } from "./euler.js";
  * @param pitch p, about x, in radians (−π/2 ≤ p ≤ π/2)
  * @param roll r, about −z, in radians (−π < r ≤ π)
  * @returns out
+ * @group Lecture extensions
  */
 export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pitch: number, roll: number): T {
   const ch = Math.cos(heading);
@@ -52,6 +53,7 @@ export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pi
  * @param out receives `[heading, pitch, roll]` in radians, `h, r ∈ (−π, π]`, `p ∈ [−π/2, π/2]`
  * @param m the orientation matrix
  * @returns out
+ * @group Lecture extensions
  */
 export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat3): V {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[5], m[6], m[7], m[8]);

@@ -38,6 +38,7 @@ function setAffine<T extends mat4>(
  * @param p2 a second point on the axis; p2 − p1 gives the positive direction
  * @param rad the angle θ in radians
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points: no axis)
+ * @group Lecture extensions
  */
 export function fromRotationAboutLine<T extends mat4>(
   out: T,
@@ -85,6 +86,7 @@ export function fromRotationAboutLine<T extends mat4>(
  * @param p1 the point moved to the origin
  * @param p2 a second point on the axis; p2 − p1 is turned onto +z
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points)
+ * @group Lecture extensions
  */
 export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): T | null {
   const x1 = p1[0];
@@ -130,6 +132,7 @@ export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: Re
  *   3×3 part that mat4.fromQuat gives)
  * @param point the fixed point of the rotation
  * @returns out
+ * @group Lecture extensions
  */
 export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, point: ReadonlyVec3): T {
   const x = q[0];
@@ -176,6 +179,7 @@ export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, poin
  * @param point a point on the axis
  * @param rad the angle in radians
  * @returns out
+ * @group Lecture extensions
  */
 export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
   const py = point[1];
@@ -197,6 +201,7 @@ export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @param point a point on the axis
  * @param rad the angle in radians
  * @returns out
+ * @group Lecture extensions
  */
 export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
   const px = point[0];
@@ -218,6 +223,7 @@ export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @param point a point on the axis
  * @param rad the angle in radians
  * @returns out
+ * @group Lecture extensions
  */
 export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
   const px = point[0];
@@ -240,6 +246,7 @@ export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @param point the fixed point f
  * @param scale the factors (sx, sy, sz)
  * @returns out
+ * @group Lecture extensions
  */
 export function fromScalingAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, scale: ReadonlyVec3): T {
   const sx = scale[0];
@@ -261,6 +268,7 @@ export function fromScalingAboutPoint<T extends mat4>(out: T, point: ReadonlyVec
  * @param scale the factors (sx, sy, sz) of the scaling to undo
  * @returns out, or null if a factor is 0 (or so small that its reciprocal overflows):
  *   the scaling is then not invertible
+ * @group Lecture extensions
  */
 export function fromInverseScalingAboutPoint<T extends mat4>(
   out: T,
@@ -283,6 +291,7 @@ export function fromInverseScalingAboutPoint<T extends mat4>(
  * Reflection in the xy plane (the lecture's Mzreflect): `diag(1, 1, −1, 1)`, z → −z.
  * @param out the receiving matrix
  * @returns out
+ * @group Lecture extensions
  */
 export function fromReflectionXY<T extends mat4>(out: T): T {
   // biome-ignore format: one matrix row per line
@@ -297,6 +306,7 @@ export function fromReflectionXY<T extends mat4>(out: T): T {
  * Reflection in the yz plane: `diag(−1, 1, 1, 1)`, x → −x.
  * @param out the receiving matrix
  * @returns out
+ * @group Lecture extensions
  */
 export function fromReflectionYZ<T extends mat4>(out: T): T {
   // biome-ignore format: one matrix row per line
@@ -311,6 +321,7 @@ export function fromReflectionYZ<T extends mat4>(out: T): T {
  * Reflection in the xz plane: `diag(1, −1, 1, 1)`, y → −y.
  * @param out the receiving matrix
  * @returns out
+ * @group Lecture extensions
  */
 export function fromReflectionXZ<T extends mat4>(out: T): T {
   // biome-ignore format: one matrix row per line
@@ -330,6 +341,7 @@ export function fromReflectionXZ<T extends mat4>(out: T): T {
  * @param point a point on the plane
  * @param normal the plane's normal, any non-zero length
  * @returns out, or null if |normal| < glMatrix.EPSILON (no plane)
+ * @group Lecture extensions
  */
 export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec3, normal: ReadonlyVec3): T | null {
   let nx = normal[0];
@@ -357,6 +369,7 @@ export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec
  * @param p1 a point on the line
  * @param p2 a second point on the line
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points: no line)
+ * @group Lecture extensions
  */
 export function fromReflectionAboutLine<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): T | null {
   const x1 = p1[0];
@@ -393,6 +406,7 @@ export function fromReflectionAboutLine<T extends mat4>(out: T, p1: ReadonlyVec3
  * @param lambdaY λy, any real
  * @param zRef the reference plane z = zRef, which stays fixed
  * @returns out
+ * @group Lecture extensions
  */
 export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: number, zRef: number): T {
   // biome-ignore format: one matrix row per line
@@ -411,6 +425,7 @@ export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: num
  * @param lambdaZ λz, any real
  * @param xRef the reference plane x = xRef, which stays fixed
  * @returns out
+ * @group Lecture extensions
  */
 export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: number, xRef: number): T {
   // biome-ignore format: one matrix row per line
@@ -429,6 +444,7 @@ export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: num
  * @param lambdaZ λz, any real
  * @param yRef the reference plane y = yRef, which stays fixed
  * @returns out
+ * @group Lecture extensions
  */
 export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: number, yRef: number): T {
   // biome-ignore format: one matrix row per line
@@ -449,6 +465,7 @@ export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: num
  * @param pitch p, about x, in radians (−π/2 ≤ p ≤ π/2)
  * @param roll r, about −z, in radians (−π < r ≤ π)
  * @returns out
+ * @group Lecture extensions
  */
 export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pitch: number, roll: number): T {
   const ch = Math.cos(heading);
@@ -475,6 +492,7 @@ export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pi
  * @param out receives `[heading, pitch, roll]` in radians, `h, r ∈ (−π, π]`, `p ∈ [−π/2, π/2]`
  * @param m the matrix
  * @returns out
+ * @group Lecture extensions
  */
 export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat4): V {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[6], m[8], m[9], m[10]);

@@ -27,6 +27,7 @@ const ANTIPARALLEL = 1.4901161193847656e-8;
  * @param p2 a second point on the axis; p2 − p1 is the positive direction
  * @param rad the angle θ in radians
  * @returns out (unit), or null if |p2 − p1| < glMatrix.EPSILON (coincident points: no axis)
+ * @group Lecture extensions
  */
 export function fromRotationAboutLine<T extends quat>(
   out: T,
@@ -60,6 +61,7 @@ export function fromRotationAboutLine<T extends quat>(
  * @param pitch p in radians (−π/2 ≤ p ≤ π/2)
  * @param roll r in radians (−π < r ≤ π)
  * @returns out (unit)
+ * @group Lecture extensions
  */
 export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pitch: number, roll: number): T {
   const h = heading * 0.5;
@@ -87,6 +89,7 @@ export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pi
  * @param out receives `[heading, pitch, roll]` in radians, `h, r ∈ (−π, π]`, `p ∈ [−π/2, π/2]`
  * @param q the orientation
  * @returns out
+ * @group Lecture extensions
  */
 export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V {
   const x = q[0];
@@ -119,6 +122,7 @@ export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V 
  * @param a the starting orientation (need not be unit)
  * @param b the final orientation
  * @returns out, or null if a is zero (no inverse)
+ * @group Lecture extensions
  */
 export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T | null {
   const ax = a[0];
@@ -149,6 +153,7 @@ export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: 
  * @param a the first orientation
  * @param b the second orientation
  * @returns the angle in radians, in [0, π]
+ * @group Lecture extensions
  */
 export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
   const ax = a[0];
@@ -177,6 +182,7 @@ export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
  * @param a the start vector, any non-zero length
  * @param b the target vector, any non-zero length
  * @returns out (unit), or null if a or b is the zero vector (no direction)
+ * @group Lecture extensions
  */
 export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T | null {
   let ax = a[0];
@@ -241,6 +247,7 @@ export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: Read
  * @param b the end (t = 1)
  * @param t the interpolation parameter, usually in [0, 1]
  * @returns out (unit unless zero, see above)
+ * @group Lecture extensions
  */
 export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
   const ax = a[0];

@@ -18,7 +18,10 @@
 ;; operation, in the order of gl-matrix's expression (which gl-matrix evaluates in
 ;; float64 and rounds once on store).
 (module
-  (memory (export "memory") 1)
+  ;; The memory comes from src/batch.ts: one for copying through, and one per buffer made
+  ;; by batch.allocate, each created at its final size (it never grows: growing detaches
+  ;; an ArrayBuffer, which in V8 slows typed-array access in the whole process).
+  (import "env" "memory" (memory 1))
 
   ;; Points by an affine matrix (last row 0 0 0 1): w is 1, nothing to divide.
   (func $pointsAffine (export "pointsAffine") (param $src i32) (param $dst i32) (param $n i32) (param $stride i32)

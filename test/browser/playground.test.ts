@@ -81,7 +81,8 @@ async function act(page: Page, action: () => Promise<unknown>): Promise<void> {
 
 /** M as the page shows it: its 16 entries in glmx's column-major order, full precision. */
 async function shownMatrix(page: Page): Promise<number[]> {
-  return JSON.parse((await page.getAttribute("#matrix", "data-values")) ?? "null");
+  const values = JSON.parse((await page.getAttribute("#matrix", "data-values")) ?? "[]") as string[];
+  return values.map(Number); // written with their sign of zero, read back exactly
 }
 
 /** The entries of M as the page writes them, row by row. */
@@ -121,6 +122,32 @@ async function expectHash(page: Page, hash: string): Promise<void> {
   expect(new URL(page.url()).hash).toBe(hash);
 }
 
+/** Each kind of step's matrix, computed here with glmx from the values its controls show. */
+const EXPECTED: Record<string, (v: Record<string, number>) => Mat4> = {
+  T: (v) => mat4.fromTranslation(mat4.create(), [v.tx, v.ty, v.tz]),
+  Rx: (v) => mat4.fromXRotation(mat4.create(), rad(v.a)),
+  Ry: (v) => mat4.fromYRotation(mat4.create(), rad(v.a)),
+  Rz: (v) => mat4.fromZRotation(mat4.create(), rad(v.a)),
+  Rp: (v) =>
+    [mat4.fromXRotationAboutPoint, mat4.fromYRotationAboutPoint, mat4.fromZRotationAboutPoint][v.axis](
+      mat4.create(),
+      [v.px, v.py, v.pz],
+      rad(v.a),
+    ),
+  Ra: (v) =>
+    mat4.fromRotationAboutLine(mat4.create(), [v.x1, v.y1, v.z1], [v.x2, v.y2, v.z2], rad(v.a)) ?? mat4.create(),
+  Sf: (v) => mat4.fromScalingAboutPoint(mat4.create(), [v.xf, v.yf, v.zf], [v.sx, v.sy, v.sz]),
+  M: (v) => [mat4.fromReflectionXY, mat4.fromReflectionYZ, mat4.fromReflectionXZ][v.plane](mat4.create()),
+  Hz: (v) => mat4.fromShearZ(mat4.create(), v.lx, v.ly, v.zref),
+  E: (v) => mat4.fromHeadingPitchRoll(mat4.create(), rad(v.h), rad(v.p), rad(v.r)),
+  Q: (v) => {
+    const q0 = quat.fromEuler(quat.create(), v.ax, v.ay, v.az);
+    const q1 = quat.fromEuler(quat.create(), v.bx, v.by, v.bz);
+    const q = v.mode === 1 ? quat.nlerp(quat.create(), q0, q1, v.t) : quat.slerp(quat.create(), q0, q1, v.t);
+    return mat4.fromQuat(mat4.create(), q);
+  },
+};
+
 function product(...factors: Mat4[]): number[] {
   const M = mat4.create();
   for (const S of factors) mat4.multiply(M, S, M);
@@ -149,13 +176,13 @@ describe("playground in Chromium", () => {
 
   it("changing a control changes the matrix to what glmx computes, and the canvas's pixels", async () => {
     const { page, errors } = await open("#Rz:30");
-    expect(await shownMatrix(page)).toEqual(Array.from(mat4.fromZRotation(mat4.create(), rad(30))));
+    expect(await shownMatrix(page)).toEqual(product(mat4.fromZRotation(mat4.create(), rad(30))));
     const before = await pixels(page);
     // Not blank: the grid, the axes and the object cover a good part of the view.
     expect(before.drawn).toBeGreaterThan(before.width * before.height * 0.03);
 
     await setParam(page, "a", 75);
-    expect(await shownMatrix(page)).toEqual(Array.from(mat4.fromZRotation(mat4.create(), rad(75))));
+    expect(await shownMatrix(page)).toEqual(product(mat4.fromZRotation(mat4.create(), rad(75))));
     await expectHash(page, "#Rz:75");
     const after = await pixels(page);
     const changed = after.sample.filter((p, i) => p !== before.sample[i]).length;
@@ -179,6 +206,33 @@ describe("playground in Chromium", () => {
     await page.close();
   });
 
+  it("every kind of step: added from the list and then changed, it shows the matrix glmx computes", async () => {
+    const { page, errors } = await open("#");
+    await act(page, () => page.click("#clear"));
+    const kinds = await page.$$eval("#add-kind option", (o) => o.map((e) => (e as HTMLOptionElement).value));
+    expect(kinds).toEqual(Object.keys(EXPECTED));
+    for (const kind of kinds) {
+      await act(page, () => page.click("#clear"));
+      await page.selectOption("#add-kind", kind);
+      await act(page, () => page.click("#add"));
+      const check = async () => {
+        const v = await page.$$eval(".selected [data-key]", (els) =>
+          Object.fromEntries(els.map((e) => [(e as HTMLElement).dataset.key, Number((e as HTMLInputElement).value)])),
+        );
+        expect(await shownMatrix(page), `${kind} ${JSON.stringify(v)}`).toEqual(product(EXPECTED[kind](v)));
+      };
+      await check();
+      // Change the first number of the step and check again.
+      const numbers = page.locator(".selected input[type=number][data-key]");
+      const key = (await numbers.count()) ? await numbers.first().getAttribute("data-key") : null;
+      if (key) await setParam(page, key, 0.75);
+      else await act(page, () => page.selectOption(".selected select[data-key]", "2"));
+      await check();
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   it("a URL hash restores a state: steps, controls, matrix, quaternion and the gimbal-lock warning", async () => {
     const { page, errors } = await open("#E:40,90,20/T:0,1,0");
     expect(await page.$$eval("#steps li.step .label", (l) => l.map((e) => e.textContent))).toEqual([
@@ -189,12 +243,12 @@ describe("playground in Chromium", () => {
     const E = mat4.fromHeadingPitchRoll(mat4.create(), rad(40), rad(90), rad(20));
     expect(await shownMatrix(page)).toEqual(product(E, mat4.fromTranslation(mat4.create(), [0, 1, 0])));
     const banner = await page.textContent("#banner");
-    expect(banner).toContain("Gimbal lock");
+    expect(banner).toMatch(/gimbal lock/i);
     expect(await page.textContent(".selected .warning")).toContain("r + h = 60°");
     // Read back by eq. 31 at the lock: h = 0, and r carries r + h.
     expect(await page.textContent(".selected .extracted")).toBe("read back (eq. 31): h 0°, p 90°, r 60°");
     // The quaternion of the selected step is the same rotation as its matrix.
-    const q = JSON.parse((await page.getAttribute("#quat", "data-values")) ?? "null") as number[];
+    const q = (JSON.parse((await page.getAttribute("#quat", "data-values")) ?? "[]") as string[]).map(Number);
     const fromQ = mat4.fromQuat(mat4.create(), q);
     for (let i = 0; i < 16; i++) expect(fromQ[i]).toBeCloseTo(E[i], 5);
     expect(quat.length(q)).toBeCloseTo(1, 6);
@@ -214,7 +268,8 @@ describe("playground in Chromium", () => {
   });
 
   it("the code snippet, run with glmx, reproduces the shown matrix bit for bit", async () => {
-    const hash = "#Ra:-1,0,1,1,2,1,60/Sf:1.5,0.5,1,1,0,1/M:1/Hz:0.5,0.3,0.2/Q:1,0.3,0,0,0,20,160,40/Rx:-30";
+    const hash =
+      "#Ra:-1,0,1,1,2,1,60/Sf:1.5,0.5,1,1,0,1/M:1/Hz:0.5,0.3,0.2/Q:1,0.3,0,0,0,20,160,40/Rx:-30/Rp:2,0.5,0,0,30/E:10,-90,5";
     const { page, errors } = await open(hash);
     const code = (await page.textContent("#code")) ?? "";
     expect(code).toMatch(/^import \{ glMatrix, mat4, quat \} from "glmx";/);
@@ -255,7 +310,7 @@ describe("playground in Chromium", () => {
     await page.waitForFunction(() => Number(document.body.dataset.frame) > 0);
     expect(await page.isVisible("#no-webgl")).toBe(true);
     expect(await page.textContent("#no-webgl strong")).toContain("WebGL is not available");
-    expect(await shownMatrix(page)).toEqual(Array.from(mat4.fromYRotation(mat4.create(), rad(90))));
+    expect(await shownMatrix(page)).toEqual(product(mat4.fromYRotation(mat4.create(), rad(90))));
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -19,6 +19,7 @@ import {
   formula,
   KIND_BY_ID,
   KINDS,
+  num,
   PRESETS,
   program,
   type Step,
@@ -77,6 +78,7 @@ try {
 if (!scene) {
   ui.canvas.hidden = true;
   ui.noWebgl.hidden = false;
+  document.querySelector(".legend")?.setAttribute("hidden", "");
   document.body.dataset.webgl = "missing";
 } else {
   document.body.dataset.webgl = scene.webgl2 ? "2" : "1";
@@ -258,7 +260,8 @@ function writeMatrix(table: HTMLTableElement, m: ReadonlyMat4): void {
     }
     table.append(tr);
   }
-  table.dataset.values = JSON.stringify(Array.from(m));
+  // Full precision, −0 kept (JSON would drop its sign): what the tests compare bit for bit.
+  table.dataset.values = JSON.stringify(Array.from(m, num));
 }
 
 function isRotation(m: ReadonlyMat4): boolean {
@@ -301,7 +304,7 @@ function renderQuaternions(M: ReadonlyMat4): void {
   if (step && kind?.quaternion) {
     const q = kind.quaternion(quat.create(), step.values);
     ui.quat.append(quatBlock(`S${sub(state.selected + 1)}, ${kind.title.toLowerCase()}`, q));
-    ui.quat.dataset.values = JSON.stringify(Array.from(q));
+    ui.quat.dataset.values = JSON.stringify(Array.from(q, num));
   } else {
     delete ui.quat.dataset.values;
     ui.quat.append(
@@ -437,6 +440,14 @@ function buildFrame(M: Mat4): Frame {
       case "Sf":
         frame.markers.push({ p: [v[3], v[4], v[5]], color: YELLOW });
         break;
+      case "Rp": {
+        const p: Vec3 = [v[1], v[2], v[3]];
+        const b: Vec3 = [v[1], v[2], v[3]];
+        b[v[0]] += 1;
+        frame.rods.push({ a: p, b, color: active ? YELLOW : ORANGE });
+        frame.markers.push({ p, color: YELLOW });
+        break;
+      }
       case "M": {
         const m = mat4.create();
         if (v[0] === 1) mat4.fromYRotation(m, Math.PI / 2);
@@ -496,6 +507,7 @@ function placeLabels(frame: Frame): void {
     const v = step.values;
     if (step.kind === "Ra") labels.push(["p1", [v[0], v[1], v[2]], "point"], ["p2", [v[3], v[4], v[5]], "point"]);
     if (step.kind === "Sf") labels.push(["f", [v[3], v[4], v[5]], "point"]);
+    if (step.kind === "Rp") labels.push(["p", [v[1], v[2], v[3]], "point"]);
     if (step.kind === "E") {
       const [roll, pitch, heading] = gimbals(v);
       const at = (m: Mat4, r: number): Vec3 => vec3.transformMat4(vec3.create(), [r * 0.8, r * 0.6, 0], m);

@@ -106,7 +106,7 @@ export function drawSpeedPlot(canvas: HTMLCanvasElement, values: readonly number
   ctx.textBaseline = "middle";
   ctx.fillStyle = "#1f2633";
   ctx.font = "600 12px system-ui, sans-serif";
-  ctx.fillText("angular speed over t (degrees per unit t)", left, 11);
+  ctx.fillText("angular speed over t (° per unit t)", left, 11);
 }
 
 function niceStep(raw: number): number {

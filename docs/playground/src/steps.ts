@@ -112,6 +112,24 @@ export const KINDS: readonly StepKind[] = [
   axisRotation("Ry"),
   axisRotation("Rz"),
   {
+    id: "Rp",
+    title: "Rotate about an axis parallel to x, y or z",
+    eq: "T⁻¹·R·T",
+    params: [
+      { key: "axis", label: "parallel to", min: 0, max: 2, step: 1, def: 1, choices: ["x", "y", "z"] },
+      coord("px", "point x", 1.5),
+      coord("py", "point y", 0),
+      coord("pz", "point z", 0),
+      angle("a", "θ", 45),
+    ],
+    label: (v) => `R${AXES[v[0]]?.name ?? "?"}(${deg(v[4])} about (${fmt(v[1])}, ${fmt(v[2])}, ${fmt(v[3])}))`,
+    matrix: (out, v) => (AXES[v[0]] ?? AXES[0]).about(out, [v[1], v[2], v[3]], rad(v[4])),
+    code: (v) => [
+      `mat4.${(AXES[v[0]] ?? AXES[0]).fn}(S, ${vecCode(v[1], v[2], v[3])}, glMatrix.toRadian(${num(v[4])})); // T⁻¹·R·T`,
+    ],
+    quaternion: (out, v) => quat.setAxisAngle(out, (AXES[v[0]] ?? AXES[0]).axis, rad(v[4])),
+  },
+  {
     id: "Ra",
     title: "Rotate about the axis p1→p2",
     eq: "eq. 23",
@@ -225,6 +243,12 @@ export const KINDS: readonly StepKind[] = [
   },
 ];
 
+const AXES = [
+  { name: "x", fn: "fromXRotationAboutPoint", about: mat4.fromXRotationAboutPoint, axis: [1, 0, 0] },
+  { name: "y", fn: "fromYRotationAboutPoint", about: mat4.fromYRotationAboutPoint, axis: [0, 1, 0] },
+  { name: "z", fn: "fromZRotationAboutPoint", about: mat4.fromZRotationAboutPoint, axis: [0, 0, 1] },
+] as const;
+
 const MIRRORS = [
   { name: "fromReflectionXY", fn: mat4.fromReflectionXY, diag: "diag(1, 1, −1, 1)" },
   { name: "fromReflectionYZ", fn: mat4.fromReflectionYZ, diag: "diag(−1, 1, 1, 1)" },
@@ -327,6 +351,7 @@ export interface Preset {
 export const PRESETS: readonly Preset[] = [
   { name: "Order matters: translate, then rotate", hash: "T:2,0,0/Ry:90" },
   { name: "Order matters: rotate, then translate", hash: "Ry:90/T:2,0,0" },
+  { name: "Rotation about an axis parallel to y, through a point", hash: "Rp:1,1.5,0,0,45" },
   { name: "Rotation about the axis through p1, p2 (eq. 23)", hash: "Ra:-1,0,1,1,2,1,60" },
   { name: "Scaling about a fixed point (eq. 27)", hash: "Sf:1.5,1.5,1.5,1,0,1" },
   { name: "Reflection in the yz plane", hash: "M:1" },
