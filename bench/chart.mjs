@@ -111,6 +111,10 @@ export function markdown(results) {
       '`batch.transformPoints(a, a, m)` on a Float32Array the caller made (the wasm backend\'s copy into and out of its memory included; "allocated": on a buffer made by `batch.allocate`, no copies), against `vec3.forEach(a, 0, 0, 0, vec3.transformMat4, m)` and a plain inline JS loop of the same arithmetic, all in place. The affine matrix is a rotation (the points stay bounded over repeated runs); the projective one is perspective × lookAt, and the points are restored before each timed call.',
     );
     L.push("");
+    L.push(
+      "All in a process where no ArrayBuffer has been detached. In V8, one detach anywhere (a WebAssembly memory growing, a transfer by `postMessage`) makes typed-array access slower in the whole process from then on: here `vec3.forEach` goes from about 15 to 20 ns/point and the js backend by a similar share, while the wasm kernel is unaffected. glmx/batch never grows a WebAssembly memory for that reason (each memory is made at its final size).",
+    );
+    L.push("");
     const vs = Object.keys(results.batch[0].nsPerPoint);
     L.push(`| matrix | points | ${vs.join(" | ")} | forEach / wasm | forEach / wasm, allocated | forEach / js |`);
     L.push(`| --- | ---: | ${vs.map(() => "---:").join(" | ")} | ---: | ---: | ---: |`);

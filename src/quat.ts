@@ -452,13 +452,31 @@ export function fromEuler<T extends quat>(
   const f = sxsy * cz;
   const g = cxcy * cz;
   const h = sxsy * sz;
+  if (order === "zyx") {
+    out[0] = a - b;
+    out[1] = c + d;
+    out[2] = e - f;
+    out[3] = g + h;
+    return out;
+  }
+  // the other orders in their own function keep this one small enough to inline
+  return fromEulerOrder(out, order, a, b, c, d, e, f, g, h);
+}
+
+/** fromEuler's non-default orders: the signs of the shared triple products. */
+function fromEulerOrder<T extends quat>(
+  out: T,
+  order: string,
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  e: number,
+  f: number,
+  g: number,
+  h: number,
+): T {
   switch (order) {
-    case "zyx":
-      out[0] = a - b;
-      out[1] = c + d;
-      out[2] = e - f;
-      out[3] = g + h;
-      break;
     case "xyz":
       out[0] = a + b;
       out[1] = c - d;
@@ -579,27 +597,8 @@ export function rotationTo<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyV
   const bz = b[2];
   const dot = ax * bx + ay * by + az * bz;
   // gl-matrix keeps the cross product in a Float32Array scratch vector: Math.fround where it stores.
-  if (dot < -0.999999) {
-    // x̂ × a, literally (the 0· and 1· terms keep gl-matrix's NaN and signed-zero results)
-    let x = Math.fround(0 * az - 0 * ay);
-    let y = Math.fround(0 * ax - 1 * az);
-    let z = Math.fround(1 * ay - 0 * ax);
-    if (Math.sqrt(x * x + y * y + z * z) < 0.000001) {
-      // ŷ × a
-      x = Math.fround(1 * az - 0 * ay);
-      y = Math.fround(0 * ax - 0 * az);
-      z = Math.fround(0 * ay - 1 * ax);
-    }
-    let l = x * x + y * y + z * z;
-    if (l > 0) l = 1 / Math.sqrt(l);
-    // setAxisAngle(out, normalized axis, π)
-    const s = Math.sin(Math.PI * 0.5);
-    out[0] = s * Math.fround(x * l);
-    out[1] = s * Math.fround(y * l);
-    out[2] = s * Math.fround(z * l);
-    out[3] = Math.cos(Math.PI * 0.5);
-    return out;
-  }
+  // the rare antiparallel case in its own function keeps this one small enough to inline
+  if (dot < -0.999999) return rotationHalfTurn(out, ax, ay, az);
   if (dot > 0.999999) {
     out[0] = 0;
     out[1] = 0;
@@ -619,6 +618,30 @@ export function rotationTo<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyV
   out[1] = y * l;
   out[2] = z * l;
   out[3] = w * l;
+  return out;
+}
+
+/** rotationTo's a ≈ −b case: a half turn about x̂ × a (or ŷ × a), as gl-matrix computes it. */
+function rotationHalfTurn<T extends quat>(out: T, ax: number, ay: number, az: number): T {
+  // gl-matrix keeps the cross product in a Float32Array scratch vector: Math.fround where it stores.
+  // x̂ × a, literally (the 0· and 1· terms keep gl-matrix's NaN and signed-zero results)
+  let x = Math.fround(0 * az - 0 * ay);
+  let y = Math.fround(0 * ax - 1 * az);
+  let z = Math.fround(1 * ay - 0 * ax);
+  if (Math.sqrt(x * x + y * y + z * z) < 0.000001) {
+    // ŷ × a
+    x = Math.fround(1 * az - 0 * ay);
+    y = Math.fround(0 * ax - 0 * az);
+    z = Math.fround(0 * ay - 1 * ax);
+  }
+  let l = x * x + y * y + z * z;
+  if (l > 0) l = 1 / Math.sqrt(l);
+  // setAxisAngle(out, normalized axis, π)
+  const s = Math.sin(Math.PI * 0.5);
+  out[0] = s * Math.fround(x * l);
+  out[1] = s * Math.fround(y * l);
+  out[2] = s * Math.fround(z * l);
+  out[3] = Math.cos(Math.PI * 0.5);
   return out;
 }
 
