@@ -61,7 +61,14 @@ async function withRollup(file: string, treeshake: object = {}): Promise<string>
 
 /** esbuild, bundled and minified, ES module output; the code. */
 async function withEsbuild(file: string): Promise<string> {
-  const r = await build({ entryPoints: [file], bundle: true, minify: true, format: "esm", write: false });
+  const r = await build({
+    entryPoints: [file],
+    bundle: true,
+    minify: true,
+    format: "esm",
+    write: false,
+    logOverride: { "ignored-bare-import": "silent" }, // `import "glmx/mat4"` alone: dropping it is the point
+  });
   return r.outputFiles[0]!.text;
 }
 
