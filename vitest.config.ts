@@ -4,6 +4,7 @@ export default defineConfig({
   test: {
     include: ["test/**/*.test.ts"],
     globalSetup: ["test/global-setup.ts"],
+    reporters: ["default", "./test/count-reporter.ts"],
     testTimeout: 120_000,
     hookTimeout: 120_000,
   },
