@@ -16,8 +16,8 @@
  * - `"wasm"`: a hand-written WebAssembly SIMD kernel (src/wasm/batch.wat, embedded
  *   at build time; no fetch, no code generated at run time), compiled and
  *   instantiated synchronously on first use. It computes in float32 (f32x4), so it is
- *   not bit-identical to gl-matrix, which computes in float64 and rounds once; it reads
- *   `m` as float32.
+ *   not bit-identical to gl-matrix, which computes in float64 and rounds once (and it
+ *   multiplies points by 1 / w where gl-matrix divides by w); it reads `m` as float32.
  * - `"js"`: plain JavaScript, bit-identical to the gl-matrix function named in each
  *   doc comment, point by point.
  *
@@ -53,13 +53,16 @@ export type Backend = "auto" | "js" | "wasm";
  * share of w's terms, and for normals relative to the transformed length). Float32
  * rounding error is bounded by that scale, not by the result: where terms cancel, the
  * error relative to the result itself is unbounded, as for any float32 evaluation.
- * Three roundings of ½ ulp on the sum, one on the divide or the normalization, and
- * gl-matrix's own final rounding give about 2.5; the property tests measured at most
- * 2 (test/batch.test.ts prints it), so the bound is 4.
+ * Three roundings of ½ ulp on the sum, one on the normalization (normals) or two on
+ * the reciprocal of w and the multiply by it (points by a projective matrix: the wasm
+ * kernel multiplies by 1 / w, one divide per 4 points instead of 3), and gl-matrix's own
+ * final rounding give about 3; the property tests measured at most 2 (test/batch.test.ts
+ * prints it), so the bound is 4.
  *
  * Outside float32's range the bound does not hold: a point whose w is nonzero but
- * below 2⁻¹²⁶ may get w = 0 in float32 and so be divided by 1, where gl-matrix divides
- * by the tiny w; a normal whose transformed length is outside [2⁻⁶³, 2⁶³] has a
+ * below 2⁻¹²⁶ may get w = 0 in float32 and so count as 1, or give 1 / w = ±Infinity,
+ * where gl-matrix divides by the tiny w; where |w| > 2¹²⁶, 1 / w is subnormal and
+ * loses precision; a normal whose transformed length is outside [2⁻⁶³, 2⁶³] has a
  * squared length that underflows or overflows float32, and comes out as (0, 0, 0) (or
  * less accurate, near the ends). Products beyond float32's range (|m_ij · x| > 3.4e38)
  * overflow to ±Infinity where gl-matrix's float64 may not.
@@ -174,8 +177,8 @@ export function getBackend(): "js" | "wasm" {
 
 /**
  * Below this many vectors, `"auto"` takes the js backend: a wasm call costs ~0.2 µs
- * (copies, matrix, call), more than js needs for a few dozen points (measured crossover
- * ~40 points).
+ * (copies, matrix, call), more than js needs for a few dozen points (measured crossover,
+ * points in place: ~60 for an affine matrix, ~32 for a projective one).
  */
 const AUTO_MIN = 32;
 
@@ -379,7 +382,240 @@ function run(
   else jsVec4s(out, src, m, stride, offset, n);
 }
 
-// --- JS backend: gl-matrix's expressions with the matrix in locals, one loop ---
+// --- JS backend: gl-matrix's expressions with the matrix in locals ---
+
+// Packed points (stride 3): 4 points per iteration, each indexed from i,
+// the index of the 4th point's z, downwards (a[i - 11] … a[i]), with a[i] read first: V8
+// then compiles fewer checks per access than for a[i], a[i + 1], … (measured in place on
+// 100k points: affine 4.2 against 5.0 ns/point, projective 7.8 against 8.6). Every point
+// is read before any of it is written, with gl-matrix's expressions (bit-identical).
+/** Affine points, packed, in place: `a[start … end)` holds whole points. */
+function jsAffinePackedInPlace(a: Float32Array, m: ReadonlyMat4, start: number, end: number): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10];
+  const m12 = m[12],
+    m13 = m[13],
+    m14 = m[14];
+  let i = start + 11;
+  for (; i < end; i += 12) {
+    const q = a[i];
+    let x = a[i - 11],
+      y = a[i - 10],
+      z = a[i - 9];
+    a[i - 11] = m0 * x + m4 * y + m8 * z + m12;
+    a[i - 10] = m1 * x + m5 * y + m9 * z + m13;
+    a[i - 9] = m2 * x + m6 * y + m10 * z + m14;
+    x = a[i - 8];
+    y = a[i - 7];
+    z = a[i - 6];
+    a[i - 8] = m0 * x + m4 * y + m8 * z + m12;
+    a[i - 7] = m1 * x + m5 * y + m9 * z + m13;
+    a[i - 6] = m2 * x + m6 * y + m10 * z + m14;
+    x = a[i - 5];
+    y = a[i - 4];
+    z = a[i - 3];
+    a[i - 5] = m0 * x + m4 * y + m8 * z + m12;
+    a[i - 4] = m1 * x + m5 * y + m9 * z + m13;
+    a[i - 3] = m2 * x + m6 * y + m10 * z + m14;
+    x = a[i - 2];
+    y = a[i - 1];
+    z = q;
+    a[i - 2] = m0 * x + m4 * y + m8 * z + m12;
+    a[i - 1] = m1 * x + m5 * y + m9 * z + m13;
+    a[i] = m2 * x + m6 * y + m10 * z + m14;
+  }
+  for (i -= 9; i < end; i += 3) {
+    const z = a[i],
+      y = a[i - 1],
+      x = a[i - 2];
+    a[i - 2] = m0 * x + m4 * y + m8 * z + m12;
+    a[i - 1] = m1 * x + m5 * y + m9 * z + m13;
+    a[i] = m2 * x + m6 * y + m10 * z + m14;
+  }
+}
+
+/** Affine points, packed, from `a` into another array `out` (same indices). */
+function jsAffinePacked(out: Float32Array, a: Float32Array, m: ReadonlyMat4, start: number, end: number): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10];
+  const m12 = m[12],
+    m13 = m[13],
+    m14 = m[14];
+  let i = start + 11;
+  for (; i < end; i += 12) {
+    const q = a[i];
+    let x = a[i - 11],
+      y = a[i - 10],
+      z = a[i - 9];
+    out[i - 11] = m0 * x + m4 * y + m8 * z + m12;
+    out[i - 10] = m1 * x + m5 * y + m9 * z + m13;
+    out[i - 9] = m2 * x + m6 * y + m10 * z + m14;
+    x = a[i - 8];
+    y = a[i - 7];
+    z = a[i - 6];
+    out[i - 8] = m0 * x + m4 * y + m8 * z + m12;
+    out[i - 7] = m1 * x + m5 * y + m9 * z + m13;
+    out[i - 6] = m2 * x + m6 * y + m10 * z + m14;
+    x = a[i - 5];
+    y = a[i - 4];
+    z = a[i - 3];
+    out[i - 5] = m0 * x + m4 * y + m8 * z + m12;
+    out[i - 4] = m1 * x + m5 * y + m9 * z + m13;
+    out[i - 3] = m2 * x + m6 * y + m10 * z + m14;
+    x = a[i - 2];
+    y = a[i - 1];
+    z = q;
+    out[i - 2] = m0 * x + m4 * y + m8 * z + m12;
+    out[i - 1] = m1 * x + m5 * y + m9 * z + m13;
+    out[i] = m2 * x + m6 * y + m10 * z + m14;
+  }
+  for (i -= 9; i < end; i += 3) {
+    const z = a[i],
+      y = a[i - 1],
+      x = a[i - 2];
+    out[i - 2] = m0 * x + m4 * y + m8 * z + m12;
+    out[i - 1] = m1 * x + m5 * y + m9 * z + m13;
+    out[i] = m2 * x + m6 * y + m10 * z + m14;
+  }
+}
+
+/** Points by any matrix, packed, in place (as {@link jsAffinePackedInPlace}). */
+function jsProjectivePackedInPlace(a: Float32Array, m: ReadonlyMat4, start: number, end: number): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10],
+    m11 = m[11];
+  const m12 = m[12],
+    m13 = m[13],
+    m14 = m[14],
+    m15 = m[15];
+  let i = start + 11;
+  for (; i < end; i += 12) {
+    const q = a[i];
+    let x = a[i - 11],
+      y = a[i - 10],
+      z = a[i - 9],
+      w: number;
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    a[i - 11] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    a[i - 10] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    a[i - 9] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    x = a[i - 8];
+    y = a[i - 7];
+    z = a[i - 6];
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    a[i - 8] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    a[i - 7] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    a[i - 6] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    x = a[i - 5];
+    y = a[i - 4];
+    z = a[i - 3];
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    a[i - 5] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    a[i - 4] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    a[i - 3] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    x = a[i - 2];
+    y = a[i - 1];
+    z = q;
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    a[i - 2] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    a[i - 1] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    a[i] = (m2 * x + m6 * y + m10 * z + m14) / w;
+  }
+  for (i -= 9; i < end; i += 3) {
+    const z = a[i],
+      y = a[i - 1],
+      x = a[i - 2];
+    const w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    a[i - 2] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    a[i - 1] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    a[i] = (m2 * x + m6 * y + m10 * z + m14) / w;
+  }
+}
+
+/** Points by any matrix, packed, from `a` into another array `out`. */
+function jsProjectivePacked(out: Float32Array, a: Float32Array, m: ReadonlyMat4, start: number, end: number): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3];
+  const m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7];
+  const m8 = m[8],
+    m9 = m[9],
+    m10 = m[10],
+    m11 = m[11];
+  const m12 = m[12],
+    m13 = m[13],
+    m14 = m[14],
+    m15 = m[15];
+  let i = start + 11;
+  for (; i < end; i += 12) {
+    const q = a[i];
+    let x = a[i - 11],
+      y = a[i - 10],
+      z = a[i - 9],
+      w: number;
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    out[i - 11] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    out[i - 10] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    out[i - 9] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    x = a[i - 8];
+    y = a[i - 7];
+    z = a[i - 6];
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    out[i - 8] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    out[i - 7] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    out[i - 6] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    x = a[i - 5];
+    y = a[i - 4];
+    z = a[i - 3];
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    out[i - 5] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    out[i - 4] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    out[i - 3] = (m2 * x + m6 * y + m10 * z + m14) / w;
+    x = a[i - 2];
+    y = a[i - 1];
+    z = q;
+    w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    out[i - 2] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    out[i - 1] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    out[i] = (m2 * x + m6 * y + m10 * z + m14) / w;
+  }
+  for (i -= 9; i < end; i += 3) {
+    const z = a[i],
+      y = a[i - 1],
+      x = a[i - 2];
+    const w = m3 * x + m7 * y + m11 * z + m15 || 1.0;
+    out[i - 2] = (m0 * x + m4 * y + m8 * z + m12) / w;
+    out[i - 1] = (m1 * x + m5 * y + m9 * z + m13) / w;
+    out[i] = (m2 * x + m6 * y + m10 * z + m14) / w;
+  }
+}
 
 function jsPoints(
   out: Float32Array,
@@ -389,6 +625,15 @@ function jsPoints(
   offset: number,
   n: number,
 ): void {
+  if (stride === 3) {
+    const end = offset + 3 * n;
+    if (isAffine(m)) {
+      if (out === a) jsAffinePackedInPlace(a, m, offset, end);
+      else jsAffinePacked(out, a, m, offset, end);
+    } else if (out === a) jsProjectivePackedInPlace(a, m, offset, end);
+    else jsProjectivePacked(out, a, m, offset, end);
+    return;
+  }
   if (out === a) {
     jsPointsInPlace(a, m, stride, offset, n);
     return;
@@ -845,7 +1090,7 @@ export function transformVec4sStrided<T extends Float32Array>(
 /**
  * Allocates a zeroed Float32Array of `length` floats in a WebAssembly memory of its own,
  * so that transforms on it in place (`out` and the input both this very array, not a
- * subarray; strides and offsets as usual) copy nothing: 1.5–1.8× faster than copying
+ * subarray; strides and offsets as usual) copy nothing: 1.3–1.8× faster than copying
  * in bench/ for 100k points and more. The memory is made at its final size and never
  * grows, so the array is never detached; it is freed with the array (by the garbage
  * collector). Where WebAssembly SIMD is missing it is an ordinary Float32Array.

@@ -15,8 +15,9 @@ import * as batch from "../src/batch.js";
 /**
  * The bound the wasm backend is held to, in float32 ulps of a component's scale (the
  * sum of the absolute values of its terms; see `Oracle.unit`). First-order analysis:
- * 3 roundings on the sum, each ≤ ½ ulp of the scale, one more for the divide or the
- * normalization, and gl-matrix's own rounding on store: about 2.5. The worst seen is
+ * 3 roundings on the sum, each ≤ ½ ulp of the scale, one more for the normalization or
+ * two for the reciprocal of w and the multiply by it, and gl-matrix's own rounding on
+ * store: about 3. The worst seen is
  * printed after the run: 2.00 (vec4s; points and vectors 1.00, normals 0.50) over
  * 5000 runs per property (`BATCH_RUNS=5000`), so 4 keeps a margin of 2×.
  */
@@ -118,11 +119,12 @@ function outsideNormalRange(length: number): boolean {
 
 /**
  * Points whose w is nonzero but below float32's smallest normal (2⁻¹²⁶) can have a
- * float32 w of 0, which `w || 1` turns into 1 where gl-matrix divides by the tiny w:
- * the wasm backend documents that, so the bound does not apply.
+ * float32 w of 0, which `w || 1` turns into 1, or a reciprocal 1 / w of ±Infinity,
+ * where gl-matrix divides by the tiny w; where |w| > 2¹²⁶, 1 / w is subnormal. The
+ * wasm backend documents both, so the bound does not apply.
  */
-function wUnderflows(w: number): boolean {
-  return w !== 0 && Math.abs(w) < 2 ** -126;
+function wOutsideRange(w: number): boolean {
+  return (w !== 0 && Math.abs(w) < 2 ** -126) || Math.abs(w) > 2 ** 126;
 }
 
 function call(
@@ -246,7 +248,7 @@ function check(op: Op, c: Case, exact: boolean): void {
       }
     } else {
       if (op === "normals" && outsideNormalRange(o.length!)) continue;
-      if (op === "points" && wUnderflows(o.w!)) continue;
+      if (op === "points" && wOutsideRange(o.w!)) continue;
       const d = scaleUlps(have, want, o.unit[k]!);
       if (d > worst[op] && Number.isFinite(d)) worst[op] = d;
       if (!(d <= WASM_ULPS)) {
@@ -287,6 +289,21 @@ describe("batch: js backend is bit-identical to gl-matrix", () => {
   }
 });
 
+describe("batch: js backend's 4-at-a-time packed points loop", () => {
+  it("points: long packed buffers, offsets (stride 3), counts, in place and into another array: gl-matrix's bits", () => {
+    batch.setBackend("js");
+    const long = caseArb("points", fc.oneof(coord, special), fc.oneof(affineMat, projectiveMat, anyMat)).chain((c) =>
+      fc
+        .array(fc.array(coord, { minLength: 3, maxLength: 3 }), { minLength: 0, maxLength: 70 })
+        .map((vectors) => ({ ...c, vectors, stride: 3 })),
+    );
+    fc.assert(
+      fc.property(long, (c) => check("points", c, true)),
+      { numRuns: 200 },
+    );
+  });
+});
+
 describe.skipIf(!batch.hasWasmSimd())(`batch: wasm backend is within ${WASM_ULPS} ulps of gl-matrix`, () => {
   for (const op of OPS) {
     it(`${op}: random, affine, projective and singular matrices; packed, strided, in place, count`, () => {
@@ -316,6 +333,31 @@ describe.skipIf(!batch.hasWasmSimd())(`batch: wasm backend is within ${WASM_ULPS
       );
     });
   }
+});
+
+describe.skipIf(!batch.hasWasmSimd())("batch: wasm points by a projective matrix use a reciprocal", () => {
+  it("x · (1 / w) in float32, not x / w: one more rounding, within the bound", () => {
+    batch.setBackend("wasm");
+    const f = Math.fround;
+    const w = 3;
+    // m maps (x, 0, 0) to X = x, W = 3; x chosen where the two formulas differ in float32
+    const m = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, w]);
+    const xs: number[] = [];
+    for (let k = 1; xs.length < 42; k++) {
+      const x = f(1 + k / 64);
+      if (f(x * f(1 / w)) !== f(x / w)) xs.push(x);
+    }
+    const a = new Float32Array(xs.length * 3);
+    for (let i = 0; i < xs.length; i++) a[i * 3] = xs[i]!;
+    batch.transformPoints(a, a, m);
+    for (let i = 0; i < xs.length; i++) {
+      const x = xs[i]!;
+      const got = a[i * 3]!;
+      expect(got).toBe(f(x * f(1 / w))); // the reciprocal
+      expect(got).not.toBe(f(x / w)); // gl-matrix's divide
+      expect(Math.abs(got - f(x / w))).toBeLessThanOrEqual(ulp32(x / w));
+    }
+  });
 });
 
 describe("batch: API", () => {
