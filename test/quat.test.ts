@@ -4,8 +4,10 @@ import { afterEach, describe, expect, it, vi } from "vitest";
 import * as quatExtensions from "../src/extensions/quat.js";
 import * as quat from "../src/quat.js";
 import * as vec4 from "../src/vec4.js";
+import { sameBits } from "./harness/bits.js";
 import { unitQuat } from "./harness/kinds.js";
 import { describeNamespace, type Signatures } from "./harness/oracle.js";
+import { seeded } from "./harness/seeded.js";
 import { writeSummaryAfterAll } from "./harness/summary.js";
 
 // glmx's RANDOM is a read-only ESM binding: route it through a swappable source so
@@ -83,18 +85,6 @@ const signatures: Signatures = {
 writeSummaryAfterAll("quat");
 describeNamespace("quat", quat, gl.quat, signatures, ["random"], Object.keys(quatExtensions));
 
-/** mulberry32: a small seeded generator of floats in [0, 1). */
-function seeded(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 const glRandom = gl.glMatrix.RANDOM;
 const glm = gl.glMatrix as { RANDOM: () => number };
 
@@ -105,10 +95,6 @@ afterEach(() => {
 
 /** Four float32 roundings of a value near 1. */
 const F32_TOLERANCE = 4 * 2 ** -24;
-
-function same(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
-  return a.length === b.length && Array.from(a).every((x, i) => Object.is(x, b[i]));
-}
 
 describe("quat: shared with vec4", () => {
   it("re-uses vec4's functions as the same objects, as gl-matrix does", () => {
@@ -145,7 +131,7 @@ describe("quat.random", () => {
           const theirs = make();
           expect(quat.random(ours)).toBe(ours);
           gl.quat.random(theirs as gl.quat);
-          expect(same(ours, theirs), `${Array.from(ours)} vs ${Array.from(theirs)}`).toBe(true);
+          expect(sameBits(ours, theirs), `${Array.from(ours)} vs ${Array.from(theirs)}`).toBe(true);
         }
       }),
     );
@@ -195,7 +181,7 @@ describe("quat.fromEuler", () => {
     expect(Array.from(a)).toEqual(Array.from(gl.quat.fromEuler(new Float64Array(4), 90, 0, 0)));
     expect(a[0]).toBeCloseTo(Math.SQRT1_2, 15);
     expect(
-      same(quat.fromEuler(new Float64Array(4), 10, 20, 30), quat.fromEuler(new Float64Array(4), 10, 20, 30, "zyx")),
+      sameBits(quat.fromEuler(new Float64Array(4), 10, 20, 30), quat.fromEuler(new Float64Array(4), 10, 20, 30, "zyx")),
     ).toBe(true);
   });
 
@@ -317,7 +303,7 @@ describe("quat: where gl-matrix rounds through float32 scratch", () => {
       const b = new Float64Array(v.map((x) => -x));
       const ours = quat.rotationTo(new Float64Array(4), a, b);
       const theirs = gl.quat.rotationTo(new Float64Array(4), a, b);
-      expect(same(ours, theirs), `${Array.from(ours)} vs ${Array.from(theirs)}`).toBe(true);
+      expect(sameBits(ours, theirs), `${Array.from(ours)} vs ${Array.from(theirs)}`).toBe(true);
       // a half turn about an axis perpendicular to a
       expect(Math.abs(ours[3] as number)).toBeLessThan(1e-15);
       expect(
@@ -338,7 +324,7 @@ describe("quat: where gl-matrix rounds through float32 scratch", () => {
           const args = [a, b, c, d].map((x) => new Float64Array(x));
           const ours = quat.sqlerp(new Float64Array(4), args[0]!, args[1]!, args[2]!, args[3]!, t);
           const theirs = gl.quat.sqlerp(new Float64Array(4), args[0]!, args[1]!, args[2]!, args[3]!, t);
-          expect(same(ours, theirs)).toBe(true);
+          expect(sameBits(ours, theirs)).toBe(true);
         },
       ),
     );

@@ -2,7 +2,10 @@ import fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import * as vec2 from "../src/vec2.js";
+import { sameBits } from "./harness/bits.js";
+import { describeForEach } from "./harness/for-each.js";
 import { describeNamespace, type Signatures } from "./harness/oracle.js";
+import { seeded } from "./harness/seeded.js";
 import { writeSummaryAfterAll } from "./harness/summary.js";
 
 // glmx's RANDOM is a read-only ESM binding: route it through a swappable source so
@@ -72,18 +75,6 @@ const signatures: Signatures = {
 writeSummaryAfterAll("vec2");
 describeNamespace("vec2", vec2, gl.vec2, signatures, ["random", "forEach"]);
 
-/** mulberry32: a small seeded generator of floats in [0, 1). */
-function seeded(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 const glRandom = gl.glMatrix.RANDOM;
 const glm = gl.glMatrix as { RANDOM: () => number };
 
@@ -93,10 +84,6 @@ afterEach(() => {
 });
 
 const F32_TOLERANCE = 4 * 2 ** -24;
-
-function same(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
-  return a.length === b.length && Array.from(a).every((x, i) => Object.is(x, b[i]));
-}
 
 describe("vec2.random", () => {
   it("matches gl-matrix bit for bit when fed the same random sequence", () => {
@@ -111,7 +98,7 @@ describe("vec2.random", () => {
           const t = scale === null ? gl.vec2.random(theirs as gl.vec2) : gl.vec2.random(theirs as gl.vec2, scale);
           expect(r).toBe(ours);
           expect(t).toBe(theirs);
-          expect(same(ours, theirs), `${Array.from(ours)} vs ${Array.from(theirs)}`).toBe(true);
+          expect(sameBits(ours, theirs), `${Array.from(ours)} vs ${Array.from(theirs)}`).toBe(true);
         }
       }),
     );
@@ -121,7 +108,7 @@ describe("vec2.random", () => {
     for (const r of [0, 0.25, 0.5, 0.999999999]) {
       rng.next = () => r;
       glm.RANDOM = () => r;
-      expect(same(vec2.random(new Float64Array(2), 2), gl.vec2.random(new Float64Array(2), 2))).toBe(true);
+      expect(sameBits(vec2.random(new Float64Array(2), 2), gl.vec2.random(new Float64Array(2), 2))).toBe(true);
     }
   });
 
@@ -160,100 +147,4 @@ describe("vec2.random", () => {
   });
 });
 
-type Flat = Float32Array | Float64Array | number[];
-type Call = { values: number[]; sameObject: boolean; float32: boolean; arg: unknown };
-
-const containers: Array<[string, (xs: number[]) => Flat]> = [
-  ["Float32Array", (xs) => new Float32Array(xs)],
-  ["Float64Array", (xs) => new Float64Array(xs)],
-  ["Array", (xs) => xs.slice()],
-];
-
-const element = fc.oneof(
-  { weight: 8, arbitrary: fc.double({ min: -100, max: 100, noNaN: true }) },
-  { weight: 1, arbitrary: fc.constantFrom(0, -0, Number.NaN, Number.POSITIVE_INFINITY, 1e-40) },
-);
-
-const layout = fc.record({
-  data: fc.array(element, { maxLength: 40 }),
-  stride: fc.constantFrom(0, 2, 3, 4, 5),
-  offset: fc.constantFrom(0, 1, 2, 5, 50),
-  count: fc.constantFrom(0, 1, 2, 3, 100),
-});
-
-describe("vec2.forEach", () => {
-  it("applies transformMat4 with a mat4 argument like gl-matrix", () => {
-    const m = fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 16, maxLength: 16 });
-    fc.assert(
-      fc.property(layout, m, ({ data, stride, offset, count }, mat) => {
-        for (const [, make] of containers) {
-          const ours = make(data);
-          const theirs = make(data);
-          expect(vec2.forEach(ours, stride, offset, count, vec2.transformMat4, mat)).toBe(ours);
-          expect(gl.vec2.forEach(theirs, stride, offset, count, gl.vec2.transformMat4, mat)).toBe(theirs);
-          expect(same(ours, theirs)).toBe(true);
-        }
-      }),
-    );
-  });
-
-  it("applies normalize like gl-matrix (no arg)", () => {
-    fc.assert(
-      fc.property(layout, ({ data, stride, offset, count }) => {
-        for (const [, make] of containers) {
-          const ours = make(data);
-          const theirs = make(data);
-          expect(vec2.forEach(ours, stride, offset, count, vec2.normalize)).toBe(ours);
-          expect(gl.vec2.forEach(theirs, stride, offset, count, gl.vec2.normalize, undefined)).toBe(theirs);
-          expect(same(ours, theirs)).toBe(true);
-        }
-      }),
-    );
-  });
-
-  it("calls a user function with the same values, scratch vector and arg as gl-matrix", () => {
-    const recorder = (calls: Call[]) => (o: ArrayLike<number>, a: ArrayLike<number>, arg: unknown) => {
-      calls.push({ values: Array.from(a), sameObject: o === a, float32: o instanceof Float32Array, arg });
-      (o as number[])[1] = (a[0] as number) * 2 + 1;
-    };
-    const token = { token: true };
-    fc.assert(
-      fc.property(layout, ({ data, stride, offset, count }) => {
-        for (const [, make] of containers) {
-          const ourCalls: Call[] = [];
-          const theirCalls: Call[] = [];
-          const ours = make(data);
-          const theirs = make(data);
-          vec2.forEach(ours, stride, offset, count, recorder(ourCalls), token);
-          gl.vec2.forEach(theirs, stride, offset, count, recorder(theirCalls), token);
-          expect(ourCalls.length).toBe(theirCalls.length);
-          ourCalls.forEach((c, i) => {
-            const t = theirCalls[i] as Call;
-            expect(same(c.values, t.values)).toBe(true);
-            expect(c.sameObject && t.sameObject && c.float32 && t.float32).toBe(true);
-            expect(c.arg).toBe(token);
-          });
-          expect(same(ours, theirs)).toBe(true);
-        }
-      }),
-    );
-  });
-
-  it("treats stride 0 as tightly packed and count 0 as the whole array", () => {
-    const a = new Float64Array([1, 2, 3, 4, 5, 6]);
-    vec2.forEach(a, 0, 0, 0, vec2.scale, 2);
-    expect(Array.from(a)).toEqual([2, 4, 6, 8, 10, 12]);
-    vec2.forEach(a, 0, 2, 1, vec2.negate);
-    expect(Array.from(a)).toEqual([2, 4, -6, -8, 10, 12]);
-  });
-
-  it("rounds values through a float32 scratch vector, like gl-matrix", () => {
-    const a = [0.1, 0.2];
-    vec2.forEach(a, 0, 0, 0, () => {});
-    expect(a).toEqual([Math.fround(0.1), Math.fround(0.2)]);
-  });
-
-  it("keeps gl-matrix's arity", () => {
-    expect(vec2.forEach.length).toBe(gl.vec2.forEach.length);
-  });
-});
+describeForEach("vec2", 2, vec2, gl.vec2);

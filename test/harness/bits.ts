@@ -52,3 +52,8 @@ export function show(x: unknown): string {
   }
   return String(x);
 }
+
+/** Whether two arrays hold the same values element by element (NaN equal to NaN, −0 not equal to 0). */
+export function sameBits(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  return a.length === b.length && Array.from(a).every((x, i) => Object.is(x, b[i]));
+}
