@@ -244,33 +244,43 @@ export function identity<T extends mat4>(out: T): T {
  * @returns out
  */
 export function transpose<T extends mat4>(out: T, a: ReadonlyMat4): T {
-  const a01 = a[1];
-  const a02 = a[2];
-  const a03 = a[3];
-  const a10 = a[4];
-  const a12 = a[6];
-  const a13 = a[7];
-  const a20 = a[8];
-  const a21 = a[9];
-  const a23 = a[11];
-  const a30 = a[12];
-  const a31 = a[13];
-  const a32 = a[14];
+  // gl-matrix's two paths: copying element by element keeps nothing live (12 locals spill)
+  if (out === a) {
+    const a01 = a[1];
+    const a02 = a[2];
+    const a03 = a[3];
+    const a12 = a[6];
+    const a13 = a[7];
+    const a23 = a[11];
+    out[1] = a[4];
+    out[2] = a[8];
+    out[3] = a[12];
+    out[4] = a01;
+    out[6] = a[9];
+    out[7] = a[13];
+    out[8] = a02;
+    out[9] = a12;
+    out[11] = a[14];
+    out[12] = a03;
+    out[13] = a13;
+    out[14] = a23;
+    return out;
+  }
   out[0] = a[0];
-  out[1] = a10;
-  out[2] = a20;
-  out[3] = a30;
-  out[4] = a01;
+  out[1] = a[4];
+  out[2] = a[8];
+  out[3] = a[12];
+  out[4] = a[1];
   out[5] = a[5];
-  out[6] = a21;
-  out[7] = a31;
-  out[8] = a02;
-  out[9] = a12;
+  out[6] = a[9];
+  out[7] = a[13];
+  out[8] = a[2];
+  out[9] = a[6];
   out[10] = a[10];
-  out[11] = a32;
-  out[12] = a03;
-  out[13] = a13;
-  out[14] = a23;
+  out[11] = a[14];
+  out[12] = a[3];
+  out[13] = a[7];
+  out[14] = a[11];
   out[15] = a[15];
   return out;
 }
@@ -1684,7 +1694,9 @@ export function lookAt<T extends mat4>(out: T, eye: ReadonlyVec3, center: Readon
   const centerx = center[0];
   const centery = center[1];
   const centerz = center[2];
-  if (Math.abs(eyex - centerx) < EPSILON && Math.abs(eyey - centery) < EPSILON && Math.abs(eyez - centerz) < EPSILON) {
+  // glMatrix.EPSILON as a literal: V8 folds it, where a bundled module variable is reloaded at every use
+  const e = 0.000001;
+  if (Math.abs(eyex - centerx) < e && Math.abs(eyey - centery) < e && Math.abs(eyez - centerz) < e) {
     return identity(out);
   }
   let z0 = eyex - centerx;
@@ -1978,56 +1990,20 @@ export function exactEquals(a: ReadonlyMat4, b: ReadonlyMat4): boolean {
  * @returns true if all 16 entries are close; NaN entries make it false
  */
 export function equals(a: ReadonlyMat4, b: ReadonlyMat4): boolean {
-  const a0 = a[0];
-  const a1 = a[1];
-  const a2 = a[2];
-  const a3 = a[3];
-  const a4 = a[4];
-  const a5 = a[5];
-  const a6 = a[6];
-  const a7 = a[7];
-  const a8 = a[8];
-  const a9 = a[9];
-  const a10 = a[10];
-  const a11 = a[11];
-  const a12 = a[12];
-  const a13 = a[13];
-  const a14 = a[14];
-  const a15 = a[15];
-  const b0 = b[0];
-  const b1 = b[1];
-  const b2 = b[2];
-  const b3 = b[3];
-  const b4 = b[4];
-  const b5 = b[5];
-  const b6 = b[6];
-  const b7 = b[7];
-  const b8 = b[8];
-  const b9 = b[9];
-  const b10 = b[10];
-  const b11 = b[11];
-  const b12 = b[12];
-  const b13 = b[13];
-  const b14 = b[14];
-  const b15 = b[15];
-  return (
-    Math.abs(a0 - b0) <= EPSILON * Math.max(1.0, Math.abs(a0), Math.abs(b0)) &&
-    Math.abs(a1 - b1) <= EPSILON * Math.max(1.0, Math.abs(a1), Math.abs(b1)) &&
-    Math.abs(a2 - b2) <= EPSILON * Math.max(1.0, Math.abs(a2), Math.abs(b2)) &&
-    Math.abs(a3 - b3) <= EPSILON * Math.max(1.0, Math.abs(a3), Math.abs(b3)) &&
-    Math.abs(a4 - b4) <= EPSILON * Math.max(1.0, Math.abs(a4), Math.abs(b4)) &&
-    Math.abs(a5 - b5) <= EPSILON * Math.max(1.0, Math.abs(a5), Math.abs(b5)) &&
-    Math.abs(a6 - b6) <= EPSILON * Math.max(1.0, Math.abs(a6), Math.abs(b6)) &&
-    Math.abs(a7 - b7) <= EPSILON * Math.max(1.0, Math.abs(a7), Math.abs(b7)) &&
-    Math.abs(a8 - b8) <= EPSILON * Math.max(1.0, Math.abs(a8), Math.abs(b8)) &&
-    Math.abs(a9 - b9) <= EPSILON * Math.max(1.0, Math.abs(a9), Math.abs(b9)) &&
-    Math.abs(a10 - b10) <= EPSILON * Math.max(1.0, Math.abs(a10), Math.abs(b10)) &&
-    Math.abs(a11 - b11) <= EPSILON * Math.max(1.0, Math.abs(a11), Math.abs(b11)) &&
-    Math.abs(a12 - b12) <= EPSILON * Math.max(1.0, Math.abs(a12), Math.abs(b12)) &&
-    Math.abs(a13 - b13) <= EPSILON * Math.max(1.0, Math.abs(a13), Math.abs(b13)) &&
-    Math.abs(a14 - b14) <= EPSILON * Math.max(1.0, Math.abs(a14), Math.abs(b14)) &&
-    Math.abs(a15 - b15) <= EPSILON * Math.max(1.0, Math.abs(a15), Math.abs(b15))
-  );
+  // A loop: sixteen inlined nearlyEqual calls would exceed V8's cumulative inlining budget.
+  for (let i = 0; i < 16; i++) if (!nearlyEqual(a[i], b[i])) return false;
+  return true;
+}
+
+/**
+ * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
+ * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
+ * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
+ * module variable is reloaded at every use.
+ */
+function nearlyEqual(a: number, b: number): boolean {
+  const d = Math.abs(a - b);
+  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link multiply}. */

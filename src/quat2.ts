@@ -861,15 +861,25 @@ export function equals(a: ReadonlyQuat2, b: ReadonlyQuat2): boolean {
   const b5 = b[5];
   const b6 = b[6];
   const b7 = b[7];
-  const e = glMatrix.EPSILON;
   return (
-    Math.abs(a0 - b0) <= e * Math.max(1.0, Math.abs(a0), Math.abs(b0)) &&
-    Math.abs(a1 - b1) <= e * Math.max(1.0, Math.abs(a1), Math.abs(b1)) &&
-    Math.abs(a2 - b2) <= e * Math.max(1.0, Math.abs(a2), Math.abs(b2)) &&
-    Math.abs(a3 - b3) <= e * Math.max(1.0, Math.abs(a3), Math.abs(b3)) &&
-    Math.abs(a4 - b4) <= e * Math.max(1.0, Math.abs(a4), Math.abs(b4)) &&
-    Math.abs(a5 - b5) <= e * Math.max(1.0, Math.abs(a5), Math.abs(b5)) &&
-    Math.abs(a6 - b6) <= e * Math.max(1.0, Math.abs(a6), Math.abs(b6)) &&
-    Math.abs(a7 - b7) <= e * Math.max(1.0, Math.abs(a7), Math.abs(b7))
+    nearlyEqual(a0, b0) &&
+    nearlyEqual(a1, b1) &&
+    nearlyEqual(a2, b2) &&
+    nearlyEqual(a3, b3) &&
+    nearlyEqual(a4, b4) &&
+    nearlyEqual(a5, b5) &&
+    nearlyEqual(a6, b6) &&
+    nearlyEqual(a7, b7)
   );
+}
+
+/**
+ * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
+ * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
+ * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
+ * module variable is reloaded at every use.
+ */
+function nearlyEqual(a: number, b: number): boolean {
+  const d = Math.abs(a - b);
+  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }

@@ -715,11 +715,18 @@ export function equals(a: ReadonlyVec3, b: ReadonlyVec3): boolean {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
-  return (
-    Math.abs(a0 - b0) <= glMatrix.EPSILON * Math.max(1.0, Math.abs(a0), Math.abs(b0)) &&
-    Math.abs(a1 - b1) <= glMatrix.EPSILON * Math.max(1.0, Math.abs(a1), Math.abs(b1)) &&
-    Math.abs(a2 - b2) <= glMatrix.EPSILON * Math.max(1.0, Math.abs(a2), Math.abs(b2))
-  );
+  return nearlyEqual(a0, b0) && nearlyEqual(a1, b1) && nearlyEqual(a2, b2);
+}
+
+/**
+ * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
+ * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
+ * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
+ * module variable is reloaded at every use.
+ */
+function nearlyEqual(a: number, b: number): boolean {
+  const d = Math.abs(a - b);
+  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link subtract}. */
