@@ -304,6 +304,12 @@ describe("batch: js backend's 4-at-a-time packed points loop", () => {
   });
 });
 
+// The wasm suites below skip only where WebAssembly SIMD is missing; Node 20 has it,
+// so here that would be a defect, not a reason to skip.
+it("finds WebAssembly SIMD in Node, so the wasm suites below run", () => {
+  expect(batch.hasWasmSimd()).toBe(true);
+});
+
 describe.skipIf(!batch.hasWasmSimd())(`batch: wasm backend is within ${WASM_ULPS} ulps of gl-matrix`, () => {
   for (const op of OPS) {
     it(`${op}: random, affine, projective and singular matrices; packed, strided, in place, count`, () => {
