@@ -13,6 +13,7 @@
  * @module mat2d
  */
 import { ARRAY_TYPE } from "./common.js";
+import { nearlyEqual } from "./internal.js";
 import type { mat2d, ReadonlyMat2d, ReadonlyVec2 } from "./types.js";
 
 /**
@@ -451,17 +452,6 @@ export function equals(a: ReadonlyMat2d, b: ReadonlyMat2d): boolean {
     nearlyEqual(a4, b4) &&
     nearlyEqual(a5, b5)
   );
-}
-
-/**
- * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
- * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
- * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
- * module variable is reloaded at every use.
- */
-function nearlyEqual(a: number, b: number): boolean {
-  const d = Math.abs(a - b);
-  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link multiply}: `out = a · b`. */

@@ -14,6 +14,7 @@
  * @module mat3
  */
 import { ARRAY_TYPE } from "./common.js";
+import { nearlyEqual } from "./internal.js";
 import type { mat3, ReadonlyMat2d, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec2 } from "./types.js";
 
 /**
@@ -796,17 +797,6 @@ export function equals(a: ReadonlyMat3, b: ReadonlyMat3): boolean {
     nearlyEqual(a7, b7) &&
     nearlyEqual(a8, b8)
   );
-}
-
-/**
- * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
- * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
- * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
- * module variable is reloaded at every use.
- */
-function nearlyEqual(a: number, b: number): boolean {
-  const d = Math.abs(a - b);
-  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link multiply}: `out = a · b`. */

@@ -13,6 +13,7 @@
  * @module mat4
  */
 import { ARRAY_TYPE, EPSILON } from "./common.js";
+import { nearlyEqual } from "./internal.js";
 import type { mat4, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec3, vec3 } from "./types.js";
 
 /** Field of view of `perspectiveFromFieldOfView`, each half-angle in degrees from the view axis. */
@@ -1993,17 +1994,6 @@ export function equals(a: ReadonlyMat4, b: ReadonlyMat4): boolean {
   // A loop: sixteen inlined nearlyEqual calls would exceed V8's cumulative inlining budget.
   for (let i = 0; i < 16; i++) if (!nearlyEqual(a[i], b[i])) return false;
   return true;
-}
-
-/**
- * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
- * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
- * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
- * module variable is reloaded at every use.
- */
-function nearlyEqual(a: number, b: number): boolean {
-  const d = Math.abs(a - b);
-  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link multiply}. */

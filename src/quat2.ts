@@ -10,6 +10,7 @@
  * @module quat2
  */
 import * as glMatrix from "./common.js";
+import { nearlyEqual } from "./internal.js";
 import * as mat4 from "./mat4.js";
 import * as quat from "./quat.js";
 import type { quat as Quat, quat2, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec3, vec3 } from "./types.js";
@@ -871,15 +872,4 @@ export function equals(a: ReadonlyQuat2, b: ReadonlyQuat2): boolean {
     nearlyEqual(a6, b6) &&
     nearlyEqual(a7, b7)
   );
-}
-
-/**
- * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
- * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
- * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
- * module variable is reloaded at every use.
- */
-function nearlyEqual(a: number, b: number): boolean {
-  const d = Math.abs(a - b);
-  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }

@@ -5,6 +5,7 @@
  * @module vec2
  */
 import * as glMatrix from "./common.js";
+import { nearlyEqual } from "./internal.js";
 import type {
   IndexedCollection,
   ReadonlyMat2,
@@ -523,17 +524,6 @@ export function equals(a: ReadonlyVec2, b: ReadonlyVec2): boolean {
   const b0 = b[0];
   const b1 = b[1];
   return nearlyEqual(a0, b0) && nearlyEqual(a1, b1);
-}
-
-/**
- * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
- * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
- * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
- * module variable is reloaded at every use.
- */
-function nearlyEqual(a: number, b: number): boolean {
-  const d = Math.abs(a - b);
-  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link length}. */

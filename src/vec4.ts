@@ -5,6 +5,7 @@
  * @module vec4
  */
 import * as glMatrix from "./common.js";
+import { nearlyEqual } from "./internal.js";
 import type { IndexedCollection, ReadonlyMat4, ReadonlyQuat, ReadonlyVec4, vec4 } from "./types.js";
 
 /**
@@ -552,17 +553,6 @@ export function equals(a: ReadonlyVec4, b: ReadonlyVec4): boolean {
   const b2 = b[2];
   const b3 = b[3];
   return nearlyEqual(a0, b0) && nearlyEqual(a1, b1) && nearlyEqual(a2, b2) && nearlyEqual(a3, b3);
-}
-
-/**
- * `|a − b| ≤ EPSILON · max(1, |a|, |b|)` as three comparisons: the same boolean
- * (multiplying by EPSILON > 0 is monotonic, also after rounding) without Math.max, and
- * usually decided by the first. EPSILON (1e-6) is a literal: V8 folds it, where a bundled
- * module variable is reloaded at every use.
- */
-function nearlyEqual(a: number, b: number): boolean {
-  const d = Math.abs(a - b);
-  return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
 
 /** Alias for {@link subtract}. */
