@@ -21,6 +21,9 @@ const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const quick = process.argv.includes("--quick");
 /** --batch-only: only the batch rows, printed, nothing written (for tuning the kernels). */
 const batchOnly = process.argv.includes("--batch-only");
+/** --only=<regex>: only the per-call functions whose name matches, printed, nothing written (for tuning). */
+const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7);
+const onlyRe = only === undefined ? null : new RegExp(only);
 const ROUNDS = quick ? 2 : 9;
 /** Minimum measuring time per (function, library, round), ns. */
 const CPU_TIME = quick ? 6e6 : 20e6;
@@ -58,7 +61,9 @@ const median = (xs) => {
 const fmt = (x, d = 1) => (x === null || x === undefined ? "—" : x.toFixed(d));
 
 // --- per call ---
-const cases = batchOnly ? [] : suite.cases.filter((c) => c.libs["gl-matrix"]);
+const cases = batchOnly
+  ? []
+  : suite.cases.filter((c) => c.libs["gl-matrix"] && (onlyRe === null || c.baseline || onlyRe.test(c.name)));
 console.log(
   `glmx bench${quick ? " (quick)" : ""}: ${cases.length} functions, ${ROUNDS} rounds; glmx namespaces found: ${suite.glmxNamespaces.join(", ") || "none"}`,
 );
@@ -95,7 +100,7 @@ const geomean = ratios.length ? Math.exp(ratios.reduce((a, r) => a + Math.log(r)
 
 // --- batch ---
 const batch = [];
-if (suite.batch) {
+if (suite.batch && onlyRe === null) {
   const B = suite.batch;
   // each variant transforms row.a (a Float32Array the caller made) in place, except
   // "glmx wasm, allocated", which works on a copy of it made by batch.allocate (zero copy)
@@ -221,7 +226,7 @@ if (batch.length) {
     );
   }
 }
-if (batchOnly) process.exit(0);
+if (batchOnly || onlyRe !== null) process.exit(0);
 writeFileSync(join(root, "bench", "results.json"), `${JSON.stringify(results, null, 2)}\n`);
 renderDocs(results, root);
 console.log(`\nwrote bench/results.json, docs/performance.md, docs/performance.svg (${results.seconds} s)`);

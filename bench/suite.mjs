@@ -62,7 +62,10 @@ export function suiteSource(root) {
     const libs = {};
     for (const lib of LIBS) {
       let expr;
-      const out = `O${i}_${lib.replace(/\W/g, "")}`;
+      // glmx and gl-matrix write into the same Float32Array (they are timed one after the
+      // other), so that where it sits in memory (a 64-byte matrix may straddle two cache
+      // lines) is no difference between them: identical code then measures alike
+      const out = lib === "glmx" || lib === "gl-matrix" ? `O${i}_shared` : `O${i}_${lib.replace(/\W/g, "")}`;
       if (c.baseline && lib !== "gl-matrix") continue;
       if (lib === "glmx" || lib === "gl-matrix") {
         const F = `F${i}_${lib === "glmx" ? "x" : "g"}`;
@@ -70,7 +73,7 @@ export function suiteSource(root) {
         else L.push(`const ${F} = ${lib === "glmx" ? "X" : "GL"}.${ns}?.${fn};`);
         const args = c.args.map((a) => `P.${a}[k]`);
         expr = `${F}(${c.out ? [out, ...args].join(", ") : args.join(", ")})`;
-        if (c.out) L.push(`const ${out} = new Float32Array(${OUT_SIZE[c.out]});`);
+        if (c.out && (lib === "glmx" || c.baseline)) L.push(`const ${out} = new Float32Array(${OUT_SIZE[c.out]});`);
         libs[lib] = { F, expr, out };
       } else {
         const tmpl = lib === "three" ? c.three : c.wgpu;
@@ -137,18 +140,22 @@ function rand() {
   return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
 }
 const u = (lo, hi) => lo + (hi - lo) * rand();
+// Every gl-matrix call here takes Float32Arrays only, as in the timed loops: an Array
+// literal would leave gl-matrix's functions with polymorphic feedback (Array and
+// Float32Array), which slows them in the measurements (up to ~25% in vec3.normalize).
+const f32 = (...xs) => Float32Array.from(xs);
 const pool = (f) => Array.from({ length: N }, f);
 const scalars = (lo, hi) => Float64Array.from({ length: N }, () => u(lo, hi));
 const v3 = (lo, hi) => pool(() => GL.vec3.fromValues(u(lo, hi), u(lo, hi), u(lo, hi)));
-const unit3 = () => pool(() => GL.vec3.normalize(GL.vec3.create(), [u(-1, 1), u(-1, 1), u(-1, 1)]));
-const unitq = () => pool(() => GL.quat.normalize(GL.quat.create(), [u(-1, 1), u(-1, 1), u(-1, 1), u(-1, 1)]));
+const unit3 = () => pool(() => GL.vec3.normalize(GL.vec3.create(), f32(u(-1, 1), u(-1, 1), u(-1, 1))));
+const unitq = () => pool(() => GL.quat.normalize(GL.quat.create(), f32(u(-1, 1), u(-1, 1), u(-1, 1), u(-1, 1))));
 const trs = () =>
   pool(() =>
     GL.mat4.fromRotationTranslationScale(
       GL.mat4.create(),
-      GL.quat.normalize(GL.quat.create(), [u(-1, 1), u(-1, 1), u(-1, 1), u(-1, 1)]),
-      [u(-10, 10), u(-10, 10), u(-10, 10)],
-      [u(0.5, 2), u(0.5, 2), u(0.5, 2)],
+      GL.quat.normalize(GL.quat.create(), f32(u(-1, 1), u(-1, 1), u(-1, 1), u(-1, 1))),
+      f32(u(-10, 10), u(-10, 10), u(-10, 10)),
+      f32(u(0.5, 2), u(0.5, 2), u(0.5, 2)),
     ),
   );
 const P = {};
@@ -156,7 +163,7 @@ P.mat4 = trs();
 P.mat4b = trs();
 P.vec3 = v3(-10, 10);
 P.vec3b = v3(-10, 10);
-P.up = pool(() => GL.vec3.normalize(GL.vec3.create(), [u(-0.2, 0.2), 1, u(-0.2, 0.2)]));
+P.up = pool(() => GL.vec3.normalize(GL.vec3.create(), f32(u(-0.2, 0.2), 1, u(-0.2, 0.2))));
 P.axis = unit3();
 P.unit = unit3();
 P.unitb = unit3();
@@ -217,11 +224,11 @@ export const batch = {
     }
     return a;
   },
-  affine: GL.mat4.fromRotationTranslation(new Float32Array(16), GL.quat.normalize(GL.quat.create(), [0.3, -0.5, 0.2, 0.8]), [0, 0, 0]),
+  affine: GL.mat4.fromRotationTranslation(new Float32Array(16), GL.quat.normalize(GL.quat.create(), f32(0.3, -0.5, 0.2, 0.8)), f32(0, 0, 0)),
   projective: GL.mat4.multiply(
     new Float32Array(16),
     GL.mat4.perspective(new Float32Array(16), 1, 1.5, 0.1, 100),
-    GL.mat4.lookAt(new Float32Array(16), [3, 4, 5], [0, 0, 0], [0, 1, 0]),
+    GL.mat4.lookAt(new Float32Array(16), f32(3, 4, 5), f32(0, 0, 0), f32(0, 1, 0)),
   ),
   points(n) {
     const a = new Float32Array(n * 3);

@@ -47,70 +47,66 @@
           (local.set $dst (i32.add (local.get $dst) (local.get $stride)))
           (br_if $next (local.tee $n (i32.sub (local.get $n) (i32.const 1))))))))
 
-  ;; pointsAffine in place on packed vec3s, 4 at a time, as lanes: x, y and z of the 4
-  ;; points are gathered into one vector each (two loads and a shuffle), the 3 results
-  ;; computed 4 points at once (9 multiplies and 9 adds instead of 12 and 12, each lane
-  ;; the same operations as pointsAffine, so the same bits) and shuffled back into 3
-  ;; stores (measured ~6% faster than splatting each coordinate, 1.04 against 1.11
-  ;; ns/point on the bench's machine).
+  ;; pointsAffine in place on packed vec3s: each point's x, y and z splatted, r = (X, Y, Z,
+  ;; junk) stored whole (16 bytes), which puts junk on the next point's x, so the next
+  ;; point is loaded before each store and the last point is stored as 12 bytes. No
+  ;; shuffles, 6 float ops a point (the lanes version, gathering 4 points with shuffles,
+  ;; needs 9 shuffles for 18 float ops; kernel alone on the bench's machine, ns/point:
+  ;; 1.00 against 1.04). The same operations per point as pointsAffine: the same bits.
   (func (export "pointsAffinePacked") (param $p i32) (param $n i32)
-    (local $m0 v128) (local $m1 v128) (local $m2 v128) (local $m4 v128)
-    (local $m5 v128) (local $m6 v128) (local $m8 v128) (local $m9 v128)
-    (local $m10 v128) (local $m12 v128) (local $m13 v128) (local $m14 v128)
-    (local $x v128) (local $y v128) (local $z v128) (local $X v128) (local $Y v128) (local $Z v128)
-    (local $u v128) (local $v v128) (local $w v128)
-    (local.set $m0 (v128.load32_splat offset=0 (i32.const 0)))
-    (local.set $m1 (v128.load32_splat offset=4 (i32.const 0)))
-    (local.set $m2 (v128.load32_splat offset=8 (i32.const 0)))
-    (local.set $m4 (v128.load32_splat offset=16 (i32.const 0)))
-    (local.set $m5 (v128.load32_splat offset=20 (i32.const 0)))
-    (local.set $m6 (v128.load32_splat offset=24 (i32.const 0)))
-    (local.set $m8 (v128.load32_splat offset=32 (i32.const 0)))
-    (local.set $m9 (v128.load32_splat offset=36 (i32.const 0)))
-    (local.set $m10 (v128.load32_splat offset=40 (i32.const 0)))
-    (local.set $m12 (v128.load32_splat offset=48 (i32.const 0)))
-    (local.set $m13 (v128.load32_splat offset=52 (i32.const 0)))
-    (local.set $m14 (v128.load32_splat offset=56 (i32.const 0)))
+    (local $c0 v128) (local $c1 v128) (local $c2 v128) (local $c3 v128) (local $r v128)
+    (local $x v128) (local $y v128) (local $z v128)
+    (if (i32.le_s (local.get $n) (i32.const 0)) (then (return)))
+    (local.set $c0 (v128.load offset=0 (i32.const 0)))
+    (local.set $c1 (v128.load offset=16 (i32.const 0)))
+    (local.set $c2 (v128.load offset=32 (i32.const 0)))
+    (local.set $c3 (v128.load offset=48 (i32.const 0)))
+    (local.set $x (v128.load32_splat offset=0 (local.get $p)))
+    (local.set $y (v128.load32_splat offset=4 (local.get $p)))
+    (local.set $z (v128.load32_splat offset=8 (local.get $p)))
+    ;; 4 points an iteration while a 5th follows
     (block $done
       (loop $next
-        (br_if $done (i32.lt_s (local.get $n) (i32.const 4)))
-        ;; x = (x0 x1 x2 x3) from (x0 y0 z0 x1) at 0 and (x2 y2 z2 x3) at 24; y, z likewise at 4, 8
-        (local.set $x
-          (i8x16.shuffle 0 1 2 3 12 13 14 15 16 17 18 19 28 29 30 31
-            (v128.load offset=0 (local.get $p)) (v128.load offset=24 (local.get $p))))
-        (local.set $y
-          (i8x16.shuffle 0 1 2 3 12 13 14 15 16 17 18 19 28 29 30 31
-            (v128.load offset=4 (local.get $p)) (v128.load offset=28 (local.get $p))))
-        (local.set $z
-          (i8x16.shuffle 0 1 2 3 12 13 14 15 16 17 18 19 28 29 30 31
-            (v128.load offset=8 (local.get $p)) (v128.load offset=32 (local.get $p))))
-        (local.set $X (f32x4.add
-            (f32x4.add
-              (f32x4.add (f32x4.mul (local.get $m0) (local.get $x)) (f32x4.mul (local.get $m4) (local.get $y)))
-              (f32x4.mul (local.get $m8) (local.get $z)))
-            (local.get $m12)))
-        (local.set $Y (f32x4.add
-            (f32x4.add
-              (f32x4.add (f32x4.mul (local.get $m1) (local.get $x)) (f32x4.mul (local.get $m5) (local.get $y)))
-              (f32x4.mul (local.get $m9) (local.get $z)))
-            (local.get $m13)))
-        (local.set $Z (f32x4.add
-            (f32x4.add
-              (f32x4.add (f32x4.mul (local.get $m2) (local.get $x)) (f32x4.mul (local.get $m6) (local.get $y)))
-              (f32x4.mul (local.get $m10) (local.get $z)))
-            (local.get $m14)))
-        ;; back to xyz order: u = (X0 X2 Y0 Y2), v = (Z0 Z2 X1 X3), w = (Y1 Y3 Z1 Z3)
-        (local.set $u (i8x16.shuffle 0 1 2 3 8 9 10 11 16 17 18 19 24 25 26 27 (local.get $X) (local.get $Y)))
-        (local.set $v (i8x16.shuffle 0 1 2 3 8 9 10 11 20 21 22 23 28 29 30 31 (local.get $Z) (local.get $X)))
-        (local.set $w (i8x16.shuffle 4 5 6 7 12 13 14 15 20 21 22 23 28 29 30 31 (local.get $Y) (local.get $Z)))
-        ;; (X0 Y0 Z0 X1), (Y1 Z1 X2 Y2), (Z2 X3 Y3 Z3)
-        (v128.store offset=0 (local.get $p) (i8x16.shuffle 0 1 2 3 8 9 10 11 16 17 18 19 24 25 26 27 (local.get $u) (local.get $v)))
-        (v128.store offset=16 (local.get $p) (i8x16.shuffle 0 1 2 3 8 9 10 11 20 21 22 23 28 29 30 31 (local.get $w) (local.get $u)))
-        (v128.store offset=32 (local.get $p) (i8x16.shuffle 4 5 6 7 12 13 14 15 20 21 22 23 28 29 30 31 (local.get $v) (local.get $w)))
+        (br_if $done (i32.le_s (local.get $n) (i32.const 4)))
+        (local.set $r (f32x4.add (f32x4.add (f32x4.add (f32x4.mul (local.get $c0) (local.get $x)) (f32x4.mul (local.get $c1) (local.get $y))) (f32x4.mul (local.get $c2) (local.get $z))) (local.get $c3)))
+        (local.set $x (v128.load32_splat offset=12 (local.get $p)))
+        (local.set $y (v128.load32_splat offset=16 (local.get $p)))
+        (local.set $z (v128.load32_splat offset=20 (local.get $p)))
+        (v128.store offset=0 (local.get $p) (local.get $r))
+        (local.set $r (f32x4.add (f32x4.add (f32x4.add (f32x4.mul (local.get $c0) (local.get $x)) (f32x4.mul (local.get $c1) (local.get $y))) (f32x4.mul (local.get $c2) (local.get $z))) (local.get $c3)))
+        (local.set $x (v128.load32_splat offset=24 (local.get $p)))
+        (local.set $y (v128.load32_splat offset=28 (local.get $p)))
+        (local.set $z (v128.load32_splat offset=32 (local.get $p)))
+        (v128.store offset=12 (local.get $p) (local.get $r))
+        (local.set $r (f32x4.add (f32x4.add (f32x4.add (f32x4.mul (local.get $c0) (local.get $x)) (f32x4.mul (local.get $c1) (local.get $y))) (f32x4.mul (local.get $c2) (local.get $z))) (local.get $c3)))
+        (local.set $x (v128.load32_splat offset=36 (local.get $p)))
+        (local.set $y (v128.load32_splat offset=40 (local.get $p)))
+        (local.set $z (v128.load32_splat offset=44 (local.get $p)))
+        (v128.store offset=24 (local.get $p) (local.get $r))
+        (local.set $r (f32x4.add (f32x4.add (f32x4.add (f32x4.mul (local.get $c0) (local.get $x)) (f32x4.mul (local.get $c1) (local.get $y))) (f32x4.mul (local.get $c2) (local.get $z))) (local.get $c3)))
+        (local.set $x (v128.load32_splat offset=48 (local.get $p)))
+        (local.set $y (v128.load32_splat offset=52 (local.get $p)))
+        (local.set $z (v128.load32_splat offset=56 (local.get $p)))
+        (v128.store offset=36 (local.get $p) (local.get $r))
         (local.set $p (i32.add (local.get $p) (i32.const 48)))
         (local.set $n (i32.sub (local.get $n) (i32.const 4)))
         (br $next)))
-    (call $pointsAffine (local.get $p) (local.get $p) (local.get $n) (i32.const 12)))
+    ;; then one at a time while another follows
+    (block $done1
+      (loop $next1
+        (br_if $done1 (i32.le_s (local.get $n) (i32.const 1)))
+        (local.set $r (f32x4.add (f32x4.add (f32x4.add (f32x4.mul (local.get $c0) (local.get $x)) (f32x4.mul (local.get $c1) (local.get $y))) (f32x4.mul (local.get $c2) (local.get $z))) (local.get $c3)))
+        (local.set $x (v128.load32_splat offset=12 (local.get $p)))
+        (local.set $y (v128.load32_splat offset=16 (local.get $p)))
+        (local.set $z (v128.load32_splat offset=20 (local.get $p)))
+        (v128.store (local.get $p) (local.get $r))
+        (local.set $p (i32.add (local.get $p) (i32.const 12)))
+        (local.set $n (i32.sub (local.get $n) (i32.const 1)))
+        (br $next1)))
+    ;; the last point: its own 12 bytes only
+    (local.set $r (f32x4.add (f32x4.add (f32x4.add (f32x4.mul (local.get $c0) (local.get $x)) (f32x4.mul (local.get $c1) (local.get $y))) (f32x4.mul (local.get $c2) (local.get $z))) (local.get $c3)))
+    (v128.store64_lane offset=0 0 (local.get $p) (local.get $r))
+    (v128.store32_lane offset=8 2 (local.get $p) (local.get $r)))
 
   ;; Points by any matrix, as vec3.transformMat4 but with a reciprocal: (X, Y, Z) * (1 / w)
   ;; with w = W || 1. That is one more rounding than a divide (within WASM_MAX_ULPS), and
