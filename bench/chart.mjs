@@ -82,15 +82,17 @@ export function markdown(results) {
   L.push("");
   L.push("## Per call (ns/op)");
   L.push("");
-  L.push("| function | glmx | gl-matrix 3.4.4 | wgpu-matrix | three.js | gl-matrix / glmx | (lowest–highest round) |");
-  L.push("| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+  L.push(
+    "| function | glmx | gl-matrix 3.4.4 | wgpu-matrix | three.js | gl-matrix / glmx | (lowest–highest round) | gl-matrix's code |",
+  );
+  L.push("| --- | ---: | ---: | ---: | ---: | ---: | ---: | :---: |");
   for (const f of results.functions) {
     const note = f.note ? ` (${f.note})` : "";
     L.push(
-      `| ${f.name}${note} | ${fmt(f.ns.glmx)} | ${fmt(f.ns["gl-matrix"])} | ${fmt(f.ns["wgpu-matrix"])} | ${fmt(f.ns.three)} | ${fmt(f.ratio, 2)}× | ${f.range ? `${fmt(f.range[0], 2)}–${fmt(f.range[1], 2)}` : "—"} |`,
+      `| ${f.name}${note} | ${fmt(f.ns.glmx)} | ${fmt(f.ns["gl-matrix"])} | ${fmt(f.ns["wgpu-matrix"])} | ${fmt(f.ns.three)} | ${fmt(f.ratio, 2)}× | ${f.range ? `${fmt(f.range[0], 2)}–${fmt(f.range[1], 2)}` : "—"} | ${f.sameCode ? "✓" : ""} |`,
     );
   }
-  L.push(`| **geometric mean** | | | | | **${fmt(results.geomean, 3)}×** | |`);
+  L.push(`| **geometric mean** | | | | | **${fmt(results.geomean, 3)}×** | | |`);
   L.push("");
   L.push(
     "The ratio is the median over the rounds of gl-matrix's time over glmx's in the same round; the last column shows the lowest and highest round, a gauge of the run-to-run noise.",
@@ -103,6 +105,23 @@ export function markdown(results) {
   L.push("");
   L.push(`Slower than gl-matrix in this run (median): ${results.slower.length ? results.slower.join(", ") : "none"}.`);
   L.push(`Slower in every round: ${results.slowerEveryRound?.length ? results.slowerEveryRound.join(", ") : "none"}.`);
+  if (results.noise) {
+    const same = results.functions.filter((f) => f.sameCode).length;
+    L.push("");
+    L.push(
+      `${same} of the ${results.functions.length} functions (✓) are gl-matrix's code token for token (ignoring comments, whitespace and var/let/const), so they compile to the same machine code: their ratios, ${fmt(results.noise[0], 2)}–${fmt(results.noise[1], 2)}×, are what this bench measures for no difference at all (where each function's code lands in memory, the order of the rounds, the machine's other work). Slower than the lowest of them: ${results.slowerBeyondNoise.length ? results.slowerBeyondNoise.join(", ") : "none"}.`,
+    );
+  }
+  L.push("");
+  L.push("### What bounds the per-call figures");
+  L.push("");
+  L.push(
+    "glmx keeps gl-matrix's arithmetic operation for operation (that is what makes its results bit-identical), and V8 compiles the same operations to the same machine code, so most ratios sit at 1 within the noise above. glmx is faster where gl-matrix does work besides the arithmetic: `mat4.getRotation` reads the matrix once instead of calling `getScaling` and reading it again; `quat.fromEuler` and `mat4.translate` are small enough for V8 to inline into the caller (342 and 389 bytes of bytecode, against gl-matrix's 1040 and 646); `quat.rotationTo` has no closure temporaries.",
+  );
+  L.push("");
+  L.push(
+    "The largest cost left is V8's inlining limit: TurboFan never inlines a function over 460 bytes of bytecode, and `mat4.multiply` (896 bytes), `invert` (1013), `rotate` (892), `lookAt` (780), `mat3.normalFromMat4` (733) and `quat2.multiply` (600) are over it, in either library. Raising the limit shows its price: with `node --max-inlined-bytecode-size=2000 --max-inlined-bytecode-size-cumulative=4000 bench/run.mjs --quick --only='mat4.multiply|lookAt|quat2.multiply'` gl-matrix's own code runs about 15%, 27% and 23% faster. The same multiplies and adds do not fit in 460 bytes without a loop, and a loop costs what the call did: V8 re-checks the arrays' maps and reloads their lengths on every iteration, after the loop's interrupt check.",
+  );
   if (results.batch.length) {
     L.push("");
     L.push("## Batch transforms (ns/point)");
@@ -113,6 +132,10 @@ export function markdown(results) {
     L.push("");
     L.push(
       "All in a process where no ArrayBuffer has been detached. In V8, one detach anywhere (a WebAssembly memory growing, a transfer by `postMessage`) makes typed-array access slower in the whole process from then on: here `vec3.forEach` goes from about 15 to 20 ns/point and the js backend by a similar share, while the wasm kernel is unaffected. glmx/batch never grows a WebAssembly memory for that reason (each memory is made at its final size).",
+    );
+    L.push("");
+    L.push(
+      '"copies only" is the wasm backend\'s copies without the kernel: the caller\'s Float32Array into a WebAssembly memory and back, in the same 128 KiB chunks. It is the floor under "glmx wasm": with copies the wasm path costs about the copies plus the kernel ("allocated"), and the kernel is bound by the float units (per point 3 multiplies and 3 adds in f32x4, about 2 cycles at this machine\'s ~2.2 GHz).',
     );
     L.push("");
     const vs = Object.keys(results.batch[0].nsPerPoint);

@@ -91,12 +91,25 @@ const measured = cases.map((c) => {
   const paired = s.glmx.length ? s.glmx.map((x, i) => s["gl-matrix"][i] / x) : [];
   const ratio = median(paired);
   const range = paired.length ? [Math.min(...paired), Math.max(...paired)] : null;
-  return { name: c.name, note: c.note || undefined, baseline: c.baseline || undefined, ns, ratio, range };
+  return {
+    name: c.name,
+    note: c.note || undefined,
+    baseline: c.baseline || undefined,
+    sameCode: c.sameCode || undefined,
+    ns,
+    ratio,
+    range,
+  };
 });
 const overhead = measured.find((f) => f.baseline)?.ns["gl-matrix"] ?? null;
 const functions = measured.filter((f) => !f.baseline);
 const ratios = functions.map((f) => f.ratio).filter((r) => r !== null);
 const geomean = ratios.length ? Math.exp(ratios.reduce((a, r) => a + Math.log(r), 0) / ratios.length) : null;
+// The functions whose code is gl-matrix's token for token measure the bench's own noise:
+// their median ratios would all be 1 on a perfect bench. A function is slower beyond noise
+// when its ratio is below the lowest of theirs.
+const sameRatios = functions.filter((f) => f.sameCode && f.ratio !== null).map((f) => f.ratio);
+const noise = sameRatios.length ? [Math.min(...sameRatios), Math.max(...sameRatios)] : null;
 
 // --- batch ---
 const batch = [];
@@ -110,8 +123,9 @@ if (suite.batch && onlyRe === null) {
     "glmx js": (row, m) => B.glmx(row.a, m),
     "gl-matrix forEach": (row, m) => B.forEach(row.a, m),
     "inline JS loop": (row, m) => B.inline(row.a, m),
+    "copies only": (row) => B.copies(row.a),
   };
-  const backendOf = { "glmx wasm": "wasm", "glmx wasm, allocated": "wasm", "glmx js": "js" };
+  const backendOf = { "glmx wasm": "wasm", "glmx wasm, allocated": "wasm", "glmx js": "js", "copies only": "wasm" };
   const canWasm = (() => {
     try {
       B.setBackend("wasm");
@@ -196,6 +210,9 @@ const results = {
   geomean,
   slower: functions.filter((f) => f.ratio !== null && f.ratio < 1).map((f) => f.name),
   slowerEveryRound: functions.filter((f) => f.range && f.range[1] < 1).map((f) => f.name),
+  /** lowest and highest median ratio among the functions that are gl-matrix's code */
+  noise,
+  slowerBeyondNoise: noise ? functions.filter((f) => !f.sameCode && f.ratio !== null && f.ratio < noise[0]).map((f) => f.name) : [],
   batch,
   sink: suite.sink() !== 0,
 };
@@ -207,13 +224,19 @@ console.log(`${"function".padEnd(w)}  ${LIBS.map((l) => l.padStart(11)).join(" "
 for (const f of functions) {
   const range = f.range ? `  (${fmt(f.range[0], 2)}–${fmt(f.range[1], 2)})` : "";
   console.log(
-    `${f.name.padEnd(w)}  ${LIBS.map((l) => fmt(f.ns[l]).padStart(11)).join(" ")}  ${fmt(f.ratio, 2).padStart(13)}×${range}`,
+    `${f.name.padEnd(w)}  ${LIBS.map((l) => fmt(f.ns[l]).padStart(11)).join(" ")}  ${fmt(f.ratio, 2).padStart(13)}×${range}${f.sameCode ? "  same code" : ""}`,
   );
 }
 console.log(`harness overhead (an empty call in the same loop): ${fmt(overhead)} ns/op, included in every figure`);
 console.log(`geometric mean of gl-matrix/glmx over ${ratios.length} functions: ${fmt(geomean, 3)}×`);
 console.log(`slower than gl-matrix (median): ${results.slower.join(", ") || "none"}`);
 console.log(`slower than gl-matrix in every round: ${results.slowerEveryRound.join(", ") || "none"}`);
+if (noise) {
+  console.log(
+    `${sameRatios.length} functions are gl-matrix's code token for token; their ratios span ${fmt(noise[0], 2)}–${fmt(noise[1], 2)}× (the noise)`,
+  );
+  console.log(`slower than that: ${results.slowerBeyondNoise.join(", ") || "none"}`);
+}
 if (batch.length) {
   const vs = Object.keys(batch[0].nsPerPoint);
   console.log(`\nbatch: ns/point, points transformed in place by a mat4 (copying in and out of wasm memory included)`);

@@ -55,6 +55,7 @@ export function suiteSource(root) {
   L.push(`const D2R = Math.PI / 180;`);
   L.push(`let ACC = 0;`);
   L.push(`export function sink() { return ACC; }`);
+  L.push(SAME_CODE);
   L.push(POOLS);
   const cases = [];
   CASES.forEach((c, i) => {
@@ -118,14 +119,30 @@ export function suiteSource(root) {
       const ok = v.F ? `typeof ${v.F} === "function" ? ${v.fn} : null` : v.fn;
       return `${JSON.stringify(lib)}: ${ok}`;
     });
+    const same = c.baseline ? "false" : `sameCode(X.${ns}?.${fn}, GL.${ns}?.${fn})`;
     cases.push(
-      `{ name: ${JSON.stringify(c.name)}, note: ${JSON.stringify(c.note ?? "")}, baseline: ${!!c.baseline}, libs: { ${entries.join(", ")} } }`,
+      `{ name: ${JSON.stringify(c.name)}, note: ${JSON.stringify(c.note ?? "")}, baseline: ${!!c.baseline}, sameCode: ${same}, libs: { ${entries.join(", ")} } }`,
     );
   });
   L.push(`export const cases = [\n  ${cases.join(",\n  ")},\n];`);
   L.push(hasBatch ? BATCH.replaceAll("/*BATCH*/", "XB") : "export const batch = null;");
   return L.join("\n");
 }
+
+// Whether glmx's function is gl-matrix's code token for token (ignoring comments,
+// whitespace, separators, var/let/const and the name). Such functions compile to the same
+// machine code, so their measured ratios show the bench's own noise and placement bias.
+const SAME_CODE = `
+const tokens = (f) =>
+  String(f)
+    .replace(/\\/\\/.*$/gm, "")
+    .replace(/\\/\\*[\\s\\S]*?\\*\\//g, "")
+    .replace(/\\b(var|let|const)\\b/g, "")
+    .replace(/^function\\s*\\w*/, "")
+    .replace(/(\\d)\\.0\\b/g, "$1")
+    .replace(/[\\s;,]+/g, "");
+const sameCode = (a, b) => typeof a === "function" && typeof b === "function" && tokens(a) === tokens(b);
+`;
 
 // Seeded input pools: P for gl-matrix and glmx (Float32Array, as gl-matrix creates
 // them), PW for wgpu-matrix (the same arrays; mat3 padded to its 12-float layout), PT
@@ -212,6 +229,26 @@ export const batch = {
   glmx: (a, m) => /*BATCH*/.transformPoints(a, a, m),
   allocate: (n) => /*BATCH*/.allocate(n),
   forEach: (a, m) => GL.vec3.forEach(a, 0, 0, 0, GL.vec3.transformMat4, m),
+  // the wasm backend's copies alone: into a WebAssembly memory and back, in 128 KiB
+  // chunks as glmx/batch does, no kernel (the floor under "glmx wasm")
+  copies: (() => {
+    let h = null;
+    const views = new WeakMap();
+    return (a) => {
+      if (h === null) h = new Float32Array(new WebAssembly.Memory({ initial: 2 }).buffer, 0, 1 << 15);
+      let v = views.get(a);
+      if (v === undefined) {
+        v = [];
+        for (let i = 0; i < a.length; i += h.length) v.push(a.subarray(i, Math.min(a.length, i + h.length)));
+        views.set(a, v);
+      }
+      for (let c = 0; c < v.length; c++) {
+        h.set(v[c]);
+        a.set(v[c].length === h.length ? h : h.subarray(0, v[c].length), c * h.length);
+      }
+      return a;
+    };
+  })(),
   inline(a, m) {
     const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];
     const m8 = m[8], m9 = m[9], m10 = m[10], m11 = m[11], m12 = m[12], m13 = m[13], m14 = m[14], m15 = m[15];
