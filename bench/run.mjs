@@ -212,7 +212,9 @@ const results = {
   slowerEveryRound: functions.filter((f) => f.range && f.range[1] < 1).map((f) => f.name),
   /** lowest and highest median ratio among the functions that are gl-matrix's code */
   noise,
-  slowerBeyondNoise: noise ? functions.filter((f) => !f.sameCode && f.ratio !== null && f.ratio < noise[0]).map((f) => f.name) : [],
+  slowerBeyondNoise: noise
+    ? functions.filter((f) => !f.sameCode && f.ratio !== null && f.ratio < noise[0]).map((f) => f.name)
+    : [],
   batch,
   sink: suite.sink() !== 0,
 };
