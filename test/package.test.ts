@@ -363,6 +363,16 @@ describe("TypeScript against the installed package", () => {
     compile(consumer, "readme", { ...modes.bundler, lib: ["ES2020", "DOM"] }, ["types/readme.ts"]);
   });
 
+  it("compiles the batch example of docs/getting-started.md", () => {
+    const guide = readFileSync(join(repo, "docs/getting-started.md"), "utf8");
+    const example = [...guide.matchAll(/```ts\n([\s\S]*?)```/g)]
+      .map((m) => m[1])
+      .find((b) => b?.includes("batch.allocate"));
+    expect(example).toContain('from "glmx"');
+    writeFileSync(join(consumer, "types/guide-batch.ts"), `${example}export {};\n`);
+    compile(consumer, "guide-batch", modes.bundler, ["types/guide-batch.ts"]);
+  });
+
   it.each(["bundler", "node16"])("compiles the same root fixture against gl-matrix's own types (%s)", (mode) => {
     const dir = join(work, "gl-matrix-consumer");
     if (!existsSync(dir)) {

@@ -10,8 +10,10 @@
 ;; A kernel takes byte addresses and byte strides. Each vector is read whole before
 ;; anything of it is written, and only its own 12 (vec3) or 16 (vec4) bytes are
 ;; written, so dst may equal src (in place) and interleaved attributes stay as they
-;; were. The *Packed kernels work in place on tightly packed vec3s (stride 12): they
-;; read 4 points (48 bytes), then write those 48 bytes with 3 16-byte stores.
+;; were. The *Packed kernels work in place on tightly packed vec3s (stride 12), where
+;; the bytes after a point are the next point's: pointsAffinePacked writes each point as
+;; 16 bytes once the next point is read (the last one as 12), the others read 4 points
+;; (48 bytes), then write those 48 bytes with 3 16-byte stores.
 ;;
 ;; Every component is ((c0*x + c1*y) + c2*z) + c3, rounded to float32 after each
 ;; operation, in the order of gl-matrix's expression (which gl-matrix evaluates in
