@@ -9,7 +9,7 @@
  *
  * Where glmx differs from 3.4.4 (docs/compat.md): `getRotation` and `decompose`
  * divide each column by its own scale (upstream gl-matrix PR #501), and `frustum`
- * and `orthoNO` give the finite limit for `far = Infinity` instead of NaN.
+ * gives the finite limit for `far = Infinity` instead of NaN.
  * @module mat4
  */
 import { ARRAY_TYPE, EPSILON } from "./common.js";
@@ -1585,16 +1585,18 @@ export function perspectiveFromFieldOfView<T extends mat4>(out: T, fov: FieldOfV
 /**
  * Sets `out` to an orthographic projection for WebGL/OpenGL (NDC z ∈ [−1, 1]).
  *
- * Deviation from gl-matrix 3.4.4: `far = Infinity` (with a finite `near`) gives
- * the limit `out[14] = −1` where 3.4.4 gives NaN (`out[10]` is −0 in both).
- * Finite `far` gives 3.4.4's bits.
+ * `far = Infinity` gives `out[14] = NaN` (and `out[10] = −0`), as in gl-matrix
+ * 3.4.4. Its limit, −1, would send every depth to the near plane, a projection
+ * with no depth left in it, so glmx keeps 3.4.4's bits (and its speed: the check
+ * cost 8% of a call). Use a finite far plane; `perspective` and `frustum` take
+ * `Infinity`.
  * @param out the receiving matrix
  * @param left left bound
  * @param right right bound
  * @param bottom bottom bound
  * @param top top bound
  * @param near near bound
- * @param far far bound, or Infinity
+ * @param far far bound
  * @returns out; equal opposite bounds give ±Infinity or NaN entries
  */
 export function orthoNO<T extends mat4>(
@@ -1623,7 +1625,7 @@ export function orthoNO<T extends mat4>(
   out[11] = 0;
   out[12] = (left + right) * lr;
   out[13] = (top + bottom) * bt;
-  out[14] = far === Number.POSITIVE_INFINITY && Number.isFinite(near) ? -1 : (far + near) * nf;
+  out[14] = (far + near) * nf;
   out[15] = 1;
   return out;
 }
@@ -1633,8 +1635,8 @@ export const ortho = orthoNO;
 
 /**
  * Sets `out` to an orthographic projection for WebGPU/Vulkan/Metal/DirectX
- * (NDC z ∈ [0, 1]). `far = Infinity` with a finite `near` already gives the
- * finite limit (`out[10] = −0`, `out[14] = ∓0`), so this is gl-matrix's code unchanged.
+ * (NDC z ∈ [0, 1]). `far = Infinity` with a finite `near` gives `out[10] = −0`,
+ * `out[14] = ∓0` (every depth at the near plane), as in gl-matrix 3.4.4.
  * @param out the receiving matrix
  * @param left left bound
  * @param right right bound

@@ -29,7 +29,7 @@ function nonUniform([s1, s2, s3]: [number, number, number]): boolean {
   return !(Object.is(1 / s1, 1 / s2) && Object.is(1 / s2, 1 / s3));
 }
 
-/** frustum / orthoNO at far = +Infinity with a finite near: 3.4.4 gives NaN, glmx the limit. */
+/** frustum at far = +Infinity with a finite near: 3.4.4 gives NaN, glmx the limit. */
 const infiniteFar = (args: unknown[]): boolean =>
   args[6] === Number.POSITIVE_INFINITY && Number.isFinite(args[5] as number);
 
@@ -80,8 +80,8 @@ const signatures: Signatures = {
   multiply: { args: ["out:mat4", "mat4", "mat4"] },
   multiplyScalar: { args: ["out:mat4", "mat4", "number"] },
   multiplyScalarAndAdd: { args: ["out:mat4", "mat4", "mat4", "number"] },
-  ortho: { args: box, deviatesOn: infiniteFar },
-  orthoNO: { args: box, deviatesOn: infiniteFar },
+  ortho: { args: box },
+  orthoNO: { args: box },
   orthoZO: { args: box },
   perspective: { args: ["out:mat4", "angle", "positive", "positive", "positive"] },
   perspectiveNO: { args: ["out:mat4", "angle", "positive", "positive", "positive"] },
@@ -472,7 +472,7 @@ describe("mat4 deviation: getRotation and decompose divide each column by its ow
   });
 });
 
-describe("mat4 deviation: frustum and ortho (orthoNO) with far = Infinity give the finite limit", () => {
+describe("mat4 deviation: frustum with far = Infinity gives the finite limit; ortho keeps 3.4.4's NaN", () => {
   it("frustum: out[10] NaN → −1 and out[14] NaN → −2·near; the other entries unchanged", () => {
     for (const [name, make] of CONTAINERS) {
       const theirs = gl.mat4.frustum(make(16) as gl.mat4, -1, 1, -0.5, 0.5, 0.1, Number.POSITIVE_INFINITY);
@@ -499,7 +499,7 @@ describe("mat4 deviation: frustum and ortho (orthoNO) with far = Infinity give t
     for (let i = 0; i < 16; i++) expect(f[i]).toBeCloseTo(p[i] as number, 12);
   });
 
-  it("orthoNO / ortho: out[14] NaN → −1; out[10] stays −0", () => {
+  it("orthoNO / ortho at far = Infinity: 3.4.4's bits, out[14] NaN (its limit would put every depth at the near plane)", () => {
     for (const [ourFn, theirFn] of [
       [mat4.ortho, gl.mat4.ortho],
       [mat4.orthoNO, gl.mat4.orthoNO],
@@ -508,16 +508,13 @@ describe("mat4 deviation: frustum and ortho (orthoNO) with far = Infinity give t
         for (const near of [0.1, 0, -2]) {
           const theirs = theirFn(make(16) as gl.mat4, -1, 1, -1, 1, near, Number.POSITIVE_INFINITY);
           expect(theirs[14]).toBeNaN();
-          const ours = ourFn(make(16), -1, 1, -1, 1, near, Number.POSITIVE_INFINITY);
-          expect(ours[14]).toBe(-1);
-          expect(Object.is(ours[10], -0)).toBe(true);
-          for (let i = 0; i < 15; i++) if (i !== 14) expect(Object.is(ours[i], theirs[i]), `${name}[${i}]`).toBe(true);
+          expectSameBits(ourFn(make(16), -1, 1, -1, 1, near, Number.POSITIVE_INFINITY), theirs, name);
         }
       }
     }
   });
 
-  it("orthoZO needs no change: gl-matrix already gives finite entries at far = Infinity", () => {
+  it("orthoZO at far = Infinity: 3.4.4's finite entries, unchanged", () => {
     for (const [name, make] of CONTAINERS) {
       for (const near of [0.1, 0, -2]) {
         const theirs = gl.mat4.orthoZO(make(16) as gl.mat4, -1, 1, -1, 1, near, Number.POSITIVE_INFINITY);
