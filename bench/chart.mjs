@@ -109,7 +109,7 @@ export function markdown(results) {
     const same = results.functions.filter((f) => f.sameCode).length;
     L.push("");
     L.push(
-      `${same} of the ${results.functions.length} functions (✓) are gl-matrix's code token for token (ignoring comments, whitespace and var/let/const), so they compile to the same machine code: their ratios, ${fmt(results.noise[0], 2)}–${fmt(results.noise[1], 2)}×, are what this bench measures for no difference at all (where each function's code lands in memory, the order of the rounds, the machine's other work). Slower than the lowest of them: ${results.slowerBeyondNoise.length ? results.slowerBeyondNoise.join(", ") : "none"}.`,
+      `${same} of the ${results.functions.length} functions (✓) are gl-matrix's code token for token (ignoring comments, whitespace and var/let/const), so they compile to the same machine code: their ratios, ${fmt(results.noise[0], 2)}–${fmt(results.noise[1], 2)}×, are what this bench measures for no difference at all (where each function's code lands in memory, the order of the rounds, the machine's other work). Slower than the lowest of them and in every round: ${results.slowerBeyondNoise.length ? results.slowerBeyondNoise.join(", ") : "none"}.`,
     );
   }
   L.push("");

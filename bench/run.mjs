@@ -107,7 +107,7 @@ const ratios = functions.map((f) => f.ratio).filter((r) => r !== null);
 const geomean = ratios.length ? Math.exp(ratios.reduce((a, r) => a + Math.log(r), 0) / ratios.length) : null;
 // The functions whose code is gl-matrix's token for token measure the bench's own noise:
 // their median ratios would all be 1 on a perfect bench. A function is slower beyond noise
-// when its ratio is below the lowest of theirs.
+// when its median is below the lowest of theirs and it was slower in every round.
 const sameRatios = functions.filter((f) => f.sameCode && f.ratio !== null).map((f) => f.ratio);
 const noise = sameRatios.length ? [Math.min(...sameRatios), Math.max(...sameRatios)] : null;
 
@@ -213,7 +213,9 @@ const results = {
   /** lowest and highest median ratio among the functions that are gl-matrix's code */
   noise,
   slowerBeyondNoise: noise
-    ? functions.filter((f) => !f.sameCode && f.ratio !== null && f.ratio < noise[0]).map((f) => f.name)
+    ? functions
+        .filter((f) => !f.sameCode && f.ratio !== null && f.ratio < noise[0] && f.range[1] < 1)
+        .map((f) => f.name)
     : [],
   batch,
   sink: suite.sink() !== 0,
@@ -237,7 +239,7 @@ if (noise) {
   console.log(
     `${sameRatios.length} functions are gl-matrix's code token for token; their ratios span ${fmt(noise[0], 2)}–${fmt(noise[1], 2)}× (the noise)`,
   );
-  console.log(`slower than that: ${results.slowerBeyondNoise.join(", ") || "none"}`);
+  console.log(`slower than that, and in every round: ${results.slowerBeyondNoise.join(", ") || "none"}`);
 }
 if (batch.length) {
   const vs = Object.keys(batch[0].nsPerPoint);
