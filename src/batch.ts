@@ -389,7 +389,12 @@ function run(
 // then compiles fewer checks per access than for a[i], a[i + 1], … (measured in place on
 // 100k points: affine 4.2 against 5.0 ns/point, projective 7.8 against 8.6). Every point
 // is read before any of it is written, with gl-matrix's expressions (bit-identical).
-/** Affine points, packed, in place: `a[start … end)` holds whole points. */
+/**
+ * Affine points, packed, in place: `a[start … end)` holds whole points. The same code
+ * as {@link jsAffinePacked} with one array: V8 then shares the loads' and stores'
+ * checks (measured in place on 100k points: 4.21–4.28 against 4.45 ns/point through
+ * jsAffinePacked(a, a, …); projective likewise, 7.89 against 8.25).
+ */
 function jsAffinePackedInPlace(a: Float32Array, m: ReadonlyMat4, start: number, end: number): void {
   const m0 = m[0],
     m1 = m[1],
