@@ -40,7 +40,7 @@
  * transforms on it in place run the kernel on it directly, with no copies.
  * @module batch
  */
-import type { ReadonlyMat4 } from "./types.js";
+import type { Out, ReadonlyMat4 } from "./types.js";
 import { BATCH_WASM_BASE64 } from "./wasm/batch-wasm.generated.js";
 
 /** A backend choice for {@link setBackend}. */
@@ -928,7 +928,7 @@ export function transformPoints<T extends Float32Array>(
   points: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(POINTS, out, points, m, 3, 0, count);
   return out;
 }
@@ -952,7 +952,7 @@ export function transformPointsStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(POINTS, out, points, m, stride, offset, count);
   return out;
 }
@@ -971,7 +971,7 @@ export function transformVectors<T extends Float32Array>(
   vectors: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VECTORS, out, vectors, m, 3, 0, count);
   return out;
 }
@@ -994,7 +994,7 @@ export function transformVectorsStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VECTORS, out, vectors, m, stride, offset, count);
   return out;
 }
@@ -1021,7 +1021,7 @@ export function transformNormals<T extends Float32Array>(
   normals: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(NORMALS, out, normals, m, 3, 0, count);
   return out;
 }
@@ -1044,7 +1044,7 @@ export function transformNormalsStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(NORMALS, out, normals, m, stride, offset, count);
   return out;
 }
@@ -1062,7 +1062,7 @@ export function transformVec4s<T extends Float32Array>(
   vectors: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VEC4S, out, vectors, m, 4, 0, count);
   return out;
 }
@@ -1085,7 +1085,7 @@ export function transformVec4sStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VEC4S, out, vectors, m, stride, offset, count);
   return out;
 }

@@ -32,6 +32,7 @@ type vec4 = T.vec4;
 
 export type {
   IndexedCollection,
+  Out,
   ReadonlyMat2,
   ReadonlyMat2d,
   ReadonlyMat3,

@@ -10,7 +10,7 @@
  * @module quat
  */
 import * as glMatrix from "./common.js";
-import type { quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from "./types.js";
+import type { Out, quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from "./types.js";
 import * as vec4 from "./vec4.js";
 
 /**
@@ -33,7 +33,7 @@ export function create(): quat {
  * @param out the receiving quaternion
  * @returns out
  */
-export function identity<T extends quat>(out: T): T {
+export function identity<T extends quat>(out: T): Out<T, quat> {
   out[0] = 0;
   out[1] = 0;
   out[2] = 0;
@@ -49,7 +49,7 @@ export function identity<T extends quat>(out: T): T {
  * @param rad the angle in radians
  * @returns out
  */
-export function setAxisAngle<T extends quat>(out: T, axis: ReadonlyVec3, rad: number): T {
+export function setAxisAngle<T extends quat>(out: T, axis: ReadonlyVec3, rad: number): Out<T, quat> {
   rad = rad * 0.5;
   const s = Math.sin(rad);
   out[0] = s * axis[0];
@@ -114,7 +114,7 @@ export function getAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T {
+export function multiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -137,7 +137,7 @@ export function multiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQua
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateX<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T {
+export function rotateX<T extends quat>(out: T, a: ReadonlyQuat, rad: number): Out<T, quat> {
   rad *= 0.5;
   const ax = a[0];
   const ay = a[1];
@@ -159,7 +159,7 @@ export function rotateX<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateY<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T {
+export function rotateY<T extends quat>(out: T, a: ReadonlyQuat, rad: number): Out<T, quat> {
   rad *= 0.5;
   const ax = a[0];
   const ay = a[1];
@@ -181,7 +181,7 @@ export function rotateY<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateZ<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T {
+export function rotateZ<T extends quat>(out: T, a: ReadonlyQuat, rad: number): Out<T, quat> {
   rad *= 0.5;
   const ax = a[0];
   const ay = a[1];
@@ -203,7 +203,7 @@ export function rotateZ<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T
  * @param a the quaternion whose x, y, z are used
  * @returns out
  */
-export function calculateW<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function calculateW<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -221,7 +221,7 @@ export function calculateW<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param a the quaternion to exponentiate
  * @returns out
  */
-export function exp<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function exp<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -243,7 +243,7 @@ export function exp<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param a the quaternion to take the logarithm of
  * @returns out
  */
-export function ln<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function ln<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -265,7 +265,7 @@ export function ln<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param b the exponent
  * @returns out
  */
-export function pow<T extends quat>(out: T, a: ReadonlyQuat, b: number): T {
+export function pow<T extends quat>(out: T, a: ReadonlyQuat, b: number): Out<T, quat> {
   ln(out, a);
   vec4.scale(out, out, b);
   exp(out, out);
@@ -282,7 +282,7 @@ export function pow<T extends quat>(out: T, a: ReadonlyQuat, b: number): T {
  * @param t interpolation amount, usually in [0, 1]
  * @returns out
  */
-export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
+export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -324,7 +324,7 @@ export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, 
  * @param out the receiving quaternion
  * @returns out
  */
-export function random<T extends quat>(out: T): T {
+export function random<T extends quat>(out: T): Out<T, quat> {
   const u1 = glMatrix.RANDOM();
   const u2 = glMatrix.RANDOM();
   const u3 = glMatrix.RANDOM();
@@ -343,7 +343,7 @@ export function random<T extends quat>(out: T): T {
  * @param a the quaternion to invert
  * @returns out
  */
-export function invert<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function invert<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -363,7 +363,7 @@ export function invert<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param a the quaternion to conjugate
  * @returns out
  */
-export function conjugate<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function conjugate<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   out[0] = -a[0];
   out[1] = -a[1];
   out[2] = -a[2];
@@ -379,7 +379,7 @@ export function conjugate<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param m the rotation matrix, column-major
  * @returns out
  */
-export function fromMat3<T extends quat>(out: T, m: ReadonlyMat3): T {
+export function fromMat3<T extends quat>(out: T, m: ReadonlyMat3): Out<T, quat> {
   const fTrace = m[0] + m[4] + m[8];
   let fRoot: number;
   if (fTrace > 0.0) {
@@ -427,7 +427,7 @@ export function fromEuler<T extends quat>(
   y: number,
   z: number,
   order: "xyz" | "xzy" | "yxz" | "yzx" | "zxy" | "zyx" = glMatrix.ANGLE_ORDER,
-): T {
+): Out<T, quat> {
   const halfToRad = 0.008726646259971648; // Math.PI / 360, the same double
   x *= halfToRad;
   z *= halfToRad;
@@ -589,7 +589,7 @@ export function equals(a: ReadonlyQuat, b: ReadonlyQuat): boolean {
  * @param b the destination unit vector
  * @returns out
  */
-export function rotationTo<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function rotationTo<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -666,7 +666,7 @@ export function sqlerp<T extends quat>(
   c: ReadonlyQuat,
   d: ReadonlyQuat,
   t: number,
-): T {
+): Out<T, quat> {
   // p = slerp(a, d, t), stored as float32
   const ax = a[0];
   const ay = a[1];
@@ -765,7 +765,12 @@ let axesMatrix: Float32Array | undefined;
  * @param up the local "up" direction
  * @returns out
  */
-export function setAxes<T extends quat>(out: T, view: ReadonlyVec3, right: ReadonlyVec3, up: ReadonlyVec3): T {
+export function setAxes<T extends quat>(
+  out: T,
+  view: ReadonlyVec3,
+  right: ReadonlyVec3,
+  up: ReadonlyVec3,
+): Out<T, quat> {
   let m = axesMatrix;
   if (m === undefined) {
     m = new Float32Array(9);

@@ -3,6 +3,41 @@
  * gl-matrix compiles unchanged. Each mutable type accepts a tuple of the right
  * length or any indexed collection of numbers (Float32Array, Float64Array,
  * number[]); the Readonly variants are what functions take as inputs.
+ *
+ * ## The `out` pattern (every function that writes into an `out` argument follows it)
+ *
+ * ```ts
+ * export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
+ *   …
+ *   return out;
+ * }
+ * ```
+ *
+ * - The type parameter is constrained by gl-matrix's mutable type (`vec3`, `mat4`, …), or by
+ *   `Float32Array` where only that is accepted (batch).
+ * - The return type is {@link Out}`<T, V>` with `V` the type gl-matrix 3.4.4 declares as the
+ *   result (the same type as the constraint); `| null` where the function can fail.
+ *   A function returning several outs returns a tuple of `Out`s (`mat2.LDU`).
+ * - Inputs are the Readonly types, so readonly tuples and `as const` arrays are accepted.
+ *
+ * What a caller gets back, by the type of the `out` it passes:
+ *
+ * | out | result |
+ * |---|---|
+ * | `Float32Array`, `Float64Array`, a subclass, any other non-array collection | the same type |
+ * | gl-matrix's own type (`vec3`, a `create()` result) | `vec3` |
+ * | `[]`, another tuple that is not a `vec3` (`[0, 0]`), `never[]` | `vec3`, gl-matrix's type |
+ * | a tuple that is a `vec3` (`[0, 0, 0]`, `[number, number, number]`) | the same tuple |
+ * | `number[]`, `any[]` (`new Array(16)`) | the same array type |
+ *
+ * Why: with a plain `T` result, `vec3.add([], a, b)` infers `T = []`, the empty tuple, and
+ * indexing the result is an error (TS2493) where gl-matrix's declarations give `vec3`.
+ * A conditional return type rather than an overload pair keeps one signature per function
+ * (one doc comment, one entry in the API docs, `Parameters<>`/`ReturnType<>` and callbacks
+ * see the single signature). It is written non-distributively (`[T] extends […]`), so that
+ * `return out` type-checks in the implementation and in generic code; there a call's
+ * result is the deferred `Out<T, vec3>`, assignable to `vec3` but not to `T`: a generic
+ * wrapper that must return `T` returns `out` itself.
  * @module types
  */
 
@@ -78,3 +113,19 @@ export type ReadonlyVec2 = readonly [number, number] | IndexedCollection;
 export type ReadonlyVec3 = readonly [number, number, number] | IndexedCollection;
 /** A 4D vector `[x, y, z, w]`. As a type: an input the function only reads. */
 export type ReadonlyVec4 = readonly [number, number, number, number] | IndexedCollection;
+
+/**
+ * The result type of a function that writes into `out: T` and whose gl-matrix 3.4.4
+ * declaration returns `V`: `T` itself, except where `T` would be less useful than `V`
+ * (an array literal such as `[]`, inferred as a tuple that is not a `V`, or `never[]`).
+ * See the table at the top of this module.
+ */
+export type Out<T extends IndexedCollection, V> = [T] extends [readonly unknown[]]
+  ? number extends T["length"]
+    ? [T[number]] extends [never]
+      ? V
+      : T
+    : [T] extends [Extract<V, readonly unknown[]>]
+      ? T
+      : V
+  : T;

@@ -6,7 +6,7 @@
  */
 import * as glMatrix from "./common.js";
 import { nearlyEqual } from "./internal.js";
-import type { IndexedCollection, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "./types.js";
+import type { IndexedCollection, Out, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "./types.js";
 
 /**
  * Creates a new vector `[0, 0, 0]`, of the current {@link glMatrix.ARRAY_TYPE}.
@@ -68,7 +68,7 @@ export function fromValues(x: number, y: number, z: number): vec3 {
  * @param a the source vector
  * @returns out
  */
-export function copy<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function copy<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -83,7 +83,7 @@ export function copy<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param z Z component
  * @returns out
  */
-export function set<T extends vec3>(out: T, x: number, y: number, z: number): T {
+export function set<T extends vec3>(out: T, x: number, y: number, z: number): Out<T, vec3> {
   out[0] = x;
   out[1] = y;
   out[2] = z;
@@ -97,7 +97,7 @@ export function set<T extends vec3>(out: T, x: number, y: number, z: number): T 
  * @param b the second operand
  * @returns out
  */
-export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -111,7 +111,7 @@ export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T
  * @param b the second operand
  * @returns out
  */
-export function subtract<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function subtract<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -125,7 +125,7 @@ export function subtract<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function multiply<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] * b[0];
   out[1] = a[1] * b[1];
   out[2] = a[2] * b[2];
@@ -139,7 +139,7 @@ export function multiply<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec
  * @param b the divisor
  * @returns out
  */
-export function divide<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function divide<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] / b[0];
   out[1] = a[1] / b[1];
   out[2] = a[2] / b[2];
@@ -152,7 +152,7 @@ export function divide<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3)
  * @param a vector to ceil
  * @returns out
  */
-export function ceil<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function ceil<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.ceil(a[0]);
   out[1] = Math.ceil(a[1]);
   out[2] = Math.ceil(a[2]);
@@ -165,7 +165,7 @@ export function ceil<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param a vector to floor
  * @returns out
  */
-export function floor<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function floor<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.floor(a[0]);
   out[1] = Math.floor(a[1]);
   out[2] = Math.floor(a[2]);
@@ -179,7 +179,7 @@ export function floor<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param b the second operand
  * @returns out
  */
-export function min<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function min<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.min(a[0], b[0]);
   out[1] = Math.min(a[1], b[1]);
   out[2] = Math.min(a[2], b[2]);
@@ -193,7 +193,7 @@ export function min<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T
  * @param b the second operand
  * @returns out
  */
-export function max<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function max<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.max(a[0], b[0]);
   out[1] = Math.max(a[1], b[1]);
   out[2] = Math.max(a[2], b[2]);
@@ -206,7 +206,7 @@ export function max<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T
  * @param a vector to round
  * @returns out
  */
-export function round<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function round<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = glMatrix.round(a[0]);
   out[1] = glMatrix.round(a[1]);
   out[2] = glMatrix.round(a[2]);
@@ -220,7 +220,7 @@ export function round<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param b the factor
  * @returns out
  */
-export function scale<T extends vec3>(out: T, a: ReadonlyVec3, b: number): T {
+export function scale<T extends vec3>(out: T, a: ReadonlyVec3, b: number): Out<T, vec3> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -235,7 +235,7 @@ export function scale<T extends vec3>(out: T, a: ReadonlyVec3, b: number): T {
  * @param scale the factor applied to `b` before adding
  * @returns out
  */
-export function scaleAndAdd<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, scale: number): T {
+export function scaleAndAdd<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, scale: number): Out<T, vec3> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;
@@ -286,7 +286,7 @@ export function squaredLength(a: ReadonlyVec3): number {
  * @param a vector to negate
  * @returns out
  */
-export function negate<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function negate<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = -a[0];
   out[1] = -a[1];
   out[2] = -a[2];
@@ -299,7 +299,7 @@ export function negate<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param a vector to invert
  * @returns out
  */
-export function inverse<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function inverse<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = 1.0 / a[0];
   out[1] = 1.0 / a[1];
   out[2] = 1.0 / a[2];
@@ -314,7 +314,7 @@ export function inverse<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param a vector to normalize
  * @returns out
  */
-export function normalize<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function normalize<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -345,7 +345,7 @@ export function dot(a: ReadonlyVec3, b: ReadonlyVec3): number {
  * @param b the second operand
  * @returns out
  */
-export function cross<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function cross<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -366,7 +366,7 @@ export function cross<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3):
  * @param t interpolation parameter
  * @returns out
  */
-export function lerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): T {
+export function lerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): Out<T, vec3> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -388,7 +388,7 @@ export function lerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t
  * @param t interpolation parameter
  * @returns out
  */
-export function slerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): T {
+export function slerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): Out<T, vec3> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -423,7 +423,7 @@ export function hermite<T extends vec3>(
   c: ReadonlyVec3,
   d: ReadonlyVec3,
   t: number,
-): T {
+): Out<T, vec3> {
   const factorTimes2 = t * t;
   const factor1 = factorTimes2 * (2 * t - 3) + 1;
   const factor2 = factorTimes2 * (t - 2) + t;
@@ -465,7 +465,7 @@ export function bezier<T extends vec3>(
   c: ReadonlyVec3,
   d: ReadonlyVec3,
   t: number,
-): T {
+): Out<T, vec3> {
   const inverseFactor = 1 - t;
   const inverseFactorTimesTwo = inverseFactor * inverseFactor;
   const factorTimes2 = t * t;
@@ -498,7 +498,7 @@ export function bezier<T extends vec3>(
  * @param scale the length of the result; 1 by default (a negative scale gives length |scale|)
  * @returns out
  */
-export function random<T extends vec3>(out: T, scale?: number): T {
+export function random<T extends vec3>(out: T, scale?: number): Out<T, vec3> {
   // not a default parameter: that would make random.length 1, gl-matrix's is 2
   if (scale === undefined) scale = 1.0;
   const r = glMatrix.RANDOM() * 2.0 * Math.PI;
@@ -519,7 +519,7 @@ export function random<T extends vec3>(out: T, scale?: number): T {
  * @param m the column-major 4×4 matrix
  * @returns out
  */
-export function transformMat4<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat4): T {
+export function transformMat4<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat4): Out<T, vec3> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -538,7 +538,7 @@ export function transformMat4<T extends vec3>(out: T, a: ReadonlyVec3, m: Readon
  * @param m the column-major 3×3 matrix
  * @returns out
  */
-export function transformMat3<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat3): T {
+export function transformMat3<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat3): Out<T, vec3> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -558,7 +558,7 @@ export function transformMat3<T extends vec3>(out: T, a: ReadonlyVec3, m: Readon
  * @param q the unit quaternion `[x, y, z, w]`
  * @returns out
  */
-export function transformQuat<T extends vec3>(out: T, a: ReadonlyVec3, q: ReadonlyQuat): T {
+export function transformQuat<T extends vec3>(out: T, a: ReadonlyVec3, q: ReadonlyQuat): Out<T, vec3> {
   const qx = q[0];
   const qy = q[1];
   const qz = q[2];
@@ -589,7 +589,7 @@ export function transformQuat<T extends vec3>(out: T, a: ReadonlyVec3, q: Readon
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateX<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): T {
+export function rotateX<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): Out<T, vec3> {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
@@ -613,7 +613,7 @@ export function rotateX<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateY<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): T {
+export function rotateY<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): Out<T, vec3> {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
@@ -637,7 +637,7 @@ export function rotateY<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateZ<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): T {
+export function rotateZ<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): Out<T, vec3> {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
@@ -676,7 +676,7 @@ export function angle(a: ReadonlyVec3, b: ReadonlyVec3): number {
  * @param out the receiving vector
  * @returns out
  */
-export function zero<T extends vec3>(out: T): T {
+export function zero<T extends vec3>(out: T): Out<T, vec3> {
   out[0] = 0.0;
   out[1] = 0.0;
   out[2] = 0.0;
@@ -764,7 +764,7 @@ export function forEach<A extends IndexedCollection, U>(
   count: number,
   fn: (out: vec3, a: vec3, arg: U) => unknown,
   arg?: U,
-): A {
+): Out<A, IndexedCollection> {
   if (scratch === undefined) scratch = new Float32Array(3);
   const vec = scratch;
   if (!stride) stride = 3;

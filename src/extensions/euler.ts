@@ -4,7 +4,7 @@
  * @module
  * @internal
  */
-import type { vec3 } from "../types.js";
+import type { Out, vec3 } from "../types.js";
 
 /**
  * `|cot p|` at or below which the extraction applies the gimbal-lock rule of eq. 30: pitch
@@ -33,7 +33,7 @@ export function headingPitchRollFromEntries<V extends vec3>(
   e13: number,
   e23: number,
   e33: number,
-): V {
+): Out<V, vec3> {
   const cp = Math.sqrt(e31 * e31 + e33 * e33);
   let h: number;
   let p: number;

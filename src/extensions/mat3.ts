@@ -4,7 +4,7 @@
  * 3×3 here means a 3D linear map (as `mat3.fromQuat`), column-major, `p' = E · p`.
  * @module
  */
-import type { mat3, ReadonlyMat3, vec3 } from "../types.js";
+import type { mat3, Out, ReadonlyMat3, vec3 } from "../types.js";
 import { headingPitchRollFromEntries } from "./euler.js";
 
 /**
@@ -20,7 +20,12 @@ import { headingPitchRollFromEntries } from "./euler.js";
  * @returns out
  * @group Lecture extensions
  */
-export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pitch: number, roll: number): T {
+export function fromHeadingPitchRoll<T extends mat3>(
+  out: T,
+  heading: number,
+  pitch: number,
+  roll: number,
+): Out<T, mat3> {
   const ch = Math.cos(heading);
   const sh = Math.sin(heading);
   const cp = Math.cos(pitch);
@@ -55,6 +60,6 @@ export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pi
  * @returns out
  * @group Lecture extensions
  */
-export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat3): V {
+export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat3): Out<V, vec3> {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[5], m[6], m[7], m[8]);
 }

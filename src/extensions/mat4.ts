@@ -8,7 +8,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import type { mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { mat4, Out, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { headingPitchRollFromEntries } from "./euler.js";
 
 /** Writes the affine matrix with linear part (row-major arguments) r and translation t. */
@@ -45,7 +45,7 @@ export function fromRotationAboutLine<T extends mat4>(
   p1: ReadonlyVec3,
   p2: ReadonlyVec3,
   rad: number,
-): T | null {
+): Out<T, mat4> | null {
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
@@ -88,7 +88,7 @@ export function fromRotationAboutLine<T extends mat4>(
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points)
  * @group Lecture extensions
  */
-export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): T | null {
+export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): Out<T, mat4> | null {
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
@@ -134,7 +134,7 @@ export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: Re
  * @returns out
  * @group Lecture extensions
  */
-export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, point: ReadonlyVec3): T {
+export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, point: ReadonlyVec3): Out<T, mat4> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -181,7 +181,7 @@ export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, poin
  * @returns out
  * @group Lecture extensions
  */
-export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
+export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): Out<T, mat4> {
   const py = point[1];
   const pz = point[2];
   const s = Math.sin(rad);
@@ -203,7 +203,7 @@ export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @returns out
  * @group Lecture extensions
  */
-export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
+export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): Out<T, mat4> {
   const px = point[0];
   const pz = point[2];
   const s = Math.sin(rad);
@@ -225,7 +225,7 @@ export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @returns out
  * @group Lecture extensions
  */
-export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
+export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): Out<T, mat4> {
   const px = point[0];
   const py = point[1];
   const s = Math.sin(rad);
@@ -248,7 +248,7 @@ export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @returns out
  * @group Lecture extensions
  */
-export function fromScalingAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, scale: ReadonlyVec3): T {
+export function fromScalingAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, scale: ReadonlyVec3): Out<T, mat4> {
   const sx = scale[0];
   const sy = scale[1];
   const sz = scale[2];
@@ -274,7 +274,7 @@ export function fromInverseScalingAboutPoint<T extends mat4>(
   out: T,
   point: ReadonlyVec3,
   scale: ReadonlyVec3,
-): T | null {
+): Out<T, mat4> | null {
   const ix = 1 / scale[0];
   const iy = 1 / scale[1];
   const iz = 1 / scale[2];
@@ -293,7 +293,7 @@ export function fromInverseScalingAboutPoint<T extends mat4>(
  * @returns out
  * @group Lecture extensions
  */
-export function fromReflectionXY<T extends mat4>(out: T): T {
+export function fromReflectionXY<T extends mat4>(out: T): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, 0, 0,
@@ -308,7 +308,7 @@ export function fromReflectionXY<T extends mat4>(out: T): T {
  * @returns out
  * @group Lecture extensions
  */
-export function fromReflectionYZ<T extends mat4>(out: T): T {
+export function fromReflectionYZ<T extends mat4>(out: T): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     -1, 0, 0, 0,
@@ -323,7 +323,7 @@ export function fromReflectionYZ<T extends mat4>(out: T): T {
  * @returns out
  * @group Lecture extensions
  */
-export function fromReflectionXZ<T extends mat4>(out: T): T {
+export function fromReflectionXZ<T extends mat4>(out: T): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, 0, 0,
@@ -343,7 +343,11 @@ export function fromReflectionXZ<T extends mat4>(out: T): T {
  * @returns out, or null if |normal| < glMatrix.EPSILON (no plane)
  * @group Lecture extensions
  */
-export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec3, normal: ReadonlyVec3): T | null {
+export function fromReflectionInPlane<T extends mat4>(
+  out: T,
+  point: ReadonlyVec3,
+  normal: ReadonlyVec3,
+): Out<T, mat4> | null {
   let nx = normal[0];
   let ny = normal[1];
   let nz = normal[2];
@@ -371,7 +375,11 @@ export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points: no line)
  * @group Lecture extensions
  */
-export function fromReflectionAboutLine<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): T | null {
+export function fromReflectionAboutLine<T extends mat4>(
+  out: T,
+  p1: ReadonlyVec3,
+  p2: ReadonlyVec3,
+): Out<T, mat4> | null {
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
@@ -408,7 +416,7 @@ export function fromReflectionAboutLine<T extends mat4>(out: T, p1: ReadonlyVec3
  * @returns out
  * @group Lecture extensions
  */
-export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: number, zRef: number): T {
+export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: number, zRef: number): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, lambdaX, -lambdaX * zRef,
@@ -427,7 +435,7 @@ export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: num
  * @returns out
  * @group Lecture extensions
  */
-export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: number, xRef: number): T {
+export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: number, xRef: number): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, 0, 0,
@@ -446,7 +454,7 @@ export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: num
  * @returns out
  * @group Lecture extensions
  */
-export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: number, yRef: number): T {
+export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: number, yRef: number): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, lambdaX, 0, -lambdaX * yRef,
@@ -467,7 +475,12 @@ export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: num
  * @returns out
  * @group Lecture extensions
  */
-export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pitch: number, roll: number): T {
+export function fromHeadingPitchRoll<T extends mat4>(
+  out: T,
+  heading: number,
+  pitch: number,
+  roll: number,
+): Out<T, mat4> {
   const ch = Math.cos(heading);
   const sh = Math.sin(heading);
   const cp = Math.cos(pitch);
@@ -494,6 +507,6 @@ export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pi
  * @returns out
  * @group Lecture extensions
  */
-export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat4): V {
+export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat4): Out<V, vec3> {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[6], m[8], m[9], m[10]);
 }

@@ -7,7 +7,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { Out, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { headingPitchRollFromEntries } from "./euler.js";
 
 /**
@@ -34,7 +34,7 @@ export function fromRotationAboutLine<T extends quat>(
   p1: ReadonlyVec3,
   p2: ReadonlyVec3,
   rad: number,
-): T | null {
+): Out<T, quat> | null {
   const a = p2[0] - p1[0];
   const b = p2[1] - p1[1];
   const c = p2[2] - p1[2];
@@ -63,7 +63,12 @@ export function fromRotationAboutLine<T extends quat>(
  * @returns out (unit)
  * @group Lecture extensions
  */
-export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pitch: number, roll: number): T {
+export function fromHeadingPitchRoll<T extends quat>(
+  out: T,
+  heading: number,
+  pitch: number,
+  roll: number,
+): Out<T, quat> {
   const h = heading * 0.5;
   const p = pitch * 0.5;
   const r = roll * 0.5;
@@ -91,7 +96,7 @@ export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pi
  * @returns out
  * @group Lecture extensions
  */
-export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V {
+export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): Out<V, vec3> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -124,7 +129,7 @@ export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V 
  * @returns out, or null if a is zero (no inverse)
  * @group Lecture extensions
  */
-export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T | null {
+export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): Out<T, quat> | null {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -184,7 +189,7 @@ export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
  * @returns out (unit), or null if a or b is the zero vector (no direction)
  * @group Lecture extensions
  */
-export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T | null {
+export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, quat> | null {
   let ax = a[0];
   let ay = a[1];
   let az = a[2];
@@ -249,7 +254,7 @@ export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: Read
  * @returns out (unit unless zero, see above)
  * @group Lecture extensions
  */
-export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
+export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
