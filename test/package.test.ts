@@ -311,6 +311,12 @@ describe("the script-tag bundle", () => {
   });
 });
 
+/**
+ * Fixtures of issue 16 written as gl-matrix code (`[]` and the other out idioms), compiled
+ * against glmx and against gl-matrix; types/out-types.generated.ts is glmx only.
+ */
+const ISSUE_16_FIXTURES = ["types/issue-16.ts", "types/idioms.generated.ts"];
+
 describe("TypeScript against the installed package", () => {
   const fixtures = join(repo, "test/types");
   const options = (module: string, moduleResolution: string) => ({
@@ -346,7 +352,7 @@ describe("TypeScript against the installed package", () => {
   });
 
   it.each(Object.keys(modes))("compiles the fixtures, strict, under moduleResolution %s", (mode) => {
-    const files = ["types/root.ts", "types/subpaths.ts"];
+    const files = ["types/root.ts", "types/subpaths.ts", ...ISSUE_16_FIXTURES, "types/out-types.generated.ts"];
     if (mode === "node16") files.push("types/require.cts");
     compile(consumer, mode, modes[mode as keyof typeof modes], files);
   });
@@ -373,16 +379,23 @@ describe("TypeScript against the installed package", () => {
     compile(consumer, "guide-batch", modes.bundler, ["types/guide-batch.ts"]);
   });
 
-  it.each(["bundler", "node16"])("compiles the same root fixture against gl-matrix's own types (%s)", (mode) => {
-    const dir = join(work, "gl-matrix-consumer");
-    if (!existsSync(dir)) {
-      mkdirSync(join(dir, "node_modules"), { recursive: true });
-      writeFileSync(join(dir, "package.json"), JSON.stringify({ name: "gl", private: true, type: "module" }));
-      symlinkSync(join(repo, "node_modules/gl-matrix"), join(dir, "node_modules/gl-matrix"), "dir");
-      const text = readFileSync(join(fixtures, "root.ts"), "utf8");
-      expect(text).toContain('from "glmx";');
-      writeFileSync(join(dir, "root.ts"), text.replace('from "glmx";', 'from "gl-matrix";'));
-    }
-    compile(dir, mode, modes[mode as keyof typeof modes], ["root.ts"]);
-  });
+  it.each(["bundler", "node16"])(
+    "compiles the same gl-matrix-style fixtures against gl-matrix's own types (%s)",
+    (mode) => {
+      const dir = join(work, "gl-matrix-consumer");
+      const files = ["types/root.ts", ...ISSUE_16_FIXTURES];
+      if (!existsSync(dir)) {
+        mkdirSync(join(dir, "node_modules"), { recursive: true });
+        mkdirSync(join(dir, "types"));
+        writeFileSync(join(dir, "package.json"), JSON.stringify({ name: "gl", private: true, type: "module" }));
+        symlinkSync(join(repo, "node_modules/gl-matrix"), join(dir, "node_modules/gl-matrix"), "dir");
+        for (const file of files) {
+          const text = readFileSync(join(repo, "test", file), "utf8");
+          expect(text).toContain('from "glmx";');
+          writeFileSync(join(dir, file), text.replace('from "glmx";', 'from "gl-matrix";'));
+        }
+      }
+      compile(dir, mode, modes[mode as keyof typeof modes], files);
+    },
+  );
 });

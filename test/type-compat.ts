@@ -55,3 +55,55 @@ export const sameTypeNames: [
   Same<gl.ReadonlyQuat, glmx.ReadonlyQuat>,
   Same<gl.ReadonlyVec3, glmx.ReadonlyVec3>,
 ] = [true, true, true, true, true, true, true, true, true, true, true, true];
+
+// No function anywhere in glmx (gl-matrix's namespaces, the lecture extensions, batch, and
+// whatever a namespace exports next, classes' static methods included) infers
+// the empty tuple from a `[]` argument. The functions are found from the module's exports:
+// given `[]` in one parameter and its declared types in the others, a function fails the
+// check if its result is an empty tuple (or null, or a tuple holding one): TypeScript infers the
+// type parameters of a generic function from the parameter list it is compared with.
+
+/** Parameter list P with `[]` in position I. */
+type EmptyAt<P extends readonly unknown[], I extends string> = { [K in keyof P]: K extends I ? [] : P[K] };
+/** What a function returns when it has inferred `[]` as an out type: `[]`, or a tuple holding one (mat2.LDU). */
+type EmptyResult =
+  | readonly []
+  | readonly [readonly [], ...unknown[]]
+  | readonly [unknown, readonly [], ...unknown[]]
+  | readonly [unknown, unknown, readonly [], ...unknown[]]
+  | readonly [unknown, unknown, unknown, readonly [], ...unknown[]]
+  | null;
+/** `"path (argument i)"` for each parameter i of F where `[]` gives an empty-tuple result. */
+type InfersEmpty<F extends Fn, Path extends string> =
+  Parameters<F> extends infer P extends readonly unknown[]
+    ? {
+        [I in keyof P & `${number}`]: [] extends P[I]
+          ? F extends (...args: EmptyAt<P, I>) => EmptyResult
+            ? `${Path} (argument ${I})`
+            : never
+          : never;
+      }[keyof P & `${number}`]
+    : never;
+/**
+ * InfersEmpty over every function reachable from M through at most three property steps,
+ * not through `prototype` (instance methods; and glMatrix.ARRAY_TYPE is Array's constructor).
+ */
+type EmptyAnywhere<M, Path extends string, Depth extends unknown[] = []> = {
+  [K in Exclude<keyof M & string, "prototype">]: M[K] extends Fn
+    ? InfersEmpty<M[K], `${Path}.${K}`>
+    : M[K] extends object
+      ? Depth["length"] extends 3
+        ? never
+        : EmptyAnywhere<M[K], `${Path}.${K}`, [...Depth, unknown]>
+      : never;
+}[Exclude<keyof M & string, "prototype">];
+export type NoEmptyTuples = None<EmptyAnywhere<typeof glmx, "glmx">>;
+
+// The check can fail: it finds the functions typed as glmx's were before issue 16.
+declare function plainOut<T extends glmx.vec3>(out: T, a: glmx.ReadonlyVec3): T;
+declare function plainOuts<A extends glmx.mat2, B extends glmx.mat2>(a: A, b: B, m: glmx.ReadonlyMat2): [A, B];
+type Control = { ns: { plainOut: typeof plainOut; plainOuts: typeof plainOuts; copy: typeof glmx.vec3.copy } };
+export const controlFound: Same<
+  EmptyAnywhere<Control, "control">,
+  "control.ns.plainOut (argument 0)" | "control.ns.plainOuts (argument 0)" | "control.ns.plainOuts (argument 1)"
+> = true;
