@@ -1,7 +1,7 @@
 /**
  * Tests what ships: `npm pack`, install the tarball into a temporary project, then use it
  * the way consumers do, each in a child process or a vm context of its own:
- * ESM root and subpaths, CJS root and subpaths, the script-tag bundle (against
+ * ESM root and subpaths, CJS root and subpaths, the script-tag files (against
  * gl-matrix-min.js run the same way), TypeScript fixtures (test/types/) compiled against
  * the installed declarations, publint and arethetypeswrong on the tarball.
  */
@@ -22,6 +22,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import vm from "node:vm";
+import { gzipSync } from "node:zlib";
 import * as gl from "gl-matrix";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 
@@ -270,10 +271,10 @@ function checkNode(out: Record<string, unknown>, mat4File: string): void {
   expect(out.batch, "batch.transformPoints by a translation").toEqual([2, 4, 6, 0, 2, 3.5]);
 }
 
-/** The script-tag bundle named by `unpkg` and gl-matrix-min.js, each run in its own vm context. */
-function scriptTag(file: string): { context: vm.Context; results: string } {
+/** Script-tag files run one after the other in one vm context of their own, then RESULTS on its glMatrix. */
+function scriptTag(...files: string[]): { context: vm.Context; results: string } {
   const context = vm.createContext({});
-  vm.runInContext(readFileSync(file, "utf8"), context, { filename: file });
+  for (const file of files) vm.runInContext(readFileSync(file, "utf8"), context, { filename: file });
   return { context, results: vm.runInContext(`(${RESULTS})(glMatrix)`, context) };
 }
 let glMatrixMinCache: ReturnType<typeof scriptTag> | undefined;
@@ -281,26 +282,31 @@ function glMatrixMin() {
   glMatrixMinCache ??= scriptTag(join(repo, "node_modules/gl-matrix/gl-matrix-min.js"));
   return glMatrixMinCache;
 }
+/** The installed package's script-tag files: the one `unpkg` names, and batch's, which goes after it. */
+function scriptFiles(): { main: string; batch: string } {
+  const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
+  return { main: join(installed, pkg.unpkg), batch: join(installed, "dist/glmx-batch.min.js") };
+}
+const gzipped = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
+const globals = (c: vm.Context) => vm.runInContext("Object.keys(globalThis)", c) as string[];
+const keys = (c: vm.Context, path: string) => vm.runInContext(`Object.keys(${path})`, c) as string[];
 
-describe("the script-tag bundle", () => {
-  it("is what package.json names in unpkg and jsdelivr, and is minified", () => {
+describe("the script-tag files", () => {
+  it("the main one is what package.json names in unpkg and jsdelivr, and both are minified", () => {
     const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
     expect(pkg.unpkg).toBe(pkg.jsdelivr);
-    const text = readFileSync(join(installed, pkg.unpkg), "utf8");
-    expect(text.split("\n").length).toBeLessThan(10);
+    for (const file of Object.values(scriptFiles())) {
+      expect(readFileSync(file, "utf8").split("\n").length, file).toBeLessThan(10);
+    }
   });
 
-  it("defines the global glMatrix with gl-matrix-min.js's namespaces plus batch, and nothing else", () => {
-    const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
-    const ours = scriptTag(join(installed, pkg.unpkg));
+  it("the main one defines the global glMatrix with exactly gl-matrix-min.js's namespaces and results", () => {
+    const ours = scriptTag(scriptFiles().main);
     const theirs = glMatrixMin();
-    const globals = (c: vm.Context) => vm.runInContext("Object.keys(globalThis)", c) as string[];
     expect(globals(ours.context)).toEqual(["glMatrix"]);
     expect(globals(theirs.context)).toEqual(["glMatrix"]);
-    const keys = (c: vm.Context, path: string) => vm.runInContext(`Object.keys(${path})`, c) as string[];
-    const ourKeys = [...keys(ours.context, "glMatrix")].sort();
     const theirKeys = [...keys(theirs.context, "glMatrix")].sort();
-    expect(ourKeys).toEqual([...theirKeys, "batch"].sort());
+    expect([...keys(ours.context, "glMatrix")].sort()).toEqual(theirKeys);
     for (const ns of theirKeys) {
       const mine = keys(ours.context, `glMatrix.${ns}`);
       const missing = keys(theirs.context, `glMatrix.${ns}`).filter((k) => !mine.includes(k));
@@ -308,6 +314,33 @@ describe("the script-tag bundle", () => {
     }
     expect(vm.runInContext("glMatrix.glMatrix.ARRAY_TYPE === Float32Array", ours.context)).toBe(true);
     expect(ours.results).toBe(theirs.results);
+  });
+
+  it("the batch one, loaded after it, adds glMatrix.batch and nothing else; alone, it says what to load first", () => {
+    const { main, batch } = scriptFiles();
+    const both = scriptTag(main, batch);
+    expect(globals(both.context)).toEqual(["glMatrix"]);
+    expect([...keys(both.context, "glMatrix")].sort()).toEqual(
+      [...keys(glMatrixMin().context, "glMatrix"), "batch"].sort(),
+    );
+    expect(both.results).toBe(glMatrixMin().results);
+    const moved = vm.runInContext(
+      "Array.from(glMatrix.batch.transformPoints(new Float32Array(6), new Float32Array([1, 2, 3, -1, 0, 0.5]), glMatrix.mat4.fromTranslation(glMatrix.mat4.create(), [1, 2, 3])))",
+      both.context,
+    );
+    expect(moved, "batch.transformPoints by a translation").toEqual([2, 4, 6, 0, 2, 3.5]);
+    expect(() => scriptTag(batch)).toThrow(/load glmx\.min\.js before it/);
+  });
+
+  it("the main one stays ≤ 16.5 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
+    const { main, batch } = scriptFiles();
+    const sizes = {
+      main: gzipped(main),
+      batch: gzipped(batch),
+      glMatrixMin: gzipped(join(repo, "node_modules/gl-matrix/gl-matrix-min.js")),
+    };
+    console.log(`script-tag files, gzip -9: ${JSON.stringify(sizes)}`);
+    expect(sizes.main).toBeLessThanOrEqual(16_500);
   });
 });
 

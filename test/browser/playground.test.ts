@@ -1,5 +1,5 @@
 /**
- * The playground in a real browser: Debian's Chromium (/usr/bin/chromium), headless,
+ * The playground in a real browser: the pinned Chromium of test/browser/chromium.ts, headless,
  * driven by playwright-core. Builds docs/playground/dist, serves docs/ on a free port,
  * and checks the page against glmx computed here, from src.
  */
@@ -15,17 +15,8 @@ import * as glMatrix from "../../src/common.js";
 import * as mat4 from "../../src/mat4.js";
 import * as quat from "../../src/quat.js";
 import type { mat4 as Mat4 } from "../../src/types.js";
+import { browserLaunchOptions } from "./chromium.js";
 
-const CHROMIUM = "/usr/bin/chromium";
-const ARGS = [
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-  "--no-first-run",
-  "--disable-quic",
-];
 const RESULTS = fileURLToPath(new URL("../../test-results", import.meta.url));
 const rad = glMatrix.toRadian;
 
@@ -35,20 +26,13 @@ let profile: string;
 let base: string;
 
 beforeAll(async () => {
-  if (!existsSync(CHROMIUM)) {
-    throw new Error(
-      `Chromium is missing at ${CHROMIUM}: the playground's browser tests need it. ` +
-        "Install it with `apt-get install -y chromium` (.ci/run does this).",
-    );
-  }
   await buildPlayground();
   server = await serve({ port: 0 });
   base = `${server.url}playground/`;
   profile = mkdtempSync(join(tmpdir(), "glmx-chromium-"));
   context = await chromium.launchPersistentContext(profile, {
-    executablePath: CHROMIUM,
+    ...(await browserLaunchOptions()),
     headless: true,
-    args: ARGS,
     viewport: { width: 1440, height: 900 },
   });
 });
