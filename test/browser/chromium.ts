@@ -3,6 +3,11 @@
  * `@sparticuz/chromium` ships inside its npm tarball, so `npm ci` is the whole set-up on
  * Linux x64 and every machine tests the same build. `GLMX_CHROMIUM=/path/to/chrome` picks
  * another one (macOS, Windows, Linux on ARM, where that binary cannot run).
+ *
+ * Pinned at 143.0.0 (Chromium 143) on purpose: it is the newest release whose package.json
+ * accepts Node 20, the project's Node, so `npm ci` gives no EBADENGINE warning and works with
+ * `engine-strict`. Later releases (153.0.0 and up) ask for Node ≥ 22.17. 143 renders WebGL 2
+ * and gives a WebGPU adapter and device on SwiftShader here, which is all the tests need.
  */
 import { spawnSync } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, renameSync, rmSync } from "node:fs";
