@@ -5,8 +5,8 @@
 //                                     same text must compile against glmx and against gl-matrix
 //   test/types/out-types.generated.ts every glmx export that takes an out (from glmx's module
 //                                     exports: gl-matrix's, the lecture extensions, batch, and
-//                                     whatever lands next): typed arrays, subclasses, number[]
-//                                     and tuples keep their type; glmx-only functions get the
+//                                     whatever lands next): Float32Array, Float64Array and a
+//                                     subclass keep their type; glmx-only functions get the
 //                                     idioms too
 // Arguments come from glmx's parameter types: a parameter typed by a type parameter (`out: T`)
 // or by a mutable gl-matrix type is an out. test/type-tests-generated.test.ts checks that the
@@ -250,29 +250,20 @@ function glmxOutFunctions() {
   return list;
 }
 
-/** The types that an out keeps: [label, key, expression for n elements, the kept type]. */
+/** The outs whose type the result keeps: [label, key, expression for n elements, the kept type]. */
 const KEPT = [
-  ["a Float32Array", "f32", (n) => `new Float32Array(${n})`, () => "Float32Array"],
-  ["a Float64Array", "f64", (n) => `new Float64Array(${n})`, () => "Float64Array"],
-  ["a subclass of Float32Array", "subclass", (n) => `new Vec(${n})`, () => "Vec"],
-  ["a number[] variable", "numbers", () => "NUMBERS", () => "number[]"],
-  [
-    "a tuple of the right length",
-    "tuple",
-    (n) => `[${Array(n).fill(0).join(", ")}]`,
-    (n) => `[${Array(n).fill("number").join(", ")}]`,
-  ],
+  ["a Float32Array", "f32", (n) => `new Float32Array(${n})`, "Float32Array"],
+  ["a Float64Array", "f64", (n) => `new Float64Array(${n})`, "Float64Array"],
+  ["a subclass of Float32Array", "subclass", (n) => `new Vec(${n})`, "Vec"],
 ];
 
 /** One function: `ns.name` given `kept`'s out in every out returns that out's type (none if it does not apply). */
 function keptBlock(f, kept) {
   const outs = f.params.slice(0, f.count).filter((p) => p.generic);
-  // Only Float32Arrays for batch; a literal for forEach's buffer is a number[], not a tuple.
-  const applies = (p) =>
-    kept[1] === "f32" || kept[1] === "subclass" || (arrays(p.type) && (kept[1] !== "tuple" || glType(p.type)));
-  if (!outs.every(applies)) return [];
+  // batch takes only Float32Arrays.
+  if (kept[1] === "f64" && outs.some((p) => !arrays(p.type))) return [];
   const args = f.params.slice(0, f.count).map((p) => (p.out ? kept[2](outLength(p.type, f.ns)) : input(p, f.ns)));
-  const types = outs.map((p) => kept[3](outLength(p.type, f.ns)));
+  const types = outs.map(() => kept[3]);
   const r = f.nullable ? "r!" : "r";
   const expected = f.name === "LDU" ? `[${types.join(", ")}]` : types[0];
   return [
@@ -289,7 +280,7 @@ function outTypesFile() {
   const fns = glmxOutFunctions();
   const lines = [
     HEADER(
-      "Every glmx export that takes an out: typed arrays, subclasses, number[] and tuples keep their type; the functions gl-matrix lacks (lecture extensions, batch) also get each out idiom of issue 16 with their declared result. glmx only.",
+      "Every glmx export that takes an out: Float32Array, Float64Array and a subclass keep their type; the functions gl-matrix lacks (lecture extensions, batch) also get each out idiom of issue 16 with their declared result. glmx only.",
     ),
     ...preamble("glmx").map((l) =>
       l.replace(
@@ -301,7 +292,6 @@ function outTypesFile() {
     "class Vec extends Float32Array {",
     '  readonly brand = "Vec";',
     "}",
-    "const NUMBERS: number[] = [];",
     "",
   ];
   for (const f of fns) {

@@ -24,20 +24,22 @@
  *
  * | out | result |
  * |---|---|
- * | `Float32Array`, `Float64Array`, a subclass, any other non-array collection | the same type |
+ * | `Float32Array`, `Float64Array`, a subclass, any other collection that is not an Array | the same type |
+ * | an Array: `[]`, `[0, 0, 0]`, `new Array(16)`, `number[]`, `any[]` | `vec3`, gl-matrix's type |
  * | gl-matrix's own type (`vec3`, a `create()` result) | `vec3` |
- * | `[]`, another tuple that is not a `vec3` (`[0, 0]`), `never[]` | `vec3`, gl-matrix's type |
- * | a tuple that is a `vec3` (`[0, 0, 0]`, `[number, number, number]`) | the same tuple |
- * | `number[]`, `any[]` (`new Array(16)`) | the same array type |
  *
  * Why: with a plain `T` result, `vec3.add([], a, b)` infers `T = []`, the empty tuple, and
  * indexing the result is an error (TS2493) where gl-matrix's declarations give `vec3`.
  * A conditional return type rather than an overload pair keeps one signature per function
- * (one doc comment, one entry in the API docs, `Parameters<>`/`ReturnType<>` and callbacks
- * see the single signature). It is written non-distributively (`[T] extends […]`), so that
- * `return out` type-checks in the implementation and in generic code; there a call's
- * result is the deferred `Out<T, vec3>`, assignable to `vec3` but not to `T`: a generic
- * wrapper that must return `T` returns `out` itself.
+ * (one doc comment, one entry in the API docs; `Parameters<>`, `ReturnType<>` and callbacks
+ * see that signature; a wrong argument gets one error, not "no overload matches"). Its cost,
+ * measured on the type fixtures of test/types/ (docs/switching.md): 8.5k type instantiations
+ * against 6.5k for overloads and 5k for a plain `T`. Arrays give exactly gl-matrix's type
+ * rather than keeping `number[]` or a tuple: keeping those tripled the instantiations.
+ * It is written non-distributively (`[T] extends […]`), so that `return out` type-checks in
+ * the implementation and in generic code; there a call's result is the deferred
+ * `Out<T, vec3>`, assignable to `vec3` but not to `T`: a generic wrapper that must return
+ * `T` returns `out` itself.
  * @module types
  */
 
@@ -116,16 +118,8 @@ export type ReadonlyVec4 = readonly [number, number, number, number] | IndexedCo
 
 /**
  * The result type of a function that writes into `out: T` and whose gl-matrix 3.4.4
- * declaration returns `V`: `T` itself, except where `T` would be less useful than `V`
- * (an array literal such as `[]`, inferred as a tuple that is not a `V`, or `never[]`).
+ * declaration returns `V`: `V` if `T` is an Array (`[]`, a tuple, `number[]`, `any[]`),
+ * else `T` itself (Float32Array, Float64Array, a subclass, gl-matrix's `V`).
  * See the table at the top of this module.
  */
-export type Out<T extends IndexedCollection, V> = [T] extends [readonly unknown[]]
-  ? number extends T["length"]
-    ? [T[number]] extends [never]
-      ? V
-      : T
-    : [T] extends [Extract<V, readonly unknown[]>]
-      ? T
-      : V
-  : T;
+export type Out<T extends IndexedCollection, V> = [T] extends [readonly unknown[]] ? V : T;
