@@ -5,7 +5,7 @@
  * gl-matrix-min.js run the same way), TypeScript fixtures (test/types/) compiled against
  * the installed declarations, publint and arethetypeswrong on the tarball.
  */
-import { execFileSync, spawnSync } from "node:child_process";
+import { spawnSync } from "node:child_process";
 import {
   cpSync,
   existsSync,
@@ -20,13 +20,12 @@ import {
 import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { fileURLToPath } from "node:url";
 import vm from "node:vm";
 import { gzipSync } from "node:zlib";
 import * as gl from "gl-matrix";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { pack, repo, run } from "./pack.js";
 
-const repo = fileURLToPath(new URL("..", import.meta.url));
 const require = createRequire(import.meta.url);
 const tsc = require.resolve("typescript/bin/tsc");
 
@@ -86,21 +85,14 @@ let tarball = "";
 let packed: { path: string }[] = [];
 let installed = "";
 
-function run(cmd: string, args: string[], cwd: string): string {
-  return execFileSync(cmd, args, { cwd, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
-}
-
 /** Runs `node file` in the consumer project and parses the JSON it prints. */
 function node(file: string): Record<string, unknown> {
   return JSON.parse(run(process.execPath, [file], consumer));
 }
 
 beforeAll(() => {
-  if (!existsSync(join(repo, "dist/esm/index.js"))) run(process.execPath, ["scripts/build.mjs"], repo);
   work = mkdtempSync(join(tmpdir(), "glmx-package-"));
-  const pack = JSON.parse(run("npm", ["pack", "--json", "--pack-destination", work, "--loglevel=error"], repo));
-  tarball = join(work, pack[0].filename);
-  packed = pack[0].files;
+  ({ tarball, files: packed } = pack(work));
   consumer = join(work, "consumer");
   mkdirSync(consumer);
   writeFileSync(join(consumer, "package.json"), JSON.stringify({ name: "consumer", private: true, type: "module" }));
