@@ -107,3 +107,11 @@ export const controlFound: Same<
   EmptyAnywhere<Control, "control">,
   "control.ns.plainOut (argument 0)" | "control.ns.plainOuts (argument 0)" | "control.ns.plainOuts (argument 1)"
 > = true;
+
+// In generic code a call's result is the deferred Out<T, vec3>: a vec3, not a T (return `out`).
+export function genericCaller<T extends glmx.vec3>(out: T, add: typeof glmx.vec3.add): [glmx.vec3, T] {
+  const sum: glmx.vec3 = add(out, out, out);
+  // @ts-expect-error Out<T, vec3> is not assignable to T
+  const same: T = add(out, out, out);
+  return [sum, same];
+}
