@@ -1113,3 +1113,6 @@ export function allocate(length: number): Float32Array {
   owners.set(view, { k, h: new Float32Array(buffer, 0, 16) });
   return view;
 }
+
+// Extensions for WebGPU: vec3s spread to WGSL's 16-byte array stride (docs/webgpu.md).
+export * from "./extensions/wgsl-batch.js";

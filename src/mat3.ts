@@ -807,3 +807,6 @@ export const sub = subtract;
 
 // Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
 export * from "./extensions/mat3.js";
+
+// Extensions beyond gl-matrix for WebGPU: WGSL's padded mat3x3<f32> (docs/webgpu.md).
+export * from "./extensions/wgsl.js";

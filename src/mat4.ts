@@ -2006,3 +2006,6 @@ export const sub = subtract;
 
 // Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
 export * from "./extensions/mat4.js";
+
+// Extensions beyond gl-matrix for WebGPU: the ZO frustum and reverse-Z (docs/webgpu.md).
+export * from "./extensions/webgpu.js";

@@ -3,6 +3,7 @@ import * as gl from "gl-matrix";
 import { describe, expect, it } from "vitest";
 import * as glMatrix from "../src/common.js";
 import * as mat3Extensions from "../src/extensions/mat3.js";
+import * as wgslExtensions from "../src/extensions/wgsl.js";
 import * as mat3 from "../src/mat3.js";
 import { unitQuat } from "./harness/kinds.js";
 import { describeNamespace, type Signatures } from "./harness/oracle.js";
@@ -48,7 +49,14 @@ const signatures: Signatures = {
 };
 
 writeSummaryAfterAll("mat3");
-describeNamespace("mat3", mat3, gl.mat3, signatures, [], Object.keys(mat3Extensions));
+describeNamespace(
+  "mat3",
+  mat3,
+  gl.mat3,
+  signatures,
+  [],
+  [...Object.keys(mat3Extensions), ...Object.keys(wgslExtensions)],
+);
 
 // uniform in [-10, 10] (fc.double spreads over bit patterns, so mostly tiny values)
 const finite = fc.integer({ min: -1000, max: 1000 }).map((k) => k / 100);

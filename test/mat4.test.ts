@@ -5,6 +5,7 @@ import * as gl from "gl-matrix";
 import { describe, expect, it } from "vitest";
 import * as glMatrix from "../src/common.js";
 import * as mat4Extensions from "../src/extensions/mat4.js";
+import * as webgpuExtensions from "../src/extensions/webgpu.js";
 import * as mat4 from "../src/mat4.js";
 import { show } from "./harness/bits.js";
 import { arbitraryFor, MODES, unitQuat } from "./harness/kinds.js";
@@ -101,7 +102,14 @@ const signatures: Signatures = {
 };
 
 writeSummaryAfterAll("mat4");
-describeNamespace("mat4", mat4, gl.mat4, signatures, ["perspectiveFromFieldOfView"], Object.keys(mat4Extensions));
+describeNamespace(
+  "mat4",
+  mat4,
+  gl.mat4,
+  signatures,
+  ["perspectiveFromFieldOfView"],
+  [...Object.keys(mat4Extensions), ...Object.keys(webgpuExtensions)],
+);
 
 const CONTAINERS = [
   ["Float32Array", (n: number) => new Float32Array(n)],
