@@ -287,7 +287,8 @@ describe("playground in Chromium", () => {
     await page.addInitScript(() => {
       const original = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-        return /webgl/.test(type) ? null : original.call(this, type as "2d", ...(rest as []));
+        const get = original as (this: HTMLCanvasElement, type: string, ...rest: unknown[]) => RenderingContext | null;
+        return /webgl/.test(type) ? null : get.call(this, type, ...rest);
       } as typeof original;
     });
     await page.goto(`${base}#Ry:90`);

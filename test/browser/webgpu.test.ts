@@ -1,0 +1,376 @@
+/// <reference types="@webgpu/types" />
+/**
+ * glmx's matrices through real WebGPU: the pinned headless Chromium of test/browser/chromium.ts
+ * with WebGPU on SwiftShader (WEBGPU_ARGS), a blank page served from localhost (a secure
+ * context, which navigator.gpu needs). Matrices are computed here with glmx (src/), sent to
+ * the page, drawn, and the colour and depth32float attachments read back. Shows that
+ * (a) the GPU puts points where glmx's projection says, at the depth it says (ZO and
+ *     reverse-Z), (b) mat3.normalFromMat4Padded's 12 floats arrive intact as a WGSL
+ *     mat3x3<f32> through a uniform buffer (and 9 packed floats would not), and
+ * (c) reverse-Z with depth compare "greater" keeps two surfaces apart at a distance where
+ *     the standard ZO mapping with the same depth32float buffer cannot tell them apart.
+ */
+import { fileURLToPath } from "node:url";
+import { type Browser, chromium, type Page } from "playwright-core";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { serve } from "../../scripts/serve.mjs";
+import * as glMatrix from "../../src/common.js";
+import * as mat3 from "../../src/mat3.js";
+import * as mat4 from "../../src/mat4.js";
+import * as quat from "../../src/quat.js";
+import { ulpDistance } from "../harness/bits.js";
+import { seeded } from "../harness/seeded.js";
+import { browserLaunchOptions, WEBGPU_ARGS } from "./chromium.js";
+
+const HERE = fileURLToPath(new URL(".", import.meta.url));
+
+let browser: Browser;
+let server: Awaited<ReturnType<typeof serve>>;
+let page: Page;
+const errors: string[] = [];
+
+beforeAll(async () => {
+  server = await serve({ root: HERE, port: 0 });
+  browser = await chromium.launch({ ...(await browserLaunchOptions(WEBGPU_ARGS)), headless: true });
+  page = await browser.newPage();
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(`${server.url}webgpu.html`);
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+// ---------------------------------------------------------------------------------------------
+// What runs in the page. One self-contained function (page.evaluate sends its source text).
+
+/** A draw: vertices (x, y, z) and a colour index per vertex, through `mvp`, into a size² target. */
+interface DrawJob {
+  kind: "draw";
+  size: number;
+  mvp: number[];
+  vertices: number[];
+  colors: number[];
+  topology: "point-list" | "triangle-list";
+  /** Reverse-Z: depth cleared to 0, compare "greater"; else cleared to 1, compare "less". */
+  reverse: boolean;
+}
+/** 12 floats into a uniform buffer read by WGSL as mat3x3<f32>; the shader writes back n[j][i]. */
+interface Mat3Job {
+  kind: "mat3";
+  uniform: number[];
+}
+type Job = { kind: "adapter" } | DrawJob | Mat3Job;
+interface AdapterInfo {
+  vendor: string;
+  architecture: string;
+  description: string;
+}
+/** Colour index (r + 256 g + 65536 b) and depth of each pixel, row 0 at the top. */
+interface Frame {
+  color: number[];
+  depth: number[];
+}
+
+async function runOnGpu(job: Job): Promise<AdapterInfo | Frame | number[]> {
+  const adapter = await navigator.gpu.requestAdapter();
+  if (!adapter) throw new Error("navigator.gpu.requestAdapter() gave no adapter");
+  if (job.kind === "adapter") {
+    const { vendor, architecture, description } = adapter.info;
+    return { vendor, architecture, description };
+  }
+  const device = await adapter.requestDevice();
+  const read = async (source: GPUBuffer, bytes: number): Promise<ArrayBuffer> => {
+    const staging = device.createBuffer({ size: bytes, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+    const enc = device.createCommandEncoder();
+    enc.copyBufferToBuffer(source, 0, staging, 0, bytes);
+    device.queue.submit([enc.finish()]);
+    await staging.mapAsync(GPUMapMode.READ);
+    const copy = staging.getMappedRange().slice(0);
+    staging.unmap();
+    return copy;
+  };
+  if (job.kind === "mat3") {
+    const module = device.createShaderModule({
+      code: `
+        @group(0) @binding(0) var<uniform> n: mat3x3<f32>;
+        @group(0) @binding(1) var<storage, read_write> result: array<f32, 9>;
+        @compute @workgroup_size(1) fn main() {
+          for (var j = 0u; j < 3u; j++) { for (var i = 0u; i < 3u; i++) { result[3u * j + i] = n[j][i]; } }
+        }`,
+    });
+    const pipeline = device.createComputePipeline({ layout: "auto", compute: { module, entryPoint: "main" } });
+    const uniform = device.createBuffer({ size: 48, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    device.queue.writeBuffer(uniform, 0, new Float32Array(job.uniform));
+    const result = device.createBuffer({ size: 36, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
+    const bind = device.createBindGroup({
+      layout: pipeline.getBindGroupLayout(0),
+      entries: [
+        { binding: 0, resource: { buffer: uniform } },
+        { binding: 1, resource: { buffer: result } },
+      ],
+    });
+    const enc = device.createCommandEncoder();
+    const pass = enc.beginComputePass();
+    pass.setPipeline(pipeline);
+    pass.setBindGroup(0, bind);
+    pass.dispatchWorkgroups(1);
+    pass.end();
+    device.queue.submit([enc.finish()]);
+    return Array.from(new Float32Array(await read(result, 36)));
+  }
+  const { size } = job;
+  const module = device.createShaderModule({
+    code: `
+      @group(0) @binding(0) var<uniform> mvp: mat4x4<f32>;
+      struct Out { @builtin(position) position: vec4<f32>, @location(0) @interpolate(flat) color: u32 }
+      @vertex fn vs(@location(0) p: vec3<f32>, @location(1) color: u32) -> Out {
+        return Out(mvp * vec4<f32>(p, 1.0), color);
+      }
+      @fragment fn fs(@location(0) @interpolate(flat) color: u32) -> @location(0) vec4<f32> {
+        return vec4<f32>(vec3<f32>(f32(color & 255u), f32((color >> 8u) & 255u), f32(color >> 16u)) / 255.0, 1.0);
+      }`,
+  });
+  const pipeline = device.createRenderPipeline({
+    layout: "auto",
+    vertex: {
+      module,
+      entryPoint: "vs",
+      buffers: [
+        { arrayStride: 12, attributes: [{ shaderLocation: 0, offset: 0, format: "float32x3" }] },
+        { arrayStride: 4, attributes: [{ shaderLocation: 1, offset: 0, format: "uint32" }] },
+      ],
+    },
+    fragment: { module, entryPoint: "fs", targets: [{ format: "rgba8unorm" }] },
+    primitive: { topology: job.topology },
+    depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: job.reverse ? "greater" : "less" },
+  });
+  const buffer = (data: Float32Array<ArrayBuffer> | Uint32Array<ArrayBuffer>, usage: number) => {
+    const b = device.createBuffer({ size: Math.max(4, data.byteLength), usage: usage | GPUBufferUsage.COPY_DST });
+    device.queue.writeBuffer(b, 0, data);
+    return b;
+  };
+  const vertices = buffer(new Float32Array(job.vertices), GPUBufferUsage.VERTEX);
+  const colors = buffer(new Uint32Array(job.colors), GPUBufferUsage.VERTEX);
+  const mvp = buffer(new Float32Array(job.mvp), GPUBufferUsage.UNIFORM);
+  const bind = device.createBindGroup({
+    layout: pipeline.getBindGroupLayout(0),
+    entries: [{ binding: 0, resource: { buffer: mvp } }],
+  });
+  const usage = GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC;
+  const color = device.createTexture({ size: [size, size], format: "rgba8unorm", usage });
+  const depth = device.createTexture({ size: [size, size], format: "depth32float", usage });
+  const enc = device.createCommandEncoder();
+  const pass = enc.beginRenderPass({
+    colorAttachments: [{ view: color.createView(), clearValue: [0, 0, 0, 1], loadOp: "clear", storeOp: "store" }],
+    depthStencilAttachment: {
+      view: depth.createView(),
+      depthClearValue: job.reverse ? 0 : 1,
+      depthLoadOp: "clear",
+      depthStoreOp: "store",
+    },
+  });
+  pass.setPipeline(pipeline);
+  pass.setBindGroup(0, bind);
+  pass.setVertexBuffer(0, vertices);
+  pass.setVertexBuffer(1, colors);
+  pass.draw(job.vertices.length / 3);
+  pass.end();
+  const bytes = size * size * 4; // rows of size · 4 bytes: size a multiple of 64 keeps them 256-byte aligned
+  const colorOut = device.createBuffer({ size: bytes, usage: GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST });
+  const depthOut = device.createBuffer({ size: bytes, usage: GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST });
+  enc.copyTextureToBuffer({ texture: color }, { buffer: colorOut, bytesPerRow: size * 4 }, [size, size]);
+  enc.copyTextureToBuffer({ texture: depth, aspect: "depth-only" }, { buffer: depthOut, bytesPerRow: size * 4 }, [
+    size,
+    size,
+  ]);
+  device.queue.submit([enc.finish()]);
+  const rgba = new Uint8Array(await read(colorOut, bytes));
+  const index: number[] = [];
+  for (let i = 0; i < rgba.length; i += 4) index.push(rgba[i]! + 256 * rgba[i + 1]! + 65536 * rgba[i + 2]!);
+  return { color: index, depth: Array.from(new Float32Array(await read(depthOut, bytes))) };
+}
+
+/** Runs a job in the page; `R` is what that kind of job returns. */
+const gpu = <R>(job: Job) => page.evaluate(runOnGpu, job) as Promise<R>;
+const draw = (job: Omit<DrawJob, "kind">) => gpu<Frame>({ kind: "draw", ...job });
+
+// ---------------------------------------------------------------------------------------------
+
+describe("WebGPU in headless Chromium", () => {
+  it("has a SwiftShader adapter", async () => {
+    const info = await gpu<AdapterInfo>({ kind: "adapter" });
+    console.log(`WebGPU adapter: ${JSON.stringify(info)}`);
+    expect(`${info.architecture} ${info.description}`.toLowerCase()).toContain("swiftshader");
+    expect(errors).toEqual([]);
+  });
+
+  it("(a) puts points at the pixels and depths glmx computes, ZO and reverse-Z", async () => {
+    const size = 128;
+    const view = mat4.lookAt(new Float32Array(16), [2, 1.5, 7], [0, 0, 0], [0, 1, 0]);
+    const q = quat.fromEuler(quat.create(), 20, 30, 0);
+    const model = mat4.fromRotationTranslationScale(new Float32Array(16), q, [0.2, -0.1, 0.3], [1.2, 0.8, 1]);
+    const fovy = glMatrix.toRadian(50);
+    const projections: Record<string, Float32Array> = {
+      "perspectiveZO, far 50": mat4.perspectiveZO(new Float32Array(16), fovy, 1, 0.5, 50) as Float32Array,
+      "perspectiveReverseZ, far Infinity": mat4.perspectiveReverseZ(new Float32Array(16), fovy, 1, 0.5),
+      "frustumZO, far 50": mat4.frustumZO(new Float32Array(16), -0.25, 0.2, -0.22, 0.24, 0.5, 50),
+      "frustumReverseZ, far 50": mat4.frustumReverseZ(new Float32Array(16), -0.25, 0.2, -0.22, 0.24, 0.5, 50),
+    };
+    const random = seeded(13);
+    for (const [name, proj] of Object.entries(projections)) {
+      const mvp = mat4.multiply(new Float32Array(16), proj, mat4.multiply(new Float32Array(16), view, model));
+      // Points whose projection lies in the view, away from pixel edges (≥ 0.2 px), one per pixel.
+      const kept: Array<{ p: number[]; px: number; py: number; depth: number; scale: number }> = [];
+      const taken = new Set<number>();
+      for (let k = 0; k < 600 && kept.length < 300; k++) {
+        const p = [0, 1, 2].map(() => Math.fround(random() * 3 - 1.5));
+        const row = (r: number) => mvp[r]! * p[0]! + mvp[r + 4]! * p[1]! + mvp[r + 8]! * p[2]! + mvp[r + 12]!;
+        const abs = (r: number) =>
+          Math.abs(mvp[r]! * p[0]!) +
+          Math.abs(mvp[r + 4]! * p[1]!) +
+          Math.abs(mvp[r + 8]! * p[2]!) +
+          Math.abs(mvp[r + 12]!);
+        const w = row(3);
+        const [x, y, z] = [row(0) / w, row(1) / w, row(2) / w];
+        const fx = ((x + 1) / 2) * size;
+        const fy = ((1 - y) / 2) * size;
+        const px = Math.floor(fx);
+        const py = Math.floor(fy);
+        const edge = (f: number) => f - Math.floor(f) < 0.2 || f - Math.floor(f) > 0.8;
+        if (!(w > 0 && z > 0 && z < 1 && px >= 0 && px < size && py >= 0 && py < size) || edge(fx) || edge(fy))
+          continue;
+        if (taken.has(py * size + px)) continue;
+        taken.add(py * size + px);
+        // float32 rounding scale of z / w on the GPU: the z row's terms, and z times the w row's
+        kept.push({ p, px, py, depth: z, scale: (abs(2) + Math.abs(z) * abs(3)) / Math.abs(w) });
+      }
+      expect(kept.length, name).toBeGreaterThan(150);
+      const frame = await draw({
+        size,
+        mvp: Array.from(mvp),
+        vertices: kept.flatMap((k) => k.p),
+        colors: kept.map((_, i) => i + 1),
+        topology: "point-list",
+        reverse: name.includes("Reverse"),
+      });
+      let misplaced = 0;
+      let worstDepth = 0;
+      let worstRatio = 0;
+      kept.forEach((k, i) => {
+        const at = k.py * size + k.px;
+        if (frame.color[at] !== i + 1) misplaced++;
+        const diff = Math.abs(frame.depth[at]! - k.depth);
+        worstDepth = Math.max(worstDepth, diff);
+        // allowed: 4 float32 roundings of the scale in the GPU's dot products and divide, and the store
+        worstRatio = Math.max(worstRatio, diff / (2 ** -24 * (4 * k.scale + 1)));
+      });
+      const drawn = frame.color.filter((c) => c !== 0).length;
+      console.log(
+        `(a) ${name}: ${kept.length} points, ${misplaced} misplaced, ${drawn} pixels drawn, ` +
+          `largest |GPU depth − glmx depth| ${worstDepth.toExponential(2)} (${worstRatio.toFixed(3)} of the bound)`,
+      );
+      expect(misplaced, name).toBe(0);
+      expect(drawn, name).toBe(kept.length);
+      expect(worstRatio, name).toBeLessThanOrEqual(1);
+    }
+    expect(errors).toEqual([]);
+  });
+
+  it("(b) mat3.normalFromMat4Padded arrives intact as a WGSL mat3x3<f32> through a uniform buffer", async () => {
+    const model = mat4.fromRotationTranslationScale(
+      new Float32Array(16),
+      quat.fromEuler(quat.create(), 35, -20, 10),
+      [1, 2, 3],
+      [2, 0.5, 1.5],
+    );
+    const normal = mat3.normalFromMat4(new Float32Array(9), model)!;
+    const padded = mat3.normalFromMat4Padded(new Float32Array(12), model)!;
+    const seen = await gpu<number[]>({ kind: "mat3", uniform: Array.from(padded) });
+    console.log(`(b) normal matrix sent ${Array.from(normal)}, read back by the shader ${seen}`);
+    expect(seen).toEqual(Array.from(normal)); // exact: float32 in, float32 out
+    // The same 9 floats packed, as a mat3 is in memory, are read wrongly: the padding matters.
+    const packed = [...Array.from(normal), 0, 0, 0];
+    const garbled = await gpu<number[]>({ kind: "mat3", uniform: packed });
+    expect(garbled).not.toEqual(Array.from(normal));
+    expect(mat3.fromPadded(new Float32Array(9), padded)).toEqual(normal); // and reads back on the CPU
+    expect(errors).toEqual([]);
+  });
+
+  describe("(c) two parallel surfaces δ apart at distance d, near 0.1, far 10000, depth32float", () => {
+    const size = 64;
+    const near = 0.1;
+    const far = 10_000;
+    const fovy = glMatrix.toRadian(60);
+    /**
+     * A square covering the whole view at z = −(distance + TILT · x): turned slightly (≈ 1°) so
+     * that the depth varies across the pixels, which then round at different places.
+     */
+    const TILT = 0.02;
+    const square = (distance: number) => {
+      const s = distance * Math.tan(fovy / 2) * 1.5;
+      const corners = [-s, -s, s, -s, s, s, -s, -s, s, s, -s, s];
+      return corners.flatMap((v, i) => (i % 2 ? [v, -(distance + TILT * (corners[i - 1] as number))] : [v]));
+    };
+    const NEAR_COLOR = 1;
+    const FAR_COLOR = 2;
+    const centre = (size / 2) * size + size / 2;
+    /**
+     * Draws the far square first, then the near one: the share of pixels showing the near one,
+     * and the depth each gets alone at the centre pixel.
+     */
+    async function nearShare(proj: Float32Array, reverse: boolean, d: number, delta: number) {
+      const job = { size, mvp: Array.from(proj), topology: "triangle-list", reverse } as const;
+      const vertices = [...square(d + delta), ...square(d)];
+      const colors = [...Array(6).fill(FAR_COLOR), ...Array(6).fill(NEAR_COLOR)];
+      const both = await draw({ ...job, vertices, colors });
+      const alone = async (dist: number) =>
+        (await draw({ ...job, vertices: square(dist), colors: Array(6).fill(NEAR_COLOR) })).depth[centre] as number;
+      const nearDepth = await alone(d);
+      const farDepth = await alone(d + delta);
+      return {
+        share: both.color.filter((c) => c === NEAR_COLOR).length / both.color.length,
+        nearDepth,
+        farDepth,
+        apart: ulpDistance(nearDepth, farDepth, "f32"),
+      };
+    }
+    const describeRun = (r: Awaited<ReturnType<typeof nearShare>>) =>
+      `near surface on ${(100 * r.share).toFixed(1)}% of pixels; alone, depths ${r.nearDepth} (near) and ` +
+      `${r.farDepth} (far), ${r.apart} float32 ulps apart`;
+    const standard = mat4.perspectiveZO(new Float32Array(16), fovy, 1, near, far) as Float32Array;
+    const reversed = mat4.perspectiveReverseZ(new Float32Array(16), fovy, 1, near, far);
+
+    it("at d = 50, δ = 0.25 both mappings draw the near surface in front (the control)", async () => {
+      for (const [name, proj, reverse] of [
+        ["standard ZO, compare less", standard, false],
+        ["reverse-Z, compare greater", reversed, true],
+      ] as const) {
+        const r = await nearShare(proj, reverse, 50, 0.25);
+        console.log(`(c) d = 50, δ = 0.25, ${name}: ${describeRun(r)}`);
+        expect(r.share, name).toBe(1);
+      }
+    });
+
+    it("at d = 5000, δ = 0.25 standard ZO cannot tell the surfaces apart (the far one shows); reverse-Z can", async () => {
+      const std = await nearShare(standard, false, 5000, 0.25);
+      const rev = await nearShare(reversed, true, 5000, 0.25);
+      console.log(`(c) d = 5000, δ = 0.25, standard ZO, compare less: ${describeRun(std)}`);
+      console.log(`(c) d = 5000, δ = 0.25, reverse-Z, compare greater: ${describeRun(rev)}`);
+      // Standard: depth ≈ 1 − near/d, where float32's spacing is 6e-8 and the surfaces differ
+      // by 1e-9: their depths are the same float32 or neighbours, and the far one shows through.
+      expect(std.apart).toBeLessThanOrEqual(1);
+      expect(std.share).toBeLessThan(0.5);
+      // Reverse-Z: depth ≈ near · (far/d − 1) / (far − near) = 1e-5, where float32's spacing is
+      // 9e-13: the same 1e-9 is about a thousand ulps.
+      expect(rev.apart).toBeGreaterThan(100);
+      expect(rev.nearDepth).toBeGreaterThan(rev.farDepth);
+      expect(rev.share).toBe(1);
+      expect(errors).toEqual([]);
+    });
+  });
+});
