@@ -9,10 +9,16 @@
  *     mat3x3<f32> through a uniform buffer (and 9 packed floats would not), and
  * (c) reverse-Z with depth compare "greater" keeps two surfaces apart at a distance where
  *     the standard ZO mapping with the same depth32float buffer cannot tell them apart.
+ * Then the playground on WebGPU: it says so, draws what its WebGL renderer draws, its depth
+ * view shows glmx's figures, and a screenshot goes to test-results/playground-webgpu.png.
  */
+import { mkdirSync } from "node:fs";
+import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { type Browser, chromium, type Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { depthStep, projections } from "../../docs/playground/src/depth-view.js";
+import { buildPlayground } from "../../scripts/build-playground.mjs";
 import { serve } from "../../scripts/serve.mjs";
 import * as glMatrix from "../../src/common.js";
 import * as mat3 from "../../src/mat3.js";
@@ -23,6 +29,7 @@ import { seeded } from "../harness/seeded.js";
 import { browserLaunchOptions, WEBGPU_ARGS } from "./chromium.js";
 
 const HERE = fileURLToPath(new URL(".", import.meta.url));
+const RESULTS = fileURLToPath(new URL("../../test-results", import.meta.url));
 
 let browser: Browser;
 let server: Awaited<ReturnType<typeof serve>>;
@@ -372,5 +379,135 @@ describe("WebGPU in headless Chromium", () => {
       expect(rev.share).toBe(1);
       expect(errors).toEqual([]);
     });
+  });
+});
+
+describe("the playground on WebGPU", () => {
+  let docs: Awaited<ReturnType<typeof serve>>;
+  beforeAll(async () => {
+    await buildPlayground();
+    docs = await serve({ port: 0 });
+  });
+  afterAll(async () => {
+    await docs?.close();
+  });
+  const HASH = "#Ra:-1,0,1,1,2,1,60/E:30,90,10";
+
+  /** Opens the playground with the URL query `query` (`?webgpu=off`: WebGL; `?webgpu=readback`). */
+  async function open(query: string) {
+    const p = await browser.newPage({ viewport: { width: 1440, height: 900 } });
+    const pageErrors: string[] = [];
+    p.on("console", (m) => {
+      if (m.type() === "error") pageErrors.push(m.text());
+    });
+    p.on("pageerror", (e) => pageErrors.push(String(e)));
+    await p.goto(`${docs.url}playground/${query}${HASH}`);
+    await p.waitForFunction(() => Number(document.body.dataset.frame) > 0);
+    return { p, pageErrors };
+  }
+
+  /** The 3D view's pixels as mean colours of 8 × 8 blocks, rows from the top. */
+  const BLOCK = 8;
+  async function blocks(p: Page): Promise<{ width: number; height: number; means: number[]; drawn: number }> {
+    return p.evaluate(async (block) => {
+      const canvas = document.querySelector<HTMLCanvasElement>("#gl")!;
+      let width: number;
+      let height: number;
+      let rgba: Uint8Array;
+      const scene = (window as unknown as { glmxPlayground: { scene: { backend: string } } }).glmxPlayground.scene;
+      if (scene.backend === "webgpu") {
+        ({ width, height, rgba } = await (
+          scene as unknown as { capture(): Promise<{ width: number; height: number; rgba: Uint8Array }> }
+        ).capture());
+      } else {
+        const gl = canvas.getContext("webgl2") as WebGL2RenderingContext;
+        width = gl.drawingBufferWidth;
+        height = gl.drawingBufferHeight;
+        const up = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, up);
+        rgba = new Uint8Array(up.length);
+        for (let y = 0; y < height; y++)
+          rgba.set(up.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+      }
+      const means: number[] = [];
+      const bg = [rgba[0]!, rgba[1]!, rgba[2]!];
+      let drawn = 0;
+      for (let i = 0; i < rgba.length; i += 4) {
+        if (Math.abs(rgba[i]! - bg[0]!) + Math.abs(rgba[i + 1]! - bg[1]!) + Math.abs(rgba[i + 2]! - bg[2]!) > 12)
+          drawn++;
+      }
+      for (let by = 0; by + block <= height; by += block) {
+        for (let bx = 0; bx + block <= width; bx += block) {
+          for (let c = 0; c < 3; c++) {
+            let sum = 0;
+            for (let y = by; y < by + block; y++)
+              for (let x = bx; x < bx + block; x++) sum += rgba[(y * width + x) * 4 + c]!;
+            means.push(sum / (block * block));
+          }
+        }
+      }
+      return { width, height, means, drawn };
+    }, BLOCK);
+  }
+
+  it("renders through WebGPU with reverse-Z and says so; the frame matches its WebGL renderer's; screenshot saved", async () => {
+    // Headless Chromium 143 on SwiftShader draws with WebGPU but loses the page's WebGPU
+    // instance when a WebGPU canvas presents (see the last test), so this page shows the
+    // WebGPU frames by readback into a 2D canvas: ?webgpu=readback.
+    const gpu = await open("?webgpu=readback");
+    expect(await gpu.p.evaluate(() => document.body.dataset.renderer)).toBe("webgpu");
+    expect(await gpu.p.isVisible("#renderer")).toBe(true);
+    expect(await gpu.p.textContent("#renderer")).toBe(
+      "WebGPU (swiftshader), reverse-Z depth32float, shown by readback",
+    );
+    expect(await gpu.p.evaluate(() => document.body.dataset.presentation)).toBe("readback");
+    const ours = await blocks(gpu.p);
+
+    const gl = await open("?webgpu=off");
+    expect(await gl.p.evaluate(() => document.body.dataset.renderer)).toBe("webgl2");
+    expect(await gl.p.textContent("#renderer")).toContain("WebGL 2");
+    const theirs = await blocks(gl.p);
+
+    expect([ours.width, ours.height]).toEqual([theirs.width, theirs.height]);
+    expect(ours.drawn).toBeGreaterThan(ours.width * ours.height * 0.03);
+    // Same scene, same x/y projection: blocks differ only where antialiasing differs (edges).
+    let differing = 0;
+    for (let i = 0; i < ours.means.length; i += 3) {
+      const d = [0, 1, 2].reduce((sum, c) => sum + Math.abs(ours.means[i + c]! - theirs.means[i + c]!), 0);
+      if (d > 24) differing++;
+    }
+    const share = differing / (ours.means.length / 3);
+    console.log(
+      `playground: WebGPU drew ${ours.drawn} pixels, WebGL ${theirs.drawn}; ` +
+        `${(100 * share).toFixed(2)}% of ${BLOCK}×${BLOCK} blocks differ by more than 24 in mean colour`,
+    );
+    expect(share).toBeLessThan(0.02);
+
+    // The depth view: glmx's figures for this camera, reverse-Z the finer.
+    await gpu.p.click("#depth-box summary");
+    await gpu.p.waitForFunction(() => document.querySelector<HTMLElement>("#depth-caption")?.dataset.standardStep);
+    const { standard, reverse } = projections();
+    const shown = await gpu.p.$eval("#depth-caption", (e) => ({ ...(e as HTMLElement).dataset }));
+    expect(Number(shown.standardStep)).toBe(depthStep(standard, 11.5).step);
+    expect(Number(shown.reverseStep)).toBe(depthStep(reverse, 11.5).step);
+    expect(Number(shown.reverseStep)).toBeLessThan(Number(shown.standardStep) / 10);
+
+    mkdirSync(RESULTS, { recursive: true });
+    await gpu.p.screenshot({ path: join(RESULTS, "playground-webgpu.png") });
+    console.log(`playground screenshot on WebGPU: ${join(RESULTS, "playground-webgpu.png")}`);
+    expect([...gpu.pageErrors, ...gl.pageErrors]).toEqual([]);
+    // The pages stay open: closing a page that used WebGPU can take this single-process
+    // headless browser down with it; afterAll closes the browser.
+  });
+
+  it("by default presents to the canvas's WebGPU context (which this headless browser then loses)", async () => {
+    const { p, pageErrors } = await open("");
+    expect(await p.evaluate(() => document.body.dataset.renderer)).toBe("webgpu");
+    expect(await p.evaluate(() => document.body.dataset.presentation)).toBe("canvas");
+    expect(await p.textContent("#renderer")).toMatch(/^WebGPU \(swiftshader\), reverse-Z depth32float/);
+    await p.waitForTimeout(500);
+    // Recorded, not required: a browser that composites WebGPU canvases keeps its device.
+    console.log(`playground, canvas presentation: the label reads "${await p.textContent("#renderer")}"`);
+    expect(pageErrors.filter((e) => !e.includes("external Instance"))).toEqual([]);
   });
 });

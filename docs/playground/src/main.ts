@@ -1,15 +1,18 @@
 /**
  * The glmx playground: a list of the lecture's transforms, composed with glmx
- * into M = Sₙ · … · S₁, drawn with WebGL, written out as the lecture writes
- * matrices, and kept in the URL hash.
+ * into M = Sₙ · … · S₁, drawn with WebGPU where the browser has it (else WebGL),
+ * written out as the lecture writes matrices, and kept in the URL hash.
  */
 import * as glMatrix from "../../../src/common.js";
 import * as mat4 from "../../../src/mat4.js";
 import * as quat from "../../../src/quat.js";
 import type { mat4 as Mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 as Vec3 } from "../../../src/types.js";
 import * as vec3 from "../../../src/vec3.js";
+import { drawDepthView } from "./depth-view.js";
 import { drawSpeedPlot } from "./plot.js";
-import { COLORS, type Frame, type RGB, Scene, SIZE } from "./scene.js";
+import { createRenderer } from "./renderer.js";
+import { COLORS, type Frame, type Renderer, type RGB, SIZE } from "./scene.js";
+import { GpuScene } from "./scene-webgpu.js";
 import {
   compose,
   decode,
@@ -67,11 +70,15 @@ const ui = {
   code: $<HTMLElement>("#code"),
   copy: $<HTMLButtonElement>("#copy"),
   copyLink: $<HTMLButtonElement>("#copy-link"),
+  renderer: $<HTMLParagraphElement>("#renderer"),
+  depthBox: $<HTMLDetailsElement>("#depth-box"),
+  depthPlot: $<HTMLCanvasElement>("#depth-plot"),
+  depthCaption: $<HTMLParagraphElement>("#depth-caption"),
 };
 
-let scene: Scene | null = null;
+let scene: Renderer | null = null;
 try {
-  scene = Scene.create(ui.canvas);
+  scene = await createRenderer(ui.canvas);
 } catch (error) {
   ui.noWebgl.querySelector(".detail")!.textContent = `(${String(error)})`;
 }
@@ -80,8 +87,18 @@ if (!scene) {
   ui.noWebgl.hidden = false;
   document.querySelector(".legend")?.setAttribute("hidden", "");
   document.body.dataset.webgl = "missing";
+  document.body.dataset.renderer = "none";
 } else {
-  document.body.dataset.webgl = scene.webgl2 ? "2" : "1";
+  document.body.dataset.renderer = scene.backend;
+  if (scene.backend !== "webgpu") document.body.dataset.webgl = scene.backend === "webgl2" ? "2" : "1";
+  ui.renderer.textContent = scene.label;
+  ui.renderer.hidden = false;
+  if (scene instanceof GpuScene) document.body.dataset.presentation = scene.presentation;
+  document.addEventListener("renderer-changed", () => {
+    ui.renderer.textContent = scene?.label ?? "";
+  });
+  // For the browser tests: the renderer, e.g. to read a WebGPU frame back.
+  Object.assign(window, { glmxPlayground: { scene } });
   ui.canvas.addEventListener("webglcontextlost", (e) => {
     e.preventDefault();
     ui.noWebgl.hidden = false;
@@ -534,6 +551,7 @@ function drawFrame(): void {
   if (!scene || !M) return;
   const frame = buildFrame(M);
   scene.render(frame);
+  if (ui.depthBox.open) drawDepthView(ui.depthPlot, ui.depthCaption, scene.camera.distance);
   placeLabels(frame);
   document.body.dataset.frame = String(++frames);
 }
@@ -667,6 +685,7 @@ ui.canvas.addEventListener("dblclick", () => {
   requestFrame(compose(state.steps));
 });
 new ResizeObserver(() => update({ hash: false })).observe(ui.stage);
+ui.depthBox.addEventListener("toggle", () => requestFrame(compose(state.steps)));
 
 state.selected = state.steps.length ? 0 : -1;
 renderSteps();

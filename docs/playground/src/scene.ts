@@ -1,7 +1,9 @@
 /**
  * The 3D view: a small airplane with its own axes, the world axes, a ground
  * grid and the helpers of the current steps (axes, fixed points, planes,
- * gimbal rings). Every matrix here is computed with glmx.
+ * gimbal rings). Every matrix here is computed with glmx. What to draw (the
+ * meshes, the draw list, the camera) is shared by two renderers: WebGL here,
+ * and WebGPU with reverse-Z in scene-webgpu.ts (renderer.ts picks one).
  */
 import * as glMatrix from "../../../src/common.js";
 import * as mat3 from "../../../src/mat3.js";
@@ -41,6 +43,73 @@ export interface Frame {
   rings: Tinted[];
   /** Translucent 5 × 5 squares in the xy plane, placed by their model matrix. */
   planes: Tinted[];
+}
+
+/** Orbit camera, radians and world units. */
+export interface Camera {
+  azimuth: number;
+  elevation: number;
+  distance: number;
+  target: Vec3;
+}
+
+/** The camera's lens: vertical field of view (radians) and the near and far planes. */
+export const LENS = { fovy: glMatrix.toRadian(40), near: 0.1, far: 200 } as const;
+
+/** What main.ts draws with: the WebGL or the WebGPU renderer. */
+export interface Renderer {
+  /** Which API draws. */
+  readonly backend: "webgpu" | "webgl2" | "webgl";
+  /** How the view says which one runs, e.g. "WebGPU (swiftshader), reverse-Z depth32float". */
+  readonly label: string;
+  camera: Camera;
+  render(frame: Frame): void;
+  /** Where a world point lands on the canvas, in CSS pixels; null behind the camera. */
+  project(p: ReadonlyVec3): { x: number; y: number } | null;
+}
+
+export function defaultCamera(): Camera {
+  return { azimuth: 0.95, elevation: 0.4, distance: 11.5, target: [0, 0.7, 0] };
+}
+
+/** The eye position of an orbit camera. */
+export function eyeOf(c: Camera): Vec3 {
+  return [
+    c.target[0] + c.distance * Math.cos(c.elevation) * Math.sin(c.azimuth),
+    c.target[1] + c.distance * Math.sin(c.elevation),
+    c.target[2] + c.distance * Math.cos(c.elevation) * Math.cos(c.azimuth),
+  ];
+}
+
+/** Projects with `viewProj` to CSS pixels of a canvas `width` × `height`; null behind the camera. */
+export function projectTo(viewProj: ReadonlyMat4, p: ReadonlyVec3, width: number, height: number) {
+  const v = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], viewProj);
+  if (v[3] <= 0.01) return null;
+  return { x: (v[0] / v[3] / 2 + 0.5) * width, y: (0.5 - v[1] / v[3] / 2) * height };
+}
+
+/** Resizes a canvas's drawing buffer to its CSS size × devicePixelRatio (at most 2). */
+export function fitCanvas(canvas: HTMLCanvasElement): void {
+  const dpr = Math.min(window.devicePixelRatio || 1, 2);
+  const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+  const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+}
+
+export type MeshName = "plane" | "axes" | "world" | "grid" | "ring" | "cube" | "quad";
+
+/** One draw: a mesh, its model matrix, a tint mixed in by `amount`, its opacity. */
+export interface DrawCall {
+  mesh: MeshName;
+  model: ReadonlyMat4;
+  tint: RGB | null;
+  amount: number;
+  alpha: number;
+  /** Drawn after the opaque ones, blended, without writing depth. */
+  translucent: boolean;
 }
 
 type GL = WebGLRenderingContext | WebGL2RenderingContext;
@@ -165,20 +234,97 @@ function airplane(): Geometry {
   return g;
 }
 
-export class Scene {
+/** Every mesh's vertices (position, normal, colour: 9 floats each) and whether it is lines. */
+export function meshGeometry(): Record<MeshName, { data: Float32Array; lines: boolean }> {
+  const axes = new Geometry();
+  axes.arrow(0, 1.4 * SIZE, 0.03, RED);
+  axes.arrow(1, 1.4 * SIZE, 0.03, GREEN);
+  axes.arrow(2, 1.4 * SIZE, 0.03, BLUE);
+  const world = new Geometry();
+  world.arrow(0, 4.5, 0.016, [0.75, 0.32, 0.32]);
+  world.arrow(1, 4, 0.016, [0.33, 0.65, 0.36]);
+  world.arrow(2, 4.5, 0.016, [0.35, 0.5, 0.85]);
+  const grid = new Geometry();
+  for (let i = -5; i <= 5; i++) {
+    const c: RGB = i === 0 ? [0.36, 0.4, 0.48] : [0.25, 0.28, 0.34];
+    grid.vertex([i, 0, -5], [0, 1, 0], c);
+    grid.vertex([i, 0, 5], [0, 1, 0], c);
+    grid.vertex([-5, 0, i], [0, 1, 0], c);
+    grid.vertex([5, 0, i], [0, 1, 0], c);
+  }
+  const ring = new Geometry();
+  ring.torus(0.012, WHITE);
+  const cube = new Geometry();
+  cube.box([0, 0, 0], [1, 1, 1], WHITE);
+  const quad = new Geometry();
+  quad.quad([-2.5, -2.5, 0], [2.5, -2.5, 0], [2.5, 2.5, 0], [-2.5, 2.5, 0], [0, 0, 1], WHITE);
+  const mesh = (g: Geometry, lines = false) => ({ data: new Float32Array(g.data), lines });
+  return {
+    plane: mesh(airplane()),
+    axes: mesh(axes),
+    world: mesh(world),
+    grid: mesh(grid, true),
+    ring: mesh(ring),
+    cube: mesh(cube),
+    quad: mesh(quad),
+  };
+}
+
+/** The frame as a list of draws: the opaque ones first, then the translucent ones. */
+export function drawCalls(frame: Frame): DrawCall[] {
+  const calls: DrawCall[] = [];
+  const opaque = (mesh: MeshName, model: ReadonlyMat4, tint: RGB | null = null) =>
+    calls.push({ mesh, model, tint, amount: tint ? 1 : 0, alpha: 1, translucent: false });
+  const I = mat4.create();
+  opaque("grid", I);
+  opaque("world", I);
+  opaque("plane", frame.model);
+  opaque("axes", frame.model);
+  for (const marker of frame.markers) {
+    const m = mat4.fromTranslation(mat4.create(), marker.p);
+    const size = marker.size ?? 0.11;
+    opaque("cube", mat4.scale(m, m, [size, size, size]), marker.color);
+  }
+  const dir = vec3.create();
+  const mid = vec3.create();
+  const q = quat.create();
+  for (const rod of frame.rods) {
+    vec3.subtract(dir, rod.b, rod.a);
+    const length = vec3.length(dir);
+    if (length < 1e-9) continue;
+    vec3.scale(dir, dir, 1 / length);
+    vec3.lerp(mid, rod.a, rod.b, 0.5);
+    quat.rotationTo(q, [0, 0, 1], dir);
+    // Extend the axis well past both points.
+    opaque(
+      "cube",
+      mat4.fromRotationTranslationScale(mat4.create(), q, mid, [0.025, 0.025, length / 2 + 3.5]),
+      rod.color,
+    );
+  }
+  for (const ring of frame.rings) opaque("ring", ring.model, ring.color);
+  for (const ghost of frame.ghosts) {
+    calls.push({ mesh: "axes", model: ghost, tint: null, amount: 0, alpha: 0.4, translucent: true });
+  }
+  for (const plane of frame.planes) {
+    calls.push({ mesh: "quad", model: plane.model, tint: plane.color, amount: 1, alpha: 0.12, translucent: true });
+  }
+  return calls;
+}
+
+export class Scene implements Renderer {
   readonly gl: GL;
-  readonly webgl2: boolean;
+  readonly backend: "webgl2" | "webgl";
+  readonly label: string;
   private readonly program: WebGLProgram;
   private readonly loc: Record<string, WebGLUniformLocation | null>;
   private readonly attrib: { pos: number; normal: number; color: number };
-  private readonly meshes: Record<"plane" | "axes" | "world" | "grid" | "ring" | "cube" | "quad", Mesh>;
+  private readonly meshes: Record<MeshName, Mesh>;
   private readonly view = mat4.create();
   private readonly proj = mat4.create();
   private readonly viewProj = mat4.create();
   private readonly normal = mat3.create();
-  private readonly scratch = mat4.create();
-  /** Orbit camera, radians and world units. */
-  camera = { azimuth: 0.95, elevation: 0.4, distance: 11.5, target: [0, 0.7, 0] as Vec3 };
+  camera = defaultCamera();
 
   /** Returns null when the browser gives no WebGL context. */
   static create(canvas: HTMLCanvasElement): Scene | null {
@@ -191,7 +337,8 @@ export class Scene {
 
   private constructor(gl: GL, webgl2: boolean) {
     this.gl = gl;
-    this.webgl2 = webgl2;
+    this.backend = webgl2 ? "webgl2" : "webgl";
+    this.label = `${webgl2 ? "WebGL 2" : "WebGL"}, standard depth (perspectiveNO)`;
     this.program = link(gl, VS, FS);
     const uniform = (name: string) => gl.getUniformLocation(this.program, name);
     this.loc = {
@@ -207,85 +354,38 @@ export class Scene {
       normal: gl.getAttribLocation(this.program, "aNormal"),
       color: gl.getAttribLocation(this.program, "aColor"),
     };
-
-    const axes = new Geometry();
-    axes.arrow(0, 1.4 * SIZE, 0.03, RED);
-    axes.arrow(1, 1.4 * SIZE, 0.03, GREEN);
-    axes.arrow(2, 1.4 * SIZE, 0.03, BLUE);
-    const world = new Geometry();
-    world.arrow(0, 4.5, 0.016, [0.75, 0.32, 0.32]);
-    world.arrow(1, 4, 0.016, [0.33, 0.65, 0.36]);
-    world.arrow(2, 4.5, 0.016, [0.35, 0.5, 0.85]);
-    const grid = new Geometry();
-    for (let i = -5; i <= 5; i++) {
-      const c: RGB = i === 0 ? [0.36, 0.4, 0.48] : [0.25, 0.28, 0.34];
-      grid.vertex([i, 0, -5], [0, 1, 0], c);
-      grid.vertex([i, 0, 5], [0, 1, 0], c);
-      grid.vertex([-5, 0, i], [0, 1, 0], c);
-      grid.vertex([5, 0, i], [0, 1, 0], c);
-    }
-    const ring = new Geometry();
-    ring.torus(0.012, WHITE);
-    const cube = new Geometry();
-    cube.box([0, 0, 0], [1, 1, 1], WHITE);
-    const quad = new Geometry();
-    quad.quad([-2.5, -2.5, 0], [2.5, -2.5, 0], [2.5, 2.5, 0], [-2.5, 2.5, 0], [0, 0, 1], WHITE);
-
-    const T = gl.TRIANGLES;
+    const geometry = meshGeometry();
+    const upload = (name: MeshName) => this.upload(geometry[name].data, geometry[name].lines ? gl.LINES : gl.TRIANGLES);
     this.meshes = {
-      plane: this.upload(airplane(), T),
-      axes: this.upload(axes, T),
-      world: this.upload(world, T),
-      grid: this.upload(grid, gl.LINES),
-      ring: this.upload(ring, T),
-      cube: this.upload(cube, T),
-      quad: this.upload(quad, T),
+      plane: upload("plane"),
+      axes: upload("axes"),
+      world: upload("world"),
+      grid: upload("grid"),
+      ring: upload("ring"),
+      cube: upload("cube"),
+      quad: upload("quad"),
     };
   }
 
-  private upload(g: Geometry, mode: number): Mesh {
+  private upload(data: Float32Array, mode: number): Mesh {
     const gl = this.gl;
     const buffer = gl.createBuffer();
     if (!buffer) throw new Error("WebGL: createBuffer failed");
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(g.data), gl.STATIC_DRAW);
-    return { buffer, count: g.data.length / 9, mode };
-  }
-
-  /** Resizes the drawing buffer to the canvas's CSS size × devicePixelRatio. */
-  private resize(): void {
-    const canvas = this.gl.canvas as HTMLCanvasElement;
-    const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
-    const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
-    if (canvas.width !== w || canvas.height !== h) {
-      canvas.width = w;
-      canvas.height = h;
-    }
+    gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+    return { buffer, count: data.length / 9, mode };
   }
 
   private updateCamera(): void {
-    const c = this.camera;
     const canvas = this.gl.canvas as HTMLCanvasElement;
-    const eye: Vec3 = [
-      c.target[0] + c.distance * Math.cos(c.elevation) * Math.sin(c.azimuth),
-      c.target[1] + c.distance * Math.sin(c.elevation),
-      c.target[2] + c.distance * Math.cos(c.elevation) * Math.cos(c.azimuth),
-    ];
-    mat4.lookAt(this.view, eye, c.target, [0, 1, 0]);
-    mat4.perspective(this.proj, glMatrix.toRadian(40), canvas.width / canvas.height, 0.1, 200);
+    mat4.lookAt(this.view, eyeOf(this.camera), this.camera.target, [0, 1, 0]);
+    mat4.perspective(this.proj, LENS.fovy, canvas.width / canvas.height, LENS.near, LENS.far);
     mat4.multiply(this.viewProj, this.proj, this.view);
   }
 
-  /** Where a world point lands on the canvas, in CSS pixels; null behind the camera. */
   project(p: ReadonlyVec3): { x: number; y: number } | null {
     const canvas = this.gl.canvas as HTMLCanvasElement;
-    const v = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], this.viewProj);
-    if (v[3] <= 0.01) return null;
-    return {
-      x: (v[0] / v[3] / 2 + 0.5) * canvas.clientWidth,
-      y: (0.5 - v[1] / v[3] / 2) * canvas.clientHeight,
-    };
+    return projectTo(this.viewProj, p, canvas.clientWidth, canvas.clientHeight);
   }
 
   private draw(mesh: Mesh, model: ReadonlyMat4, tint: RGB | null = null, amount = 1, alpha = 1): void {
@@ -306,7 +406,7 @@ export class Scene {
 
   render(frame: Frame): void {
     const gl = this.gl;
-    this.resize();
+    fitCanvas(gl.canvas as HTMLCanvasElement);
     this.updateCamera();
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.clearColor(0.105, 0.122, 0.157, 1);
@@ -320,42 +420,17 @@ export class Scene {
     gl.enableVertexAttribArray(this.attrib.normal);
     gl.enableVertexAttribArray(this.attrib.color);
     gl.uniformMatrix4fv(this.loc.viewProj, false, this.viewProj as Float32Array);
-
-    const I = mat4.identity(this.scratch);
-    this.draw(this.meshes.grid, I);
-    this.draw(this.meshes.world, I);
-    this.draw(this.meshes.plane, frame.model);
-    this.draw(this.meshes.axes, frame.model);
-
-    const m = mat4.create();
-    for (const marker of frame.markers) {
-      mat4.fromTranslation(m, marker.p);
-      const size = marker.size ?? 0.11;
-      mat4.scale(m, m, [size, size, size]);
-      this.draw(this.meshes.cube, m, marker.color);
+    let blending = false;
+    for (const call of drawCalls(frame)) {
+      if (call.translucent && !blending) {
+        // Translucent last, without writing depth.
+        blending = true;
+        gl.enable(gl.BLEND);
+        gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+        gl.depthMask(false);
+      }
+      this.draw(this.meshes[call.mesh], call.model, call.tint, call.amount, call.alpha);
     }
-    const dir = vec3.create();
-    const mid = vec3.create();
-    const q = quat.create();
-    for (const rod of frame.rods) {
-      vec3.subtract(dir, rod.b, rod.a);
-      const length = vec3.length(dir);
-      if (length < 1e-9) continue;
-      vec3.scale(dir, dir, 1 / length);
-      vec3.lerp(mid, rod.a, rod.b, 0.5);
-      quat.rotationTo(q, [0, 0, 1], dir);
-      // Extend the axis well past both points.
-      mat4.fromRotationTranslationScale(m, q, mid, [0.025, 0.025, length / 2 + 3.5]);
-      this.draw(this.meshes.cube, m, rod.color);
-    }
-    for (const ring of frame.rings) this.draw(this.meshes.ring, ring.model, ring.color);
-
-    // Translucent last, without writing depth.
-    gl.enable(gl.BLEND);
-    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-    gl.depthMask(false);
-    for (const ghost of frame.ghosts) this.draw(this.meshes.axes, ghost, null, 0, 0.4);
-    for (const plane of frame.planes) this.draw(this.meshes.quad, plane.model, plane.color, 1, 0.12);
     gl.depthMask(true);
   }
 }
