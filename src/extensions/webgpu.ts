@@ -11,7 +11,7 @@
  * the normal range. Camera looks down −z, column-major, as the other projections.
  * @module
  */
-import type { mat4 } from "../types.js";
+import type { mat4, Out } from "../types.js";
 
 /** Writes the zero entries and the w row (0, 0, −1, 0) that every perspective matrix shares. */
 function setPerspectiveFrame(out: mat4): void {
@@ -79,7 +79,7 @@ export function frustumZO<T extends mat4>(
   top: number,
   near: number,
   far: number,
-): T {
+): Out<T, mat4> {
   setFrustumXY(out, left, right, bottom, top, near);
   setPerspectiveFrame(out);
   if (far === Number.POSITIVE_INFINITY && Number.isFinite(near)) {
@@ -116,7 +116,7 @@ export function frustumReverseZ<T extends mat4>(
   top: number,
   near: number,
   far: number,
-): T {
+): Out<T, mat4> {
   setFrustumXY(out, left, right, bottom, top, near);
   setPerspectiveFrame(out);
   setReverseDepth(out, near, far);
@@ -142,7 +142,7 @@ export function perspectiveReverseZ<T extends mat4>(
   aspect: number,
   near: number,
   far?: number | null,
-): T {
+): Out<T, mat4> {
   const f = 1.0 / Math.tan(fovy / 2);
   out[0] = f / aspect;
   out[5] = f;
@@ -179,7 +179,7 @@ export function orthoReverseZ<T extends mat4>(
   top: number,
   near: number,
   far: number,
-): T {
+): Out<T, mat4> {
   const lr = 1 / (left - right);
   const bt = 1 / (bottom - top);
   const d = far - near;

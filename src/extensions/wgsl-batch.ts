@@ -11,7 +11,7 @@
  * @module
  */
 import { transformNormalsStrided, transformPointsStrided } from "../batch.js";
-import type { ReadonlyMat4 } from "../types.js";
+import type { Out, ReadonlyMat4 } from "../types.js";
 
 /** How many vec3s, one every `stride` floats (3 floats each), fit in `length` floats. */
 function slots(length: number, stride: number): number {
@@ -35,7 +35,7 @@ function clampCount(count: number | undefined, fit: number): number {
  * @returns out
  * @group WebGPU extensions
  */
-export function padVec3s<T extends Float32Array>(out: T, vec3s: Float32Array, count?: number): T {
+export function padVec3s<T extends Float32Array>(out: T, vec3s: Float32Array, count?: number): Out<T, Float32Array> {
   const n = clampCount(count, Math.min(slots(vec3s.length, 3), slots(out.length, 4)));
   for (let i = n - 1; i >= 0; i--) {
     const x = vec3s[3 * i],
@@ -57,7 +57,7 @@ export function padVec3s<T extends Float32Array>(out: T, vec3s: Float32Array, co
  * @returns out
  * @group WebGPU extensions
  */
-export function unpadVec3s<T extends Float32Array>(out: T, padded: Float32Array, count?: number): T {
+export function unpadVec3s<T extends Float32Array>(out: T, padded: Float32Array, count?: number): Out<T, Float32Array> {
   const n = clampCount(count, Math.min(slots(padded.length, 4), slots(out.length, 3)));
   for (let i = 0; i < n; i++) {
     const x = padded[4 * i],
@@ -87,7 +87,7 @@ export function transformPointsPadded<T extends Float32Array>(
   points: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(count, Math.min(slots(points.length, 3), slots(out.length, 4)));
   padVec3s(out, points, n);
   return transformPointsStrided(out, out, m, 4, 0, n);
@@ -109,7 +109,7 @@ export function transformNormalsPadded<T extends Float32Array>(
   normals: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(count, Math.min(slots(normals.length, 3), slots(out.length, 4)));
   padVec3s(out, normals, n);
   return transformNormalsStrided(out, out, m, 4, 0, n);

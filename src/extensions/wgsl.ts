@@ -8,7 +8,7 @@
  * @module
  */
 import { normalFromMat4 } from "../mat3.js";
-import type { IndexedCollection, mat3, ReadonlyMat3, ReadonlyMat4 } from "../types.js";
+import type { IndexedCollection, mat3, Out, ReadonlyMat3, ReadonlyMat4 } from "../types.js";
 
 /** Floats in a WGSL `mat3x3<f32>`: three columns of vec3, each padded to 4. */
 export const WGSL_MAT3_FLOATS = 12;
@@ -32,7 +32,11 @@ const normalScratch = /*@__PURE__*/ new Float64Array(9);
  *   fewer than `offset + 12` elements
  * @group WebGPU extensions
  */
-export function toPadded<T extends IndexedCollection>(out: T, m: ReadonlyMat3, offset = 0): T | null {
+export function toPadded<T extends IndexedCollection>(
+  out: T,
+  m: ReadonlyMat3,
+  offset = 0,
+): Out<T, IndexedCollection> | null {
   if (!fits(out, offset, WGSL_MAT3_FLOATS)) return null;
   const m0 = m[0],
     m1 = m[1],
@@ -68,7 +72,11 @@ export function toPadded<T extends IndexedCollection>(out: T, m: ReadonlyMat3, o
  *   fewer than `offset + 11` elements (the last padding float need not be there)
  * @group WebGPU extensions
  */
-export function fromPadded<T extends mat3>(out: T, padded: Readonly<IndexedCollection>, offset = 0): T | null {
+export function fromPadded<T extends mat3>(
+  out: T,
+  padded: Readonly<IndexedCollection>,
+  offset = 0,
+): Out<T, mat3> | null {
   if (!fits(padded, offset, WGSL_MAT3_FLOATS - 1)) return null;
   const m0 = padded[offset],
     m1 = padded[offset + 1],
@@ -104,7 +112,11 @@ export function fromPadded<T extends mat3>(out: T, padded: Readonly<IndexedColle
  *   `offset + 12` elements
  * @group WebGPU extensions
  */
-export function normalFromMat4Padded<T extends IndexedCollection>(out: T, a: ReadonlyMat4, offset = 0): T | null {
+export function normalFromMat4Padded<T extends IndexedCollection>(
+  out: T,
+  a: ReadonlyMat4,
+  offset = 0,
+): Out<T, IndexedCollection> | null {
   if (!fits(out, offset, WGSL_MAT3_FLOATS)) return null;
   if (normalFromMat4(normalScratch, a) === null) return null;
   return toPadded(out, normalScratch, offset);

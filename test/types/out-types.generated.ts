@@ -178,6 +178,82 @@ export function batch_transformVec4sStrided_f32(): void {
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
 }
+/** batch.padVec3s: out is a Float32Array, and so is the result. */
+export function batch_padVec3s_keeps_f32(): void {
+  const r = batch.padVec3s(new Float32Array(12), new Float32Array(12));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.padVec3s: out is a subclass of Float32Array, and so is the result. */
+export function batch_padVec3s_keeps_subclass(): void {
+  const r = batch.padVec3s(new Vec(12), new Float32Array(12));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.padVec3s: out is a Float32Array. */
+export function batch_padVec3s_f32(): void {
+  const r = batch.padVec3s(new Float32Array(12), new Float32Array(12));
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.unpadVec3s: out is a Float32Array, and so is the result. */
+export function batch_unpadVec3s_keeps_f32(): void {
+  const r = batch.unpadVec3s(new Float32Array(12), new Float32Array(12));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.unpadVec3s: out is a subclass of Float32Array, and so is the result. */
+export function batch_unpadVec3s_keeps_subclass(): void {
+  const r = batch.unpadVec3s(new Vec(12), new Float32Array(12));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.unpadVec3s: out is a Float32Array. */
+export function batch_unpadVec3s_f32(): void {
+  const r = batch.unpadVec3s(new Float32Array(12), new Float32Array(12));
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.transformPointsPadded: out is a Float32Array, and so is the result. */
+export function batch_transformPointsPadded_keeps_f32(): void {
+  const r = batch.transformPointsPadded(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.transformPointsPadded: out is a subclass of Float32Array, and so is the result. */
+export function batch_transformPointsPadded_keeps_subclass(): void {
+  const r = batch.transformPointsPadded(new Vec(12), new Float32Array(12), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.transformPointsPadded: out is a Float32Array. */
+export function batch_transformPointsPadded_f32(): void {
+  const r = batch.transformPointsPadded(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.transformNormalsPadded: out is a Float32Array, and so is the result. */
+export function batch_transformNormalsPadded_keeps_f32(): void {
+  const r = batch.transformNormalsPadded(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.transformNormalsPadded: out is a subclass of Float32Array, and so is the result. */
+export function batch_transformNormalsPadded_keeps_subclass(): void {
+  const r = batch.transformNormalsPadded(new Vec(12), new Float32Array(12), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.transformNormalsPadded: out is a Float32Array. */
+export function batch_transformNormalsPadded_f32(): void {
+  const r = batch.transformNormalsPadded(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
 /** mat2.copy: out is a Float32Array, and so is the result. */
 export function mat2_copy_keeps_f32(): void {
   const r = mat2.copy(new Float32Array(4), R_MAT2);
@@ -2139,6 +2215,252 @@ export function mat3_getHeadingPitchRoll_create(): void {
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.toPadded: out is a Float32Array, and so is the result. */
+export function mat3_toPadded_keeps_f32(): void {
+  const r = mat3.toPadded(new Float32Array(18), R_MAT3);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** mat3.toPadded: out is a Float64Array, and so is the result. */
+export function mat3_toPadded_keeps_f64(): void {
+  const r = mat3.toPadded(new Float64Array(18), R_MAT3);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** mat3.toPadded: out is a subclass of Float32Array, and so is the result. */
+export function mat3_toPadded_keeps_subclass(): void {
+  const r = mat3.toPadded(new Vec(18), R_MAT3);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** mat3.toPadded: out is a number[] variable, and so is the result. */
+export function mat3_toPadded_keeps_numbers(): void {
+  const r = mat3.toPadded(NUMBERS, R_MAT3);
+  const kept: number[] = r!;
+  sink(kept);
+}
+/** mat3.toPadded: out is []. */
+export function mat3_toPadded_empty(): void {
+  const r = mat3.toPadded([], R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.toPadded: out is an array literal. */
+export function mat3_toPadded_literal(): void {
+  const r = mat3.toPadded([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.toPadded: out is new Array(n). */
+export function mat3_toPadded_newArray(): void {
+  const r = mat3.toPadded(new Array(18), R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.toPadded: out is a number[] variable. */
+export function mat3_toPadded_numbers(): void {
+  const out0: number[] = [];
+  const r = mat3.toPadded(out0, R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.toPadded: out is an any[] variable. */
+export function mat3_toPadded_anys(): void {
+  const out0: any[] = [];
+  const r = mat3.toPadded(out0, R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.toPadded: out is a Float32Array. */
+export function mat3_toPadded_f32(): void {
+  const r = mat3.toPadded(new Float32Array(18), R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.toPadded: out is a Float64Array. */
+export function mat3_toPadded_f64(): void {
+  const r = mat3.toPadded(new Float64Array(18), R_MAT3);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.fromPadded: out is a Float32Array, and so is the result. */
+export function mat3_fromPadded_keeps_f32(): void {
+  const r = mat3.fromPadded(new Float32Array(9), new Float32Array(12));
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** mat3.fromPadded: out is a Float64Array, and so is the result. */
+export function mat3_fromPadded_keeps_f64(): void {
+  const r = mat3.fromPadded(new Float64Array(9), new Float32Array(12));
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** mat3.fromPadded: out is a subclass of Float32Array, and so is the result. */
+export function mat3_fromPadded_keeps_subclass(): void {
+  const r = mat3.fromPadded(new Vec(9), new Float32Array(12));
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** mat3.fromPadded: out is a number[] variable, and so is the result. */
+export function mat3_fromPadded_keeps_numbers(): void {
+  const r = mat3.fromPadded(NUMBERS, new Float32Array(12));
+  const kept: number[] = r!;
+  sink(kept);
+}
+/** mat3.fromPadded: out is a tuple of the right length, and so is the result. */
+export function mat3_fromPadded_keeps_tuple(): void {
+  const r = mat3.fromPadded([0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(12));
+  const kept: [number, number, number, number, number, number, number, number, number] = r!;
+  sink(kept);
+}
+/** mat3.fromPadded: out is []. */
+export function mat3_fromPadded_empty(): void {
+  const r = mat3.fromPadded([], new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is an array literal. */
+export function mat3_fromPadded_literal(): void {
+  const r = mat3.fromPadded([0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is new Array(n). */
+export function mat3_fromPadded_newArray(): void {
+  const r = mat3.fromPadded(new Array(9), new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is a number[] variable. */
+export function mat3_fromPadded_numbers(): void {
+  const out0: number[] = [];
+  const r = mat3.fromPadded(out0, new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is an any[] variable. */
+export function mat3_fromPadded_anys(): void {
+  const out0: any[] = [];
+  const r = mat3.fromPadded(out0, new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is a Float32Array. */
+export function mat3_fromPadded_f32(): void {
+  const r = mat3.fromPadded(new Float32Array(9), new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is a Float64Array. */
+export function mat3_fromPadded_f64(): void {
+  const r = mat3.fromPadded(new Float64Array(9), new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is gl-matrix's type. */
+export function mat3_fromPadded_glType(): void {
+  const out0: mat3 = mat3.create();
+  const r = mat3.fromPadded(out0, new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.fromPadded: out is a create() result. */
+export function mat3_fromPadded_create(): void {
+  const r = mat3.fromPadded(mat3.create(), new Float32Array(12));
+  const x: number = r![8];
+  const declared: mat3 | null = r;
+  sink(x, mat3.copy(r!, r!), declared);
+}
+/** mat3.normalFromMat4Padded: out is a Float32Array, and so is the result. */
+export function mat3_normalFromMat4Padded_keeps_f32(): void {
+  const r = mat3.normalFromMat4Padded(new Float32Array(18), R_MAT4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** mat3.normalFromMat4Padded: out is a Float64Array, and so is the result. */
+export function mat3_normalFromMat4Padded_keeps_f64(): void {
+  const r = mat3.normalFromMat4Padded(new Float64Array(18), R_MAT4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** mat3.normalFromMat4Padded: out is a subclass of Float32Array, and so is the result. */
+export function mat3_normalFromMat4Padded_keeps_subclass(): void {
+  const r = mat3.normalFromMat4Padded(new Vec(18), R_MAT4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** mat3.normalFromMat4Padded: out is a number[] variable, and so is the result. */
+export function mat3_normalFromMat4Padded_keeps_numbers(): void {
+  const r = mat3.normalFromMat4Padded(NUMBERS, R_MAT4);
+  const kept: number[] = r!;
+  sink(kept);
+}
+/** mat3.normalFromMat4Padded: out is []. */
+export function mat3_normalFromMat4Padded_empty(): void {
+  const r = mat3.normalFromMat4Padded([], R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.normalFromMat4Padded: out is an array literal. */
+export function mat3_normalFromMat4Padded_literal(): void {
+  const r = mat3.normalFromMat4Padded([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.normalFromMat4Padded: out is new Array(n). */
+export function mat3_normalFromMat4Padded_newArray(): void {
+  const r = mat3.normalFromMat4Padded(new Array(18), R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.normalFromMat4Padded: out is a number[] variable. */
+export function mat3_normalFromMat4Padded_numbers(): void {
+  const out0: number[] = [];
+  const r = mat3.normalFromMat4Padded(out0, R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.normalFromMat4Padded: out is an any[] variable. */
+export function mat3_normalFromMat4Padded_anys(): void {
+  const out0: any[] = [];
+  const r = mat3.normalFromMat4Padded(out0, R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.normalFromMat4Padded: out is a Float32Array. */
+export function mat3_normalFromMat4Padded_f32(): void {
+  const r = mat3.normalFromMat4Padded(new Float32Array(18), R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+}
+/** mat3.normalFromMat4Padded: out is a Float64Array. */
+export function mat3_normalFromMat4Padded_f64(): void {
+  const r = mat3.normalFromMat4Padded(new Float64Array(18), R_MAT4);
+  const x: number = r![17];
+  const declared: IndexedCollection | null = r;
+  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
 }
 /** mat4.copy: out is a Float32Array, and so is the result. */
 export function mat4_copy_keeps_f32(): void {
@@ -5187,6 +5509,390 @@ export function mat4_getHeadingPitchRoll_create(): void {
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is a Float32Array, and so is the result. */
+export function mat4_frustumZO_keeps_f32(): void {
+  const r = mat4.frustumZO(new Float32Array(16), 1, 1, 1, 1, 1, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.frustumZO: out is a Float64Array, and so is the result. */
+export function mat4_frustumZO_keeps_f64(): void {
+  const r = mat4.frustumZO(new Float64Array(16), 1, 1, 1, 1, 1, 1);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.frustumZO: out is a subclass of Float32Array, and so is the result. */
+export function mat4_frustumZO_keeps_subclass(): void {
+  const r = mat4.frustumZO(new Vec(16), 1, 1, 1, 1, 1, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.frustumZO: out is a number[] variable, and so is the result. */
+export function mat4_frustumZO_keeps_numbers(): void {
+  const r = mat4.frustumZO(NUMBERS, 1, 1, 1, 1, 1, 1);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.frustumZO: out is a tuple of the right length, and so is the result. */
+export function mat4_frustumZO_keeps_tuple(): void {
+  const r = mat4.frustumZO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.frustumZO: out is []. */
+export function mat4_frustumZO_empty(): void {
+  const r = mat4.frustumZO([], 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is an array literal. */
+export function mat4_frustumZO_literal(): void {
+  const r = mat4.frustumZO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is new Array(n). */
+export function mat4_frustumZO_newArray(): void {
+  const r = mat4.frustumZO(new Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is a number[] variable. */
+export function mat4_frustumZO_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.frustumZO(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is an any[] variable. */
+export function mat4_frustumZO_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.frustumZO(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is a Float32Array. */
+export function mat4_frustumZO_f32(): void {
+  const r = mat4.frustumZO(new Float32Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is a Float64Array. */
+export function mat4_frustumZO_f64(): void {
+  const r = mat4.frustumZO(new Float64Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is gl-matrix's type. */
+export function mat4_frustumZO_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.frustumZO(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumZO: out is a create() result. */
+export function mat4_frustumZO_create(): void {
+  const r = mat4.frustumZO(mat4.create(), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is a Float32Array, and so is the result. */
+export function mat4_frustumReverseZ_keeps_f32(): void {
+  const r = mat4.frustumReverseZ(new Float32Array(16), 1, 1, 1, 1, 1, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.frustumReverseZ: out is a Float64Array, and so is the result. */
+export function mat4_frustumReverseZ_keeps_f64(): void {
+  const r = mat4.frustumReverseZ(new Float64Array(16), 1, 1, 1, 1, 1, 1);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.frustumReverseZ: out is a subclass of Float32Array, and so is the result. */
+export function mat4_frustumReverseZ_keeps_subclass(): void {
+  const r = mat4.frustumReverseZ(new Vec(16), 1, 1, 1, 1, 1, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.frustumReverseZ: out is a number[] variable, and so is the result. */
+export function mat4_frustumReverseZ_keeps_numbers(): void {
+  const r = mat4.frustumReverseZ(NUMBERS, 1, 1, 1, 1, 1, 1);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.frustumReverseZ: out is a tuple of the right length, and so is the result. */
+export function mat4_frustumReverseZ_keeps_tuple(): void {
+  const r = mat4.frustumReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.frustumReverseZ: out is []. */
+export function mat4_frustumReverseZ_empty(): void {
+  const r = mat4.frustumReverseZ([], 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is an array literal. */
+export function mat4_frustumReverseZ_literal(): void {
+  const r = mat4.frustumReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is new Array(n). */
+export function mat4_frustumReverseZ_newArray(): void {
+  const r = mat4.frustumReverseZ(new Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is a number[] variable. */
+export function mat4_frustumReverseZ_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.frustumReverseZ(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is an any[] variable. */
+export function mat4_frustumReverseZ_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.frustumReverseZ(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is a Float32Array. */
+export function mat4_frustumReverseZ_f32(): void {
+  const r = mat4.frustumReverseZ(new Float32Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is a Float64Array. */
+export function mat4_frustumReverseZ_f64(): void {
+  const r = mat4.frustumReverseZ(new Float64Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is gl-matrix's type. */
+export function mat4_frustumReverseZ_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.frustumReverseZ(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.frustumReverseZ: out is a create() result. */
+export function mat4_frustumReverseZ_create(): void {
+  const r = mat4.frustumReverseZ(mat4.create(), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is a Float32Array, and so is the result. */
+export function mat4_perspectiveReverseZ_keeps_f32(): void {
+  const r = mat4.perspectiveReverseZ(new Float32Array(16), 1, 1, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.perspectiveReverseZ: out is a Float64Array, and so is the result. */
+export function mat4_perspectiveReverseZ_keeps_f64(): void {
+  const r = mat4.perspectiveReverseZ(new Float64Array(16), 1, 1, 1);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.perspectiveReverseZ: out is a subclass of Float32Array, and so is the result. */
+export function mat4_perspectiveReverseZ_keeps_subclass(): void {
+  const r = mat4.perspectiveReverseZ(new Vec(16), 1, 1, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.perspectiveReverseZ: out is a number[] variable, and so is the result. */
+export function mat4_perspectiveReverseZ_keeps_numbers(): void {
+  const r = mat4.perspectiveReverseZ(NUMBERS, 1, 1, 1);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.perspectiveReverseZ: out is a tuple of the right length, and so is the result. */
+export function mat4_perspectiveReverseZ_keeps_tuple(): void {
+  const r = mat4.perspectiveReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1);
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.perspectiveReverseZ: out is []. */
+export function mat4_perspectiveReverseZ_empty(): void {
+  const r = mat4.perspectiveReverseZ([], 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is an array literal. */
+export function mat4_perspectiveReverseZ_literal(): void {
+  const r = mat4.perspectiveReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is new Array(n). */
+export function mat4_perspectiveReverseZ_newArray(): void {
+  const r = mat4.perspectiveReverseZ(new Array(16), 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is a number[] variable. */
+export function mat4_perspectiveReverseZ_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.perspectiveReverseZ(out0, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is an any[] variable. */
+export function mat4_perspectiveReverseZ_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.perspectiveReverseZ(out0, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is a Float32Array. */
+export function mat4_perspectiveReverseZ_f32(): void {
+  const r = mat4.perspectiveReverseZ(new Float32Array(16), 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is a Float64Array. */
+export function mat4_perspectiveReverseZ_f64(): void {
+  const r = mat4.perspectiveReverseZ(new Float64Array(16), 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is gl-matrix's type. */
+export function mat4_perspectiveReverseZ_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.perspectiveReverseZ(out0, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.perspectiveReverseZ: out is a create() result. */
+export function mat4_perspectiveReverseZ_create(): void {
+  const r = mat4.perspectiveReverseZ(mat4.create(), 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is a Float32Array, and so is the result. */
+export function mat4_orthoReverseZ_keeps_f32(): void {
+  const r = mat4.orthoReverseZ(new Float32Array(16), 1, 1, 1, 1, 1, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.orthoReverseZ: out is a Float64Array, and so is the result. */
+export function mat4_orthoReverseZ_keeps_f64(): void {
+  const r = mat4.orthoReverseZ(new Float64Array(16), 1, 1, 1, 1, 1, 1);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.orthoReverseZ: out is a subclass of Float32Array, and so is the result. */
+export function mat4_orthoReverseZ_keeps_subclass(): void {
+  const r = mat4.orthoReverseZ(new Vec(16), 1, 1, 1, 1, 1, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.orthoReverseZ: out is a number[] variable, and so is the result. */
+export function mat4_orthoReverseZ_keeps_numbers(): void {
+  const r = mat4.orthoReverseZ(NUMBERS, 1, 1, 1, 1, 1, 1);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.orthoReverseZ: out is a tuple of the right length, and so is the result. */
+export function mat4_orthoReverseZ_keeps_tuple(): void {
+  const r = mat4.orthoReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.orthoReverseZ: out is []. */
+export function mat4_orthoReverseZ_empty(): void {
+  const r = mat4.orthoReverseZ([], 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is an array literal. */
+export function mat4_orthoReverseZ_literal(): void {
+  const r = mat4.orthoReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is new Array(n). */
+export function mat4_orthoReverseZ_newArray(): void {
+  const r = mat4.orthoReverseZ(new Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is a number[] variable. */
+export function mat4_orthoReverseZ_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.orthoReverseZ(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is an any[] variable. */
+export function mat4_orthoReverseZ_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.orthoReverseZ(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is a Float32Array. */
+export function mat4_orthoReverseZ_f32(): void {
+  const r = mat4.orthoReverseZ(new Float32Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is a Float64Array. */
+export function mat4_orthoReverseZ_f64(): void {
+  const r = mat4.orthoReverseZ(new Float64Array(16), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is gl-matrix's type. */
+export function mat4_orthoReverseZ_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.orthoReverseZ(out0, 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.orthoReverseZ: out is a create() result. */
+export function mat4_orthoReverseZ_create(): void {
+  const r = mat4.orthoReverseZ(mat4.create(), 1, 1, 1, 1, 1, 1);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
 }
 /** quat.identity: out is a Float32Array, and so is the result. */
 export function quat_identity_keeps_f32(): void {
