@@ -107,7 +107,7 @@ function outLength(type, ns) {
 function input(p, ns) {
   if (p.type in READONLY) return `R_${READONLY[p.type].toUpperCase()}`;
   if (p.type === "number") return "1";
-  if (p.type === "Float32Array" || p.type === "Readonly<IndexedCollection>") return "new Float32Array(12)";
+  if (p.type === "Float32Array") return "new Float32Array(12)";
   if (p.type === "FieldOfView") return "FOV";
   if (p.type === "unknown" || p.type === "any" || p.type.startsWith("NonNullable<")) return "undefined";
   if (p.fn) return `${ns}.normalize`;

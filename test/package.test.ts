@@ -332,7 +332,9 @@ describe("the script-tag files", () => {
     expect(() => scriptTag(batch)).toThrow(/load glmx\.min\.js before it/);
   });
 
-  it("the main one stays ≤ 16.5 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
+  // 16.5 KB before the WebGPU extensions (issue 13: frustumZO, reverse-Z, WGSL's padded mat3),
+  // which took the file from 16 328 to 16 833 bytes.
+  it("the main one stays ≤ 17 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
     const { main, batch } = scriptFiles();
     const sizes = {
       main: gzipped(main),
@@ -340,7 +342,7 @@ describe("the script-tag files", () => {
       glMatrixMin: gzipped(join(repo, "node_modules/gl-matrix/gl-matrix-min.js")),
     };
     console.log(`script-tag files, gzip -9: ${JSON.stringify(sizes)}`);
-    expect(sizes.main).toBeLessThanOrEqual(16_500);
+    expect(sizes.main).toBeLessThanOrEqual(17_000);
   });
 });
 

@@ -468,21 +468,26 @@ const mat4Arb = fc.oneof(
 const padded = (m: ArrayLike<number>) => [0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1].map((i) => (i < 0 ? 0 : m[i]!));
 
 describe("mat3.toPadded / fromPadded / normalFromMat4Padded (WGSL mat3x3<f32>)", () => {
-  it("toPadded writes the columns at 0, 4, 8 with zero padding, at any offset, in every container", () => {
+  /** A mat3 or mat4 input in each container. */
+  const inputs = (m: number[]) => [m, new Float32Array(m), new Float64Array(m)];
+  it("toPadded writes the columns at 0, 4, 8 with zero padding, at any offset; fromPadded reads them back", () => {
     fc.assert(
       fc.property(mat3Arb, fc.integer({ min: 0, max: 8 }), fc.integer({ min: 0, max: 4 }), (m, offset, extra) => {
-        for (const make of Object.values(CONTAINERS)) {
-          const out = make(offset + 12 + extra);
+        for (const input of inputs(m)) {
+          const out = new Float32Array(offset + 12 + extra).fill(Number.NaN);
           const before = Array.from(out);
-          expect(wgsl.toPadded(out, m, offset)).toBe(out);
-          const want = padded(m).map((x) => (out instanceof Float32Array ? Math.fround(x) : x));
+          expect(wgsl.toPadded(out, input, offset)).toBe(out);
+          const want = padded(input).map(Math.fround);
           expect(sameBits(Array.from(out).slice(offset, offset + 12), want)).toBe(true);
           // nothing outside the 12 floats changes
           expect(sameBits(Array.from(out).slice(0, offset), before.slice(0, offset))).toBe(true);
           expect(sameBits(Array.from(out).slice(offset + 12), before.slice(offset + 12))).toBe(true);
-          // and it reads back to the same matrix (rounded once if the buffer is float32)
-          const back = wgsl.fromPadded(new Float64Array(9), out, offset)!;
-          expect(sameBits(back, out instanceof Float32Array ? m.map(Math.fround) : m)).toBe(true);
+          // and it reads back, into every container, to the matrix rounded once to float32
+          for (const make of Object.values(CONTAINERS)) {
+            const back = make(9);
+            expect(wgsl.fromPadded(back, out, offset)).toBe(back);
+            expect(sameBits(back, Array.from(input, Math.fround))).toBe(true);
+          }
         }
       }),
       RUNS,
@@ -506,6 +511,7 @@ describe("mat3.toPadded / fromPadded / normalFromMat4Padded (WGSL mat3x3<f32>)",
     }
     // reading needs 11 floats (the last padding float may be missing); fewer: null, out unchanged
     const out = [1, 1, 1, 1, 1, 1, 1, 1, 1];
+    expect(wgsl.fromPadded(out, new Float32Array(12), -1)).toBeNull();
     expect(wgsl.fromPadded(out, new Float32Array(10), 0)).toBeNull();
     expect(wgsl.fromPadded(out, new Float32Array(12), 2)).toBeNull();
     expect(out).toEqual([1, 1, 1, 1, 1, 1, 1, 1, 1]);
@@ -516,10 +522,11 @@ describe("mat3.toPadded / fromPadded / normalFromMat4Padded (WGSL mat3x3<f32>)",
   it("out may alias the input: toPadded(buf, buf) and fromPadded(buf, buf) read everything first", () => {
     fc.assert(
       fc.property(mat3Arb, (m) => {
-        const buf = new Float64Array(12);
+        const buf = new Float32Array(12);
         buf.set(m);
-        expect(sameBits(wgsl.toPadded(buf, buf)!, padded(m))).toBe(true);
-        expect(sameBits(wgsl.fromPadded(buf, buf)!.subarray(0, 9), m)).toBe(true);
+        const m32 = Array.from(buf.subarray(0, 9));
+        expect(sameBits(wgsl.toPadded(buf, buf)!, padded(m32))).toBe(true);
+        expect(sameBits(wgsl.fromPadded(buf, buf)!.subarray(0, 9), m32)).toBe(true);
       }),
       RUNS,
     );
@@ -527,14 +534,10 @@ describe("mat3.toPadded / fromPadded / normalFromMat4Padded (WGSL mat3x3<f32>)",
   it("normalFromMat4Padded = toPadded of gl-matrix's mat3.normalFromMat4, bit for bit; singular: null", () => {
     fc.assert(
       fc.property(mat4Arb, fc.integer({ min: 0, max: 4 }), (a, offset) => {
-        for (const [make, glOut] of [
-          [(n: number) => new Float32Array(n), () => new Float32Array(9)],
-          [(n: number) => new Float64Array(n), () => new Float64Array(9)],
-          [(n: number) => new Array<number>(n).fill(0), () => new Array<number>(9).fill(0)],
-        ] as const) {
-          const out = make(offset + 12).fill(5);
-          const theirs = gl.mat3.normalFromMat4(glOut() as gl.mat3, a as gl.mat4);
-          const ours = wgsl.normalFromMat4Padded(out, a, offset);
+        for (const input of inputs(a)) {
+          const out = new Float32Array(offset + 12).fill(5);
+          const theirs = gl.mat3.normalFromMat4(new Float32Array(9), input as gl.mat4);
+          const ours = wgsl.normalFromMat4Padded(out, input, offset);
           if (theirs === null) {
             expect(ours).toBeNull();
             expect(Array.from(out).every((x) => x === 5)).toBe(true);

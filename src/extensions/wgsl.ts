@@ -2,13 +2,14 @@
  * glmx extensions to `mat3` for WGSL buffers (see docs/webgpu.md): a WGSL `mat3x3<f32>`
  * takes 12 floats (48 bytes), each column padded to 4 floats, where a glmx mat3 is 9.
  * These write a mat3, or the normal matrix of a mat4, into that layout at a float offset
- * of a buffer (a `Float32Array` over a uniform buffer's contents, say) and read it back.
+ * of a Float32Array (the contents of a uniform or storage buffer, as `writeBuffer` takes
+ * them) and read it back.
  * Each writes all 12 floats, the padding as 0, or nothing at all: a destination with fewer
  * than `offset + 12` elements gives null and is left as it was.
  * @module
  */
 import { normalFromMat4 } from "../mat3.js";
-import type { IndexedCollection, mat3, Out, ReadonlyMat3, ReadonlyMat4 } from "../types.js";
+import type { mat3, Out, ReadonlyMat3, ReadonlyMat4 } from "../types.js";
 
 /** Floats in a WGSL `mat3x3<f32>`: three columns of vec3, each padded to 4. */
 export const WGSL_MAT3_FLOATS = 12;
@@ -32,11 +33,11 @@ const normalScratch = /*@__PURE__*/ new Float64Array(9);
  *   fewer than `offset + 12` elements
  * @group WebGPU extensions
  */
-export function toPadded<T extends IndexedCollection>(
+export function toPadded<T extends Float32Array>(
   out: T,
   m: ReadonlyMat3,
   offset = 0,
-): Out<T, IndexedCollection> | null {
+): Out<T, Float32Array> | null {
   if (!fits(out, offset, WGSL_MAT3_FLOATS)) return null;
   const m0 = m[0],
     m1 = m[1],
@@ -74,7 +75,7 @@ export function toPadded<T extends IndexedCollection>(
  */
 export function fromPadded<T extends mat3>(
   out: T,
-  padded: Readonly<IndexedCollection>,
+  padded: Float32Array,
   offset = 0,
 ): Out<T, mat3> | null {
   if (!fits(padded, offset, WGSL_MAT3_FLOATS - 1)) return null;
@@ -112,11 +113,11 @@ export function fromPadded<T extends mat3>(
  *   `offset + 12` elements
  * @group WebGPU extensions
  */
-export function normalFromMat4Padded<T extends IndexedCollection>(
+export function normalFromMat4Padded<T extends Float32Array>(
   out: T,
   a: ReadonlyMat4,
   offset = 0,
-): Out<T, IndexedCollection> | null {
+): Out<T, Float32Array> | null {
   if (!fits(out, offset, WGSL_MAT3_FLOATS)) return null;
   if (normalFromMat4(normalScratch, a) === null) return null;
   return toPadded(out, normalScratch, offset);

@@ -2218,78 +2218,22 @@ export function mat3_getHeadingPitchRoll_create(): void {
 }
 /** mat3.toPadded: out is a Float32Array, and so is the result. */
 export function mat3_toPadded_keeps_f32(): void {
-  const r = mat3.toPadded(new Float32Array(18), R_MAT3);
+  const r = mat3.toPadded(new Float32Array(12), R_MAT3);
   const kept: Float32Array = r!;
-  sink(kept);
-}
-/** mat3.toPadded: out is a Float64Array, and so is the result. */
-export function mat3_toPadded_keeps_f64(): void {
-  const r = mat3.toPadded(new Float64Array(18), R_MAT3);
-  const kept: Float64Array = r!;
   sink(kept);
 }
 /** mat3.toPadded: out is a subclass of Float32Array, and so is the result. */
 export function mat3_toPadded_keeps_subclass(): void {
-  const r = mat3.toPadded(new Vec(18), R_MAT3);
+  const r = mat3.toPadded(new Vec(12), R_MAT3);
   const kept: Vec = r!;
   sink(kept);
 }
-/** mat3.toPadded: out is a number[] variable, and so is the result. */
-export function mat3_toPadded_keeps_numbers(): void {
-  const r = mat3.toPadded(NUMBERS, R_MAT3);
-  const kept: number[] = r!;
-  sink(kept);
-}
-/** mat3.toPadded: out is []. */
-export function mat3_toPadded_empty(): void {
-  const r = mat3.toPadded([], R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.toPadded: out is an array literal. */
-export function mat3_toPadded_literal(): void {
-  const r = mat3.toPadded([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.toPadded: out is new Array(n). */
-export function mat3_toPadded_newArray(): void {
-  const r = mat3.toPadded(new Array(18), R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.toPadded: out is a number[] variable. */
-export function mat3_toPadded_numbers(): void {
-  const out0: number[] = [];
-  const r = mat3.toPadded(out0, R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.toPadded: out is an any[] variable. */
-export function mat3_toPadded_anys(): void {
-  const out0: any[] = [];
-  const r = mat3.toPadded(out0, R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
 /** mat3.toPadded: out is a Float32Array. */
 export function mat3_toPadded_f32(): void {
-  const r = mat3.toPadded(new Float32Array(18), R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.toPadded: out is a Float64Array. */
-export function mat3_toPadded_f64(): void {
-  const r = mat3.toPadded(new Float64Array(18), R_MAT3);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+  const r = mat3.toPadded(new Float32Array(12), R_MAT3);
+  const x: number = r![11];
+  const declared: Float32Array | null = r;
+  sink(x, batch.transformPoints(r!, r!, R_MAT4), declared);
 }
 /** mat3.fromPadded: out is a Float32Array, and so is the result. */
 export function mat3_fromPadded_keeps_f32(): void {
@@ -2389,78 +2333,22 @@ export function mat3_fromPadded_create(): void {
 }
 /** mat3.normalFromMat4Padded: out is a Float32Array, and so is the result. */
 export function mat3_normalFromMat4Padded_keeps_f32(): void {
-  const r = mat3.normalFromMat4Padded(new Float32Array(18), R_MAT4);
+  const r = mat3.normalFromMat4Padded(new Float32Array(12), R_MAT4);
   const kept: Float32Array = r!;
-  sink(kept);
-}
-/** mat3.normalFromMat4Padded: out is a Float64Array, and so is the result. */
-export function mat3_normalFromMat4Padded_keeps_f64(): void {
-  const r = mat3.normalFromMat4Padded(new Float64Array(18), R_MAT4);
-  const kept: Float64Array = r!;
   sink(kept);
 }
 /** mat3.normalFromMat4Padded: out is a subclass of Float32Array, and so is the result. */
 export function mat3_normalFromMat4Padded_keeps_subclass(): void {
-  const r = mat3.normalFromMat4Padded(new Vec(18), R_MAT4);
+  const r = mat3.normalFromMat4Padded(new Vec(12), R_MAT4);
   const kept: Vec = r!;
   sink(kept);
 }
-/** mat3.normalFromMat4Padded: out is a number[] variable, and so is the result. */
-export function mat3_normalFromMat4Padded_keeps_numbers(): void {
-  const r = mat3.normalFromMat4Padded(NUMBERS, R_MAT4);
-  const kept: number[] = r!;
-  sink(kept);
-}
-/** mat3.normalFromMat4Padded: out is []. */
-export function mat3_normalFromMat4Padded_empty(): void {
-  const r = mat3.normalFromMat4Padded([], R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.normalFromMat4Padded: out is an array literal. */
-export function mat3_normalFromMat4Padded_literal(): void {
-  const r = mat3.normalFromMat4Padded([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.normalFromMat4Padded: out is new Array(n). */
-export function mat3_normalFromMat4Padded_newArray(): void {
-  const r = mat3.normalFromMat4Padded(new Array(18), R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.normalFromMat4Padded: out is a number[] variable. */
-export function mat3_normalFromMat4Padded_numbers(): void {
-  const out0: number[] = [];
-  const r = mat3.normalFromMat4Padded(out0, R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.normalFromMat4Padded: out is an any[] variable. */
-export function mat3_normalFromMat4Padded_anys(): void {
-  const out0: any[] = [];
-  const r = mat3.normalFromMat4Padded(out0, R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
 /** mat3.normalFromMat4Padded: out is a Float32Array. */
 export function mat3_normalFromMat4Padded_f32(): void {
-  const r = mat3.normalFromMat4Padded(new Float32Array(18), R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
-}
-/** mat3.normalFromMat4Padded: out is a Float64Array. */
-export function mat3_normalFromMat4Padded_f64(): void {
-  const r = mat3.normalFromMat4Padded(new Float64Array(18), R_MAT4);
-  const x: number = r![17];
-  const declared: IndexedCollection | null = r;
-  sink(x, mat3.forEach(r!, 0, 0, 0, mat3.normalize, undefined), declared);
+  const r = mat3.normalFromMat4Padded(new Float32Array(12), R_MAT4);
+  const x: number = r![11];
+  const declared: Float32Array | null = r;
+  sink(x, batch.transformPoints(r!, r!, R_MAT4), declared);
 }
 /** mat4.copy: out is a Float32Array, and so is the result. */
 export function mat4_copy_keeps_f32(): void {
