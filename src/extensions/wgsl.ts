@@ -33,11 +33,7 @@ const normalScratch = /*@__PURE__*/ new Float64Array(9);
  *   fewer than `offset + 12` elements
  * @group WebGPU extensions
  */
-export function toPadded<T extends Float32Array>(
-  out: T,
-  m: ReadonlyMat3,
-  offset = 0,
-): Out<T, Float32Array> | null {
+export function toPadded<T extends Float32Array>(out: T, m: ReadonlyMat3, offset = 0): Out<T, Float32Array> | null {
   if (!fits(out, offset, WGSL_MAT3_FLOATS)) return null;
   const m0 = m[0],
     m1 = m[1],
@@ -73,11 +69,7 @@ export function toPadded<T extends Float32Array>(
  *   fewer than `offset + 11` elements (the last padding float need not be there)
  * @group WebGPU extensions
  */
-export function fromPadded<T extends mat3>(
-  out: T,
-  padded: Float32Array,
-  offset = 0,
-): Out<T, mat3> | null {
+export function fromPadded<T extends mat3>(out: T, padded: Float32Array, offset = 0): Out<T, mat3> | null {
   if (!fits(padded, offset, WGSL_MAT3_FLOATS - 1)) return null;
   const m0 = padded[offset],
     m1 = padded[offset + 1],
