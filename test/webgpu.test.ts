@@ -320,7 +320,7 @@ describe("projections: reverse-Z is ZO followed by z → w − z (depth → 1 �
       zo: () => mat4.orthoZO(F64(), l, r, b, t, near, far),
     },
   ];
-  it(`holds within ${IDENTITY_ULPS.f64} ulps (float64), ${IDENTITY_ULPS.f32} (float32) for random planes (Float64Array and Float32Array)`, () => {
+  it(`holds within ${IDENTITY_ULPS.f64} ulps (float64), 1.5 (float32) for random planes (Float64Array and Float32Array)`, () => {
     fc.assert(
       fc.property(planes, box, fovyArb, ([near, far], [l, r, b, t], fovy) => {
         const pairs = pairsFor(near, far, l, r, b, t, fovy);
@@ -332,14 +332,18 @@ describe("projections: reverse-Z is ZO followed by z → w − z (depth → 1 �
     );
   });
   it("holds for special inputs (0, −0, NaN, ±Infinity, 1e±30, subnormals) where no step under- or overflows", () => {
+    let checked = 0;
     fc.assert(
       fc.property(fc.tuple(special, special, special, special, special, special, special), (v) => {
         const [near, far, l, r, b, t, fovy] = v;
         if (!normalSteps(near, far)) return; // both sides lose precision in a subnormal or overflow
+        checked++;
         run(pairsFor(near, far, l, r, b, t, fovy), "f64");
       }),
       RUNS,
     );
+    note("identity: special-input cases checked (a count, not ulps)", checked);
+    expect(checked).toBeGreaterThan(RUNS.numRuns / 20); // the filter leaves real cases
   });
   it("and in clip space: for points p, (R·p).z = (Z·p).w − (Z·p).z within rounding", () => {
     const point = fc.tuple(bound, bound, fc.double({ min: -1e4, max: -1e-3, noNaN: true }));
