@@ -420,7 +420,7 @@ describe("the playground on WebGPU", () => {
           scene as unknown as { capture(): Promise<{ width: number; height: number; rgba: Uint8Array }> }
         ).capture());
       } else {
-        const gl = canvas.getContext("webgl2") as WebGL2RenderingContext;
+        const gl = canvas.getContext(scene.backend as "webgl2" | "webgl") as WebGLRenderingContext;
         width = gl.drawingBufferWidth;
         height = gl.drawingBufferHeight;
         const up = new Uint8Array(width * height * 4);
@@ -500,14 +500,14 @@ describe("the playground on WebGPU", () => {
     // headless browser down with it; afterAll closes the browser.
   });
 
-  it("by default presents to the canvas's WebGPU context (which this headless browser then loses)", async () => {
+  it("by default tries a WebGPU canvas on a scratch canvas first, and falls back to WebGL where it cannot present (here)", async () => {
     const { p, pageErrors } = await open("");
-    expect(await p.evaluate(() => document.body.dataset.renderer)).toBe("webgpu");
-    expect(await p.evaluate(() => document.body.dataset.presentation)).toBe("canvas");
-    expect(await p.textContent("#renderer")).toMatch(/^WebGPU \(swiftshader\), reverse-Z depth32float/);
-    await p.waitForTimeout(500);
-    // Recorded, not required: a browser that composites WebGPU canvases keeps its device.
-    console.log(`playground, canvas presentation: the label reads "${await p.textContent("#renderer")}"`);
+    // This headless browser loses the device when a WebGPU canvas presents: the probe sees
+    // it, and the visible canvas gets WebGL, with a drawn frame, instead of a blank view.
+    // (WebGL 1 or 2: after the lost WebGPU instance, this single-process browser may refuse WebGL 2.)
+    expect(await p.evaluate(() => document.body.dataset.renderer)).toMatch(/^webgl2?$/);
+    expect(await p.textContent("#renderer")).toContain("WebGL");
+    expect((await blocks(p)).drawn).toBeGreaterThan(1000);
     expect(pageErrors.filter((e) => !e.includes("external Instance"))).toEqual([]);
   });
 });

@@ -10,7 +10,8 @@
  * (`?webgpu=readback` in the URL), are read back and put into the canvas's 2D context:
  * still drawn by WebGPU, only shown another way, for browsers that cannot show a WebGPU
  * canvas (headless Chromium 143 on SwiftShader loses the page's WebGPU instance at the first
- * `getCurrentTexture`).
+ * `getCurrentTexture`). Without `?webgpu=readback`, such a browser is found out on a scratch
+ * canvas first and gets the WebGL renderer.
  */
 import * as mat3 from "../../../src/mat3.js";
 import * as mat4 from "../../../src/mat4.js";
@@ -56,6 +57,32 @@ struct Varyings {
   let light = mix(1.0, 0.38 + 0.62 * d, u.lit);
   return vec4<f32>(mix(v.color, u.tint.rgb, u.tint.a) * light, u.alpha);
 }`;
+
+/**
+ * Whether a WebGPU canvas context presents on this browser without losing the device: one
+ * cleared frame on a scratch canvas, then two animation frames for the compositor to take it.
+ */
+async function presentsToCanvas(painter: Painter): Promise<boolean> {
+  const context = document.createElement("canvas").getContext("webgpu");
+  if (!context) return false;
+  const { device } = painter;
+  let lost = false;
+  void device.lost.then(() => {
+    lost = true;
+  });
+  context.configure({ device, format: painter.format, alphaMode: "opaque" });
+  const encoder = device.createCommandEncoder();
+  encoder
+    .beginRenderPass({
+      colorAttachments: [{ view: context.getCurrentTexture().createView(), loadOp: "clear", storeOp: "store" }],
+    })
+    .end();
+  device.queue.submit([encoder.finish()]);
+  const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+  await Promise.race([device.queue.onSubmittedWorkDone().then(frame).then(frame), device.lost]);
+  context.unconfigure();
+  return !lost;
+}
 
 /** Bytes between two draws' uniforms: WebGPU's minimum uniform offset alignment. */
 const SLOT = 256;
@@ -312,6 +339,9 @@ export class GpuScene implements Renderer {
       const adapter = await navigator.gpu.requestAdapter();
       if (!adapter) return null;
       const painter = new Painter(adapter, await adapter.requestDevice());
+      // Try presenting on a scratch canvas first: a browser that cannot show a WebGPU canvas
+      // loses the device there, and the visible canvas stays free for WebGL.
+      if (presentation === "canvas" && !(await presentsToCanvas(painter))) return null;
       const context = presentation === "canvas" ? canvas.getContext("webgpu") : canvas.getContext("2d");
       return context ? new GpuScene(canvas, painter, context) : null;
     } catch {
