@@ -492,6 +492,18 @@ describe("the playground on WebGPU", () => {
     expect(Number(shown.reverseStep)).toBe(depthStep(reverse, 11.5).step);
     expect(Number(shown.reverseStep)).toBeLessThan(Number(shown.standardStep) / 10);
 
+    // Opening the depth view resized the canvas, which clears it: wait until the visible
+    // canvas shows a read-back WebGPU frame again (as many drawn pixels as a captured frame).
+    await gpu.p.waitForFunction((least) => {
+      const canvas = document.querySelector<HTMLCanvasElement>("#gl")!;
+      const { data } = canvas.getContext("2d")!.getImageData(0, 0, canvas.width, canvas.height);
+      let drawn = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (Math.abs(data[i]! - data[0]!) + Math.abs(data[i + 1]! - data[1]!) + Math.abs(data[i + 2]! - data[2]!) > 12)
+          drawn++;
+      }
+      return drawn > least;
+    }, ours.drawn / 2);
     mkdirSync(RESULTS, { recursive: true });
     await gpu.p.screenshot({ path: join(RESULTS, "playground-webgpu.png") });
     console.log(`playground screenshot on WebGPU: ${join(RESULTS, "playground-webgpu.png")}`);
