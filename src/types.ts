@@ -78,3 +78,37 @@ export type ReadonlyVec2 = readonly [number, number] | IndexedCollection;
 export type ReadonlyVec3 = readonly [number, number, number] | IndexedCollection;
 /** A 4D vector `[x, y, z, w]`. As a type: an input the function only reads. */
 export type ReadonlyVec4 = readonly [number, number, number, number] | IndexedCollection;
+
+/**
+ * An Euler-angle sequence for `fromEulerAngles` / `getEulerAngles` (docs/euler.md), in scipy's
+ * convention: three axis letters, the first angle about the first letter's axis.
+ * Lowercase is **extrinsic** (each rotation about the fixed world axis: `"xyz"` is
+ * `Rz(a3)·Ry(a2)·Rx(a1)`), uppercase **intrinsic** (each about the axis as already turned:
+ * `"XYZ"` is `Rx(a1)·Ry(a2)·Rz(a3)`). In both the first angle is applied first.
+ * Tait–Bryan: three different axes; proper Euler: first and third axis the same.
+ */
+export type EulerSequence =
+  | "xyz"
+  | "xzy"
+  | "yxz"
+  | "yzx"
+  | "zxy"
+  | "zyx"
+  | "xyx"
+  | "xzx"
+  | "yxy"
+  | "yzy"
+  | "zxz"
+  | "zyz"
+  | "XYZ"
+  | "XZY"
+  | "YXZ"
+  | "YZX"
+  | "ZXY"
+  | "ZYX"
+  | "XYX"
+  | "XZX"
+  | "YXY"
+  | "YZY"
+  | "ZXZ"
+  | "ZYZ";

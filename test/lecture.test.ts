@@ -1062,6 +1062,17 @@ describe("contract: out returned, float32 stored once, all containers, inputs un
     ["quat.angularDisplacement", (o) => xquat.angularDisplacement(o, q, [0, 0, 0.6, 0.8]), 4],
     ["quat.rotationBetween", (o) => xquat.rotationBetween(o, p1, p2), 4],
     ["quat.nlerp", (o) => xquat.nlerp(o, q, [0, 0, 0.6, 0.8], 0.4), 4],
+    // Euler angles: every sequence in test/euler.test.ts
+    ["mat4.fromEulerAngles", (o) => xmat4.fromEulerAngles(o, 0.3, -1, 2, "zxz"), 16],
+    [
+      "mat4.getEulerAngles",
+      (o) => xmat4.getEulerAngles(o, xmat4.fromEulerAngles(f64(16), 0.3, -1, 2, "XYZ"), "XYZ"),
+      3,
+    ],
+    ["mat3.fromEulerAngles", (o) => xmat3.fromEulerAngles(o, 0.3, -1, 2, "YXY"), 9],
+    ["mat3.getEulerAngles", (o) => xmat3.getEulerAngles(o, xmat3.fromEulerAngles(f64(9), 0.3, -1, 2, "zyx"), "zyx"), 3],
+    ["quat.fromEulerAngles", (o) => xquat.fromEulerAngles(o, 0.3, -1, 2, "ZYX"), 4],
+    ["quat.getEulerAngles", (o) => xquat.getEulerAngles(o, q, "xzx"), 3],
   ];
   it.each(calls)("%s", (_name, call, n) => {
     const o64 = f64(n);

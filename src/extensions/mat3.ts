@@ -4,8 +4,8 @@
  * 3×3 here means a 3D linear map (as `mat3.fromQuat`), column-major, `p' = E · p`.
  * @module
  */
-import type { mat3, ReadonlyMat3, vec3 } from "../types.js";
-import { headingPitchRollFromEntries } from "./euler.js";
+import type { EulerSequence, mat3, ReadonlyMat3, vec3 } from "../types.js";
+import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
 /**
  * The heading–pitch–roll orientation matrix E(h, p, r) of eqs. 28–29 (camera looking down −z:
@@ -57,4 +57,51 @@ export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pi
  */
 export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat3): V {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[5], m[6], m[7], m[8]);
+}
+
+/**
+ * The matrix of Euler angles (a1, a2, a3) in radians in any of the 24 sequences;
+ * the same rotation as `quat.fromEulerAngles` (computed from the angles directly).
+ * Convention (docs/euler.md): `sequence` names the three axes in the order the angles are
+ * applied, first angle first; lowercase is extrinsic (fixed axes: `"xyz"` is
+ * `Rz(a3)·Ry(a2)·Rx(a1)`), uppercase intrinsic (turned axes: `"XYZ"` is `Rx(a1)·Ry(a2)·Rz(a3)`).
+ * Right-handed rotations, radians.
+ * @param out the receiving matrix
+ * @param a1 the first angle applied, in radians
+ * @param a2 the second angle
+ * @param a3 the third angle
+ * @param sequence the axes, e.g. `"XYZ"` (intrinsic) or `"zxz"` (extrinsic)
+ * @returns out
+ * @throws RangeError if `sequence` is not one of the 24 names
+ * @group Lecture extensions
+ */
+export function fromEulerAngles<T extends mat3>(
+  out: T,
+  a1: number,
+  a2: number,
+  a3: number,
+  sequence: EulerSequence,
+): T {
+  matrixFromEulerAngles(out, 3, a1, a2, a3, sequence);
+  return out;
+}
+
+/**
+ * The Euler angles in `sequence` of the rotation m (the inverse of {@link fromEulerAngles}).
+ * Ranges: first and third angle in (−π, π]; the middle one in [−π/2, π/2] (Tait–Bryan, e.g.
+ * `"XYZ"`) or [0, π] (proper, e.g. `"ZXZ"`). Gimbal lock (the middle angle within about 1e-9
+ * rad of a limit): the third angle is 0 and the first carries the whole rotation about the
+ * locked axis; the angles then reproduce m to about 1e-9 (measured: docs/euler.md), elsewhere
+ * to a few ulps. A uniform positive scale does not change the result. Any other matrix (a
+ * non-uniform scale, a shear, a mirror) gives finite angles of no particular meaning: remove
+ * the scale first (`mat4.decomposeWithMirror`). The zero matrix gives [0, 0, 0].
+ * @param out receives `[a1, a2, a3]` in radians
+ * @param m the matrix
+ * @param sequence the axes, as for fromEulerAngles
+ * @returns out
+ * @throws RangeError if `sequence` is not one of the 24 names
+ * @group Lecture extensions
+ */
+export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat3, sequence: EulerSequence): V {
+  return eulerAnglesFromMatrix(out, m, 3, sequence);
 }

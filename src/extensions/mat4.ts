@@ -8,8 +8,8 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import type { mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
-import { headingPitchRollFromEntries } from "./euler.js";
+import type { EulerSequence, mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
 /** Writes the affine matrix with linear part (row-major arguments) r and translation t. */
 // biome-ignore format: one matrix row per line
@@ -496,4 +496,57 @@ export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pi
  */
 export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat4): V {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[6], m[8], m[9], m[10]);
+}
+
+/**
+ * The 4×4 rotation (no translation) of Euler angles (a1, a2, a3) in radians in any of the 24 sequences;
+ * the same rotation as `quat.fromEulerAngles` (computed from the angles directly).
+ * Convention (docs/euler.md): `sequence` names the three axes in the order the angles are
+ * applied, first angle first; lowercase is extrinsic (fixed axes: `"xyz"` is
+ * `Rz(a3)·Ry(a2)·Rx(a1)`), uppercase intrinsic (turned axes: `"XYZ"` is `Rx(a1)·Ry(a2)·Rz(a3)`).
+ * Right-handed rotations, radians.
+ * @param out the receiving matrix
+ * @param a1 the first angle applied, in radians
+ * @param a2 the second angle
+ * @param a3 the third angle
+ * @param sequence the axes, e.g. `"XYZ"` (intrinsic) or `"zxz"` (extrinsic)
+ * @returns out
+ * @throws RangeError if `sequence` is not one of the 24 names
+ * @group Lecture extensions
+ */
+export function fromEulerAngles<T extends mat4>(
+  out: T,
+  a1: number,
+  a2: number,
+  a3: number,
+  sequence: EulerSequence,
+): T {
+  // biome-ignore format: one matrix row per line
+  setAffine(out,
+    1, 0, 0, 0,
+    0, 1, 0, 0,
+    0, 0, 1, 0,
+  );
+  matrixFromEulerAngles(out, 4, a1, a2, a3, sequence);
+  return out;
+}
+
+/**
+ * The Euler angles in `sequence` of the rotation in m's upper-left 3×3 (the inverse of {@link fromEulerAngles}). Translation is ignored.
+ * Ranges: first and third angle in (−π, π]; the middle one in [−π/2, π/2] (Tait–Bryan, e.g.
+ * `"XYZ"`) or [0, π] (proper, e.g. `"ZXZ"`). Gimbal lock (the middle angle within about 1e-9
+ * rad of a limit): the third angle is 0 and the first carries the whole rotation about the
+ * locked axis; the angles then reproduce m to about 1e-9 (measured: docs/euler.md), elsewhere
+ * to a few ulps. A uniform positive scale does not change the result. Any other matrix (a
+ * non-uniform scale, a shear, a mirror) gives finite angles of no particular meaning: remove
+ * the scale first (`mat4.decomposeWithMirror`). The zero matrix gives [0, 0, 0].
+ * @param out receives `[a1, a2, a3]` in radians
+ * @param m the matrix
+ * @param sequence the axes, as for fromEulerAngles
+ * @returns out
+ * @throws RangeError if `sequence` is not one of the 24 names
+ * @group Lecture extensions
+ */
+export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat4, sequence: EulerSequence): V {
+  return eulerAnglesFromMatrix(out, m, 4, sequence);
 }

@@ -7,8 +7,8 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
-import { headingPitchRollFromEntries } from "./euler.js";
+import type { EulerSequence, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import { eulerAnglesFromQuat, headingPitchRollFromEntries, quatFromEulerAngles } from "./euler.js";
 
 /**
  * `|(s̃, ṽ)|` of unit a, b at or below which {@link rotationBetween} treats a and b as
@@ -275,4 +275,52 @@ export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, 
   out[2] = z * len;
   out[3] = w * len;
   return out;
+}
+
+/**
+ * The quaternion of Euler angles (a1, a2, a3) in radians in any of the 24 sequences.
+ * Convention (docs/euler.md): `sequence` names the three axes in the order the angles are
+ * applied, first angle first; lowercase is extrinsic (fixed axes: `"xyz"` is
+ * `Rz(a3)·Ry(a2)·Rx(a1)`), uppercase intrinsic (turned axes: `"XYZ"` is `Rx(a1)·Ry(a2)·Rz(a3)`).
+ * Right-handed rotations, radians.
+ * gl-matrix's `quat.fromEuler(out, x°, y°, z°, order)` is this function with the uppercase
+ * (intrinsic) `order` and the angles in radians in the order of its letters (for `"zyx"`:
+ * z, y, x), bit for bit; so is three.js's `Euler(x, y, z, order)`.
+ * @param out the receiving quaternion
+ * @param a1 the first angle applied, in radians
+ * @param a2 the second angle
+ * @param a3 the third angle
+ * @param sequence the axes, e.g. `"XYZ"` (intrinsic) or `"zxz"` (extrinsic)
+ * @returns out (unit)
+ * @throws RangeError if `sequence` is not one of the 24 names
+ * @group Lecture extensions
+ */
+export function fromEulerAngles<T extends quat>(
+  out: T,
+  a1: number,
+  a2: number,
+  a3: number,
+  sequence: EulerSequence,
+): T {
+  return quatFromEulerAngles(out, a1, a2, a3, sequence);
+}
+
+/**
+ * The Euler angles of orientation q in `sequence` (the inverse of {@link fromEulerAngles}),
+ * read from q directly, not through its matrix. Ranges: first and third angle in (−π, π];
+ * the middle one in [−π/2, π/2] (Tait–Bryan, e.g. `"XYZ"`) or [0, π] (proper, e.g. `"ZXZ"`).
+ * Gimbal lock (the middle angle within about 1e-9 rad of a limit): the third angle is 0 and
+ * the first carries the whole rotation about the locked axis; the middle one is not rounded
+ * to the limit. The angles then reproduce q to about 1e-9 (measured: docs/euler.md), and
+ * everywhere else to a few ulps. q need not be unit (only its direction matters; q and −q give
+ * the same angles); the zero quaternion gives [0, 0, 0].
+ * @param out receives `[a1, a2, a3]` in radians
+ * @param q the orientation
+ * @param sequence the axes, as for fromEulerAngles
+ * @returns out
+ * @throws RangeError if `sequence` is not one of the 24 names
+ * @group Lecture extensions
+ */
+export function getEulerAngles<V extends vec3>(out: V, q: ReadonlyQuat, sequence: EulerSequence): V {
+  return eulerAnglesFromQuat(out, q, sequence);
 }
