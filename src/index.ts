@@ -31,6 +31,7 @@ type vec3 = T.vec3;
 type vec4 = T.vec4;
 
 export type {
+  EulerSequence,
   IndexedCollection,
   ReadonlyMat2,
   ReadonlyMat2d,

@@ -132,7 +132,12 @@ type Form = keyof typeof FORMS;
 const FORM_NAMES = Object.keys(FORMS) as Form[];
 
 /** The rotation of form `form` built from `angles`, compared with the exact rotation of `q`. */
-function reproductionError(form: Form, angles: ArrayLike<number>, q: Float64Array | number[], s: EulerSequence): number {
+function reproductionError(
+  form: Form,
+  angles: ArrayLike<number>,
+  q: Float64Array | number[],
+  s: EulerSequence,
+): number {
   const back = FORMS[form].from(Array.from(angles), s);
   return form === "quat" ? quatDistance(back, q) : maxDiff(back, FORMS[form].ofQuat(q));
 }
