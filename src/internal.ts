@@ -14,3 +14,47 @@ export function nearlyEqual(a: number, b: number): boolean {
   const d = Math.abs(a - b);
   return d <= 0.000001 || d <= 0.000001 * Math.abs(a) || d <= 0.000001 * Math.abs(b);
 }
+
+/**
+ * `a·b − c·d` to about 1 ulp even when the two products nearly cancel (as in the cross
+ * product of nearly parallel vectors): each product is split exactly into its rounded value
+ * and its rounding error (Dekker's two-product, Veltkamp splitting; no FMA in JS), and the
+ * errors are added back after the difference of the rounded products, which is exact when
+ * they are close. Valid for |factors| below ~1e150 (the split multiplies by 2^27 + 1).
+ */
+export function differenceOfProducts(a: number, b: number, c: number, d: number): number {
+  const p = a * b;
+  const q = c * d;
+  return p - q + (productError(a, b, p) - productError(c, d, q));
+}
+
+/** The rounding error `a·b − fl(a·b)`, exactly (Dekker). */
+function productError(a: number, b: number, p: number): number {
+  const sa = 134217729 * a;
+  const ah = sa - (sa - a);
+  const al = a - ah;
+  const sb = 134217729 * b;
+  const bh = sb - (sb - b);
+  const bl = b - bh;
+  return ah * bh - p + ah * bl + al * bh + al * bl;
+}
+
+/**
+ * Whether a sum of squares `n` lies outside [2^-900, 2^900], where squares may have overflowed or
+ * underflowed (false for NaN, which propagates). Callers test it on the squares they need
+ * anyway, and only then take the rare path through {@link rangeDivisor}.
+ */
+export function outOfSquareRange(n: number): boolean {
+  return n < 1.2e-271 || n > 8.5e270;
+}
+
+/**
+ * The divisor that brings up to four components into the range where their squares neither
+ * overflow nor underflow: `max|component|` (one rounding per component when divided; the
+ * direction is kept to ~1 ulp), or 1 for all-zero, infinite or NaN input, which keep their usual
+ * results. Lets a function accept any finite non-zero length.
+ */
+export function rangeDivisor(x: number, y: number, z: number, w: number): number {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+  return m === 0 || m === Infinity || Number.isNaN(m) ? 1 : m;
+}

@@ -8,6 +8,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
+import { outOfSquareRange, rangeDivisor } from "../internal.js";
 import type { EulerSequence, mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
@@ -100,7 +101,12 @@ export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: Re
   a /= len;
   b /= len;
   c /= len;
-  const d = Math.sqrt(b * b + c * c);
+  let d = Math.sqrt(b * b + c * c);
+  if (d < 1e-150 && (b !== 0 || c !== 0)) {
+    // b² + c² underflows (subnormal or 0): take d through the larger of |b|, |c|
+    const m = Math.max(Math.abs(b), Math.abs(c));
+    d = m * Math.sqrt((b / m) * (b / m) + (c / m) * (c / m));
+  }
   // Ry(β)·Rx(α), rows: [d, −ab/d, −ac/d], [0, c/d, −b/d], [a, b, c]; Rx = I when d = 0.
   let r01 = 0;
   let r02 = -a;
@@ -347,8 +353,18 @@ export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec
   let nx = normal[0];
   let ny = normal[1];
   let nz = normal[2];
-  const len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-  if (len < EPSILON) return null;
+  let nn = nx * nx + ny * ny + nz * nz;
+  let d = 1;
+  if (outOfSquareRange(nn)) {
+    // any length: divide by the largest component first
+    d = rangeDivisor(nx, ny, nz, 0);
+    nx /= d;
+    ny /= d;
+    nz /= d;
+    nn = nx * nx + ny * ny + nz * nz;
+  }
+  const len = Math.sqrt(nn);
+  if (len * d < EPSILON) return null;
   nx /= len;
   ny /= len;
   nz /= len;

@@ -7,6 +7,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
+import { differenceOfProducts, outOfSquareRange, rangeDivisor } from "../internal.js";
 import type { EulerSequence, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromQuat, headingPitchRollFromEntries, quatFromEulerAngles } from "./euler.js";
 
@@ -85,21 +86,33 @@ export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pi
  * inverse of {@link fromHeadingPitchRoll} up to the sign of q. Gimbal lock (pitch within
  * ~1e-9 rad of ±π/2): `h = 0` and r from eq. 30, as `mat3.getHeadingPitchRoll`.
  * q need not be unit: only its direction matters (the matrix is taken in the homogeneous form
- * `|q|²·E`); the zero quaternion gives [0, 0, 0].
+ * `|q|²·E`, after dividing q by its largest component when |q| is outside ~1e±135), so any
+ * finite length works; the zero quaternion gives [0, 0, 0].
  * @param out receives `[heading, pitch, roll]` in radians, `h, r ∈ (−π, π]`, `p ∈ [−π/2, π/2]`
  * @param q the orientation
  * @returns out
  * @group Lecture extensions
  */
 export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V {
-  const x = q[0];
-  const y = q[1];
-  const z = q[2];
-  const w = q[3];
-  const ww = w * w;
-  const xx = x * x;
-  const yy = y * y;
-  const zz = z * z;
+  let x = q[0];
+  let y = q[1];
+  let z = q[2];
+  let w = q[3];
+  let ww = w * w;
+  let xx = x * x;
+  let yy = y * y;
+  let zz = z * z;
+  if (outOfSquareRange(ww + xx + yy + zz)) {
+    const d = rangeDivisor(x, y, z, w);
+    x /= d;
+    y /= d;
+    z /= d;
+    w /= d;
+    ww = w * w;
+    xx = x * x;
+    yy = y * y;
+    zz = z * z;
+  }
   return headingPitchRollFromEntries(
     out,
     ww + xx - yy - zz, // e11
@@ -119,22 +132,40 @@ export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V 
  * its angle is at most π (270° one way comes out as 90° the other); then `d · a = ±b`, the same
  * orientation. For unit a and b, d is unit and its scalar part is |a·b|.
  * @param out the receiving quaternion
- * @param a the starting orientation (need not be unit)
- * @param b the final orientation
- * @returns out, or null if a is zero (no inverse)
+ * @param a the starting orientation (need not be unit; any finite non-zero length)
+ * @param b the final orientation (any finite length)
+ * @returns out, or null if a is zero (no inverse); |out| = |b|/|a|, which overflows to
+ *   Infinity only when that ratio is beyond float64
  * @group Lecture extensions
  */
 export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T | null {
-  const ax = a[0];
-  const ay = a[1];
-  const az = a[2];
-  const aw = a[3];
-  const bx = b[0];
-  const by = b[1];
-  const bz = b[2];
-  const bw = b[3];
-  let inv = 1 / (ax * ax + ay * ay + az * az + aw * aw);
-  if (inv === Infinity) return null;
+  let ax = a[0];
+  let ay = a[1];
+  let az = a[2];
+  let aw = a[3];
+  let bx = b[0];
+  let by = b[1];
+  let bz = b[2];
+  let bw = b[3];
+  let n = ax * ax + ay * ay + az * az + aw * aw;
+  let scale = 1;
+  if (outOfSquareRange(n) || outOfSquareRange(bx * bx + by * by + bz * bz + bw * bw)) {
+    // d = (b/db)·(a/da)⁻¹ · (db/da): no product or square over- or underflows
+    const da = rangeDivisor(ax, ay, az, aw);
+    const db = rangeDivisor(bx, by, bz, bw);
+    ax /= da;
+    ay /= da;
+    az /= da;
+    aw /= da;
+    bx /= db;
+    by /= db;
+    bz /= db;
+    bw /= db;
+    scale = db / da;
+    n = ax * ax + ay * ay + az * az + aw * aw;
+  }
+  if (n === 0) return null;
+  let inv = scale / n;
   const w = bw * aw + bx * ax + by * ay + bz * az;
   if (w < 0) inv = -inv;
   out[0] = (bx * aw - bw * ax - by * az + bz * ay) * inv;
@@ -149,21 +180,37 @@ export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: 
  * the angle of `d = b·a*`, `θ = 2·atan2(|vec(d)|, |a·b|)`, in [0, π]; equal to gl-matrix's
  * `quat.getAngle(a, b) = acos(2(a·b)² − 1)` for unit inputs, but accurate for small angles and
  * never NaN when rounding pushes |a·b| past 1. q and −q give the same angle; a and b need not
- * be unit (only their directions matter); a zero quaternion gives 0.
+ * be unit (only their directions matter; any finite length works, a length outside ~1e±135
+ * being first divided by the largest component); a zero quaternion gives 0.
  * @param a the first orientation
  * @param b the second orientation
  * @returns the angle in radians, in [0, π]
  * @group Lecture extensions
  */
 export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
-  const ax = a[0];
-  const ay = a[1];
-  const az = a[2];
-  const aw = a[3];
-  const bx = b[0];
-  const by = b[1];
-  const bz = b[2];
-  const bw = b[3];
+  let ax = a[0];
+  let ay = a[1];
+  let az = a[2];
+  let aw = a[3];
+  let bx = b[0];
+  let by = b[1];
+  let bz = b[2];
+  let bw = b[3];
+  if (
+    outOfSquareRange(ax * ax + ay * ay + az * az + aw * aw) ||
+    outOfSquareRange(bx * bx + by * by + bz * bz + bw * bw)
+  ) {
+    const da = rangeDivisor(ax, ay, az, aw);
+    const db = rangeDivisor(bx, by, bz, bw);
+    ax /= da;
+    ay /= da;
+    az /= da;
+    aw /= da;
+    bx /= db;
+    by /= db;
+    bz /= db;
+    bw /= db;
+  }
   const x = bx * aw - bw * ax - by * az + bz * ay;
   const y = by * aw - bw * ay - bz * ax + bx * az;
   const z = bz * aw - bw * az - bx * ay + by * ax;
@@ -173,11 +220,14 @@ export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
 
 /**
  * The shortest rotation taking the direction of a to the direction of b (lecture, "quaternion
- * between two vectors"): `ṽ = a × b`, `s̃ = a·b + |a||b|`, `d = (s̃, ṽ)/|(s̃, ṽ)|`, computed on
- * a/|a| and b/|b| (the same d, without overflow). Unlike gl-matrix's `quat.rotationTo`, a and
- * b need not be unit. Antiparallel a, b (within ~1.5e-8 rad): the formula gives 0, so d is the
- * 180° rotation `(u, 0)` about the unit axis `u = a/|a| × e`, e the coordinate axis least
- * aligned with a (the first such of x, y, z).
+ * between two vectors"): `ṽ = a × b`, `s̃ = a·b + |a||b|`, `d = (s̃, ṽ)/|(s̃, ṽ)|`. Unlike
+ * gl-matrix's `quat.rotationTo`, a and b need not be unit: any finite non-zero length works (a
+ * length outside ~1e±135 is first divided by the largest component). Accurate to a few ulps
+ * (measured against a 40-digit reference in test/rotations.test.ts) also near parallel and
+ * antiparallel: there `a × b` is computed with compensated products, and for `a·b < 0` the
+ * cancelling `a·b + |a||b|` is evaluated as `|ṽ|²/(|a||b| − a·b)`. Antiparallel a, b (within
+ * ~1.5e-8 rad): d is the 180° rotation `(u, 0)` about the unit axis `u = a/|a| × e`, e the
+ * coordinate axis least aligned with a (the first such of x, y, z).
  * @param out the receiving quaternion
  * @param a the start vector, any non-zero length
  * @param b the target vector, any non-zero length
@@ -191,38 +241,61 @@ export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: Read
   let bx = b[0];
   let by = b[1];
   let bz = b[2];
-  const la = Math.sqrt(ax * ax + ay * ay + az * az);
-  const lb = Math.sqrt(bx * bx + by * by + bz * bz);
-  if (la === 0 || lb === 0) return null;
-  ax /= la;
-  ay /= la;
-  az /= la;
-  bx /= lb;
-  by /= lb;
-  bz /= lb;
-  let vx = ay * bz - az * by;
-  let vy = az * bx - ax * bz;
-  let vz = ax * by - ay * bx;
-  let s = ax * bx + ay * by + az * bz + 1;
-  let n = Math.sqrt(s * s + vx * vx + vy * vy + vz * vz);
+  let aa = ax * ax + ay * ay + az * az;
+  if (outOfSquareRange(aa)) {
+    const d = rangeDivisor(ax, ay, az, 0);
+    ax /= d;
+    ay /= d;
+    az /= d;
+    aa = ax * ax + ay * ay + az * az;
+  }
+  let bb = bx * bx + by * by + bz * bz;
+  if (outOfSquareRange(bb)) {
+    const d = rangeDivisor(bx, by, bz, 0);
+    bx /= d;
+    by /= d;
+    bz /= d;
+    bb = bx * bx + by * by + bz * bz;
+  }
+  if (aa === 0 || bb === 0) return null;
+  const la = Math.sqrt(aa);
+  const lb = Math.sqrt(bb);
+  const lab = la * lb;
+  let vx = (ay * bz - az * by) / lab;
+  let vy = (az * bx - ax * bz) / lab;
+  let vz = (ax * by - ay * bx) / lab;
+  let vv = vx * vx + vy * vy + vz * vz;
+  if (vv < 0.0625) {
+    // within ~14° of parallel or antiparallel, where the products of a × b cancel
+    vx = differenceOfProducts(ay, bz, az, by) / lab;
+    vy = differenceOfProducts(az, bx, ax, bz) / lab;
+    vz = differenceOfProducts(ax, by, ay, bx) / lab;
+    vv = vx * vx + vy * vy + vz * vz;
+  }
+  const c = (ax * bx + ay * by + az * bz) / lab; // cos of the angle
+  let s = c >= 0 ? 1 + c : vv / (1 - c); // 1 + c = sin²/(1 − c), without cancellation
+  let n = Math.sqrt(s * s + vv);
   if (n <= ANTIPARALLEL) {
-    const mx = Math.abs(ax);
-    const my = Math.abs(ay);
-    const mz = Math.abs(az);
+    const ux = ax / la;
+    const uy = ay / la;
+    const uz = az / la;
+    const mx = Math.abs(ux);
+    const my = Math.abs(uy);
+    const mz = Math.abs(uz);
     if (mx <= my && mx <= mz) {
       // a × x̂
       vx = 0;
-      vy = az;
-      vz = -ay;
+      vy = uz;
+      vz = -uy;
     } else if (my <= mz) {
       // a × ŷ
-      vx = -az;
+      vx = -uz;
       vy = 0;
-      vz = ax;
+      vz = ux;
     } else {
       // a × ẑ
-      vx = ay;
-      vy = -ax;
+      vx = uy;
+      vy = -ux;
       vz = 0;
     }
     s = 0;
@@ -241,7 +314,9 @@ export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: Read
  * `a + t·(±b − a)` as in gl-matrix's `quat.lerp`, then normalized like `quat.normalize`.
  * Cheaper than slerp, same path, but not constant speed (fastest at t = ½).
  * If the interpolated quaternion is zero (a and b both zero, or t far outside [0, 1]),
- * out is the zero quaternion, as `quat.normalize` gives for zero.
+ * out is the zero quaternion, as `quat.normalize` gives for zero. Any finite length of the
+ * interpolated quaternion normalizes (outside ~1e±135 it is first divided by its largest
+ * component); the sign test `a·b < 0` needs |a||b| below ~1e308.
  * @param out the receiving quaternion
  * @param a the start (t = 0)
  * @param b the end (t = 1)
@@ -264,11 +339,19 @@ export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, 
     bz = -bz;
     bw = -bw;
   }
-  const x = ax + t * (bx - ax);
-  const y = ay + t * (by - ay);
-  const z = az + t * (bz - az);
-  const w = aw + t * (bw - aw);
+  let x = ax + t * (bx - ax);
+  let y = ay + t * (by - ay);
+  let z = az + t * (bz - az);
+  let w = aw + t * (bw - aw);
   let len = x * x + y * y + z * z + w * w;
+  if (outOfSquareRange(len)) {
+    const d = rangeDivisor(x, y, z, w);
+    x /= d;
+    y /= d;
+    z /= d;
+    w /= d;
+    len = x * x + y * y + z * z + w * w;
+  }
   if (len > 0) len = 1 / Math.sqrt(len);
   out[0] = x * len;
   out[1] = y * len;

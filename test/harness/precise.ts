@@ -22,8 +22,13 @@ const ONE = new D(1);
 /** A quaternion [x, y, z, w] at 40 digits. */
 export type DQuat = [Dec, Dec, Dec, Dec];
 
+/**
+ * The exact value of float64 x (to 100 significant digits, from toPrecision, which rounds the
+ * exact binary value; `new Decimal(x)` would take x's shortest decimal string instead, up to
+ * half an ulp away).
+ */
 export function dec(x: number): Dec {
-  return new D(x);
+  return new D(Number.isFinite(x) ? x.toPrecision(100) : x);
 }
 
 /** The Hamilton product a·b. */
