@@ -1073,6 +1073,14 @@ describe("contract: out returned, float32 stored once, all containers, inputs un
     ["mat3.getEulerAngles", (o) => xmat3.getEulerAngles(o, xmat3.fromEulerAngles(f64(9), 0.3, -1, 2, "zyx"), "zyx"), 3],
     ["quat.fromEulerAngles", (o) => xquat.fromEulerAngles(o, 0.3, -1, 2, "ZYX"), 4],
     ["quat.getEulerAngles", (o) => xquat.getEulerAngles(o, q, "xzx"), 3],
+    // rigid transforms: test/rotations.test.ts
+    ["mat4.lookAtWithFallbackUp", (o) => xmat4.lookAtWithFallbackUp(o, p1, p2, [0, 1, 0]), 16],
+    ["mat4.targetToWithFallbackUp", (o) => xmat4.targetToWithFallbackUp(o, p1, p2, [0, 1, 0]), 16],
+    [
+      "mat4.decomposeWithMirror",
+      (o) => xmat4.decomposeWithMirror(o, f64(3), f64(3), xmat4.fromScalingAboutPoint(f64(16), p1, [-2, 3, 0.5])),
+      4,
+    ],
   ];
   it.each(calls)("%s", (_name, call, n) => {
     const o64 = f64(n);

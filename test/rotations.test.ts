@@ -2,12 +2,16 @@
  * Accuracy of the lecture's rotation extensions against a 40-digit reference (decimal.js,
  * test/harness/precise.ts), where a check of the lecture extensions found them off: rotationBetween
  * near antiparallel, fromLineToZAxis with subnormal b² + c², and the functions that promise any
- * non-zero length at large and small magnitudes.
+ * non-zero length at large and small magnitudes; and the new decomposeWithMirror,
+ * lookAtWithFallbackUp and targetToWithFallbackUp.
  */
 import fc from "fast-check";
+import * as gl from "gl-matrix";
+import { Matrix4, Quaternion, Vector3 } from "three";
 import { describe, expect, it } from "vitest";
 import * as xmat4 from "../src/extensions/mat4.js";
 import * as xquat from "../src/extensions/quat.js";
+import * as mat4 from "../src/mat4.js";
 import { D, type Dec, dec } from "./harness/precise.js";
 import { seeded } from "./harness/seeded.js";
 
@@ -203,5 +207,234 @@ describe("any non-zero length at large and small magnitudes (the issue's cases)"
     expect(Math.abs(q[3]! / 8e-201 - 1)).toBeLessThanOrEqual(1e-15);
     const tiny = xquat.nlerp(f64(4), [1e-200, 0, 0, 0], [0, 1e-200, 0, 0], 0.5);
     expect(Array.from(tiny)).toEqual(Array.from(xquat.nlerp(f64(4), [1, 0, 0, 0], [0, 1, 0, 0], 0.5)));
+  });
+});
+
+// ---------------------------------------------------------------------------------------------
+
+const unitQuat = fc
+  .tuple(
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+  )
+  .filter((q) => Math.hypot(...q) > 0.1)
+  .map((q) => q.map((v) => v / Math.hypot(...q)));
+const scaleFactor = fc
+  .tuple(fc.boolean(), fc.double({ min: 0.01, max: 100, noNaN: true }))
+  .map(([neg, s]) => (neg ? -s : s));
+const coordinate = fc.double({ min: -100, max: 100, noNaN: true });
+const vec = fc.tuple(coordinate, coordinate, coordinate);
+function maxDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  let d = 0;
+  for (let i = 0; i < a.length; i++) d = Math.max(d, Math.abs((a[i] as number) - (b[i] as number)));
+  return d;
+}
+const quatDistance = (a: ArrayLike<number>, b: ArrayLike<number>) =>
+  Math.min(
+    maxDiff(a, b),
+    maxDiff(
+      a,
+      Array.from(b, (x) => -x),
+    ),
+  );
+
+describe("mat4.decomposeWithMirror", () => {
+  it("T·R·S with any signs of S: recomposes to m; sx < 0 exactly when det < 0, sy, sz > 0", () => {
+    fc.assert(
+      fc.property(unitQuat, scaleFactor, scaleFactor, scaleFactor, vec, (q, sx, sy, sz, t) => {
+        const m = gl.mat4.fromRotationTranslationScale(f64(16), q, t, [sx, sy, sz]);
+        const r = f64(4);
+        const tt = f64(3);
+        const s = f64(3);
+        expect(xmat4.decomposeWithMirror(r, tt, s, m)).toBe(r);
+        expect(Math.abs(Math.hypot(...r) - 1)).toBeLessThanOrEqual(4e-16);
+        expect(s[1]! > 0 && s[2]! > 0).toBe(true);
+        expect(s[0]! < 0).toBe(gl.mat4.determinant(m) < 0);
+        const back = gl.mat4.fromRotationTranslationScale(f64(16), r, tt, s);
+        expect(maxDiff(back, m)).toBeLessThanOrEqual(1e-13);
+      }),
+      { numRuns: 300 },
+    );
+  });
+  it("agrees with three.js 0.187.0's Matrix4.decompose (which also negates sx), and with decompose for det > 0", () => {
+    fc.assert(
+      fc.property(unitQuat, scaleFactor, scaleFactor, scaleFactor, vec, (q, sx, sy, sz, t) => {
+        const m = gl.mat4.fromRotationTranslationScale(f64(16), q, t, [sx, sy, sz]);
+        const r = f64(4);
+        const tt = f64(3);
+        const s = f64(3);
+        xmat4.decomposeWithMirror(r, tt, s, m);
+        const p = new Vector3();
+        const tq = new Quaternion();
+        const ts = new Vector3();
+        new Matrix4().fromArray(Array.from(m)).decompose(p, tq, ts);
+        expect(maxDiff(tt, [p.x, p.y, p.z])).toBe(0);
+        expect(maxDiff(s, [ts.x, ts.y, ts.z])).toBeLessThanOrEqual(1e-13);
+        expect(quatDistance(r, [tq.x, tq.y, tq.z, tq.w])).toBeLessThanOrEqual(1e-13);
+        if (gl.mat4.determinant(m) > 0) {
+          const r2 = f64(4);
+          const s2 = f64(3);
+          mat4.decompose(r2, f64(3), s2, m);
+          expect(quatDistance(r, r2)).toBeLessThanOrEqual(1e-13);
+          expect(maxDiff(s, s2)).toBeLessThanOrEqual(1e-15 * Math.max(...Array.from(s2)));
+        }
+      }),
+      { numRuns: 300 },
+    );
+  });
+  it("gl-matrix 3.4.4's decompose of a mirror is not a decomposition (why this function exists)", () => {
+    const m = gl.mat4.fromScaling(f64(16), [-2, 3, 4]);
+    const r = f64(4);
+    const t = f64(3);
+    const s = f64(3);
+    mat4.decompose(r, t, s, m);
+    expect(maxDiff(gl.mat4.fromRotationTranslationScale(f64(16), r, t, s), m)).toBeGreaterThan(1);
+    xmat4.decomposeWithMirror(r, t, s, m);
+    expect(Array.from(s)).toEqual([-2, 3, 4]);
+    expect(quatDistance(r, [0, 0, 0, 1])).toBe(0);
+  });
+  it("a zero column is completed to a rotation; two zero columns give the identity quaternion", () => {
+    const m = gl.mat4.fromRotationTranslationScale(
+      f64(16),
+      [0.1, 0.7, -0.5, 0.5].map((v) => v / Math.hypot(0.1, 0.7, 0.5, 0.5)),
+      [1, 2, 3],
+      [2, 0, 5],
+    );
+    const r = f64(4);
+    const s = f64(3);
+    xmat4.decomposeWithMirror(r, f64(3), s, m);
+    expect(s[1]).toBe(0);
+    expect(Math.abs(Math.hypot(...r) - 1)).toBeLessThanOrEqual(4e-16);
+    expect(maxDiff(gl.mat4.fromRotationTranslationScale(f64(16), r, [1, 2, 3], s), m)).toBeLessThanOrEqual(1e-14);
+    xmat4.decomposeWithMirror(r, f64(3), s, gl.mat4.fromScaling(f64(16), [0, 0, 3]));
+    expect(Array.from(r)).toEqual([0, 0, 0, 1]);
+  });
+  it("Float32Array, Float64Array and number[] containers: the float64 result, rounded once", () => {
+    const m = gl.mat4.fromRotationTranslationScale(f64(16), [0.5, -0.5, 0.5, 0.5], [1, 2, 3], [-2, 3, 0.5]);
+    const r64 = f64(4);
+    const t64 = f64(3);
+    const s64 = f64(3);
+    xmat4.decomposeWithMirror(r64, t64, s64, m);
+    const r32 = new Float32Array(4);
+    const t32 = new Float32Array(3);
+    const s32 = new Float32Array(3);
+    xmat4.decomposeWithMirror(r32, t32, s32, m);
+    expect(Array.from(r32)).toEqual(Array.from(r64, Math.fround));
+    expect(Array.from(s32)).toEqual(Array.from(s64, Math.fround));
+    const ra = [0, 0, 0, 0];
+    xmat4.decomposeWithMirror(ra, [0, 0, 0], [0, 0, 0], Array.from(m));
+    expect(ra).toEqual(Array.from(r64));
+  });
+});
+
+describe("mat4.lookAtWithFallbackUp / targetToWithFallbackUp: never NaN, never degenerate", () => {
+  const isRigid = (m: ArrayLike<number>) => {
+    const rows = [0, 1, 2].map((c) => [m[4 * c]!, m[4 * c + 1]!, m[4 * c + 2]!]);
+    let worst = 0;
+    for (let i = 0; i < 3; i++) {
+      for (let j = 0; j < 3; j++) {
+        const d = rows[i]!.reduce((t, v, k) => t + v * rows[j]![k]!, 0);
+        worst = Math.max(worst, Math.abs(d - (i === j ? 1 : 0)));
+      }
+    }
+    return worst <= 1e-15 && gl.mat4.determinant(m as Float64Array) > 0 && Array.from(m).every(Number.isFinite);
+  };
+  it("up well away from the view direction (and not so short that gl-matrix's squares underflow): gl-matrix's lookAt and targetTo to 1e-12", () => {
+    fc.assert(
+      fc.property(vec, vec, vec, (eye, center, up) => {
+        const z = eye.map((v, i) => v - center[i]!);
+        const cross = Math.hypot(
+          up[1]! * z[2]! - up[2]! * z[1]!,
+          up[2]! * z[0]! - up[0]! * z[2]!,
+          up[0]! * z[1]! - up[1]! * z[0]!,
+        );
+        fc.pre(
+          Math.hypot(...z) > 1e-3 && Math.hypot(...up) > 1e-100 && cross > 1e-3 * Math.hypot(...z) * Math.hypot(...up),
+        );
+        const scale = 1 + Math.max(...eye.map(Math.abs));
+        expect(
+          maxDiff(xmat4.lookAtWithFallbackUp(f64(16), eye, center, up), gl.mat4.lookAt(f64(16), eye, center, up)),
+        ).toBeLessThanOrEqual(1e-12 * scale);
+        expect(
+          maxDiff(xmat4.targetToWithFallbackUp(f64(16), eye, center, up), gl.mat4.targetTo(f64(16), eye, center, up)),
+        ).toBeLessThanOrEqual(1e-12 * scale);
+      }),
+      { numRuns: 300 },
+    );
+  });
+  it("targetTo is the inverse of lookAt, also in the fallback and identity cases", () => {
+    const special = fc.constantFrom([0, 1, 0], [0, -3, 0], [0, 0, 0], [1e-300, 0, 0], [1e200, 0, 0]);
+    fc.assert(
+      fc.property(vec, vec, fc.oneof(vec, special), (eye, center, up) => {
+        const view = xmat4.lookAtWithFallbackUp(f64(16), eye, center, up);
+        const model = xmat4.targetToWithFallbackUp(f64(16), eye, center, up);
+        const scale = 1 + Math.max(...eye.map(Math.abs));
+        expect(maxDiff(gl.mat4.multiply(f64(16), view, model), gl.mat4.create())).toBeLessThanOrEqual(1e-13 * scale);
+        expect(isRigid(view) && isRigid(model)).toBe(true);
+      }),
+      { numRuns: 300 },
+    );
+  });
+  it("up parallel to the view direction (gl-matrix #466): the least aligned axis is up; gl-matrix gives zero axes", () => {
+    // looking straight down with up = +y: the fallback up is +x
+    const model = xmat4.targetToWithFallbackUp(f64(16), [0, 5, 0], [0, 0, 0], [0, 1, 0]);
+    expect(isRigid(model)).toBe(true);
+    expect(Array.from(model.subarray(4, 7), (v) => v + 0)).toEqual([1, 0, 0]); // camera y = +x
+    expect(Array.from(model.subarray(8, 11), (v) => v + 0)).toEqual([0, 1, 0]); // camera +z away from the target
+    const view = xmat4.lookAtWithFallbackUp(f64(16), [0, 5, 0], [0, 0, 0], [0, 1, 0]);
+    expect(maxDiff(gl.mat4.multiply(f64(16), view, model), gl.mat4.create())).toBe(0);
+    expect(Array.from(gl.mat4.lookAt(f64(16), [0, 5, 0], [0, 0, 0], [0, 1, 0])).slice(0, 3)).toEqual([0, 0, 0]);
+    // up a multiple of the view direction in any orientation, and a zero up
+    fc.assert(
+      fc.property(vec, vec, fc.double({ min: -10, max: 10, noNaN: true }), (eye, center, k) => {
+        const z = eye.map((v, i) => v - center[i]!);
+        fc.pre(Math.hypot(...z) > 1e-3);
+        for (const up of [z.map((v) => v * k), [0, 0, 0]]) {
+          const m = xmat4.targetToWithFallbackUp(f64(16), eye, center, up);
+          expect(isRigid(m)).toBe(true);
+          // −z of the model points at the target
+          const dir = z.map((v) => -v / Math.hypot(...z));
+          expect(maxDiff([-m[8]!, -m[9]!, -m[10]!], dir)).toBeLessThanOrEqual(1e-15);
+        }
+      }),
+      { numRuns: 200 },
+    );
+  });
+  it("eye = target (within EPSILON on every axis): the identity, both forms", () => {
+    for (const [eye, target] of [
+      [
+        [1, 2, 3],
+        [1, 2, 3],
+      ],
+      [
+        [1, 2, 3],
+        [1 + 5e-7, 2, 3 - 5e-7],
+      ],
+    ] as const) {
+      expect(Array.from(xmat4.lookAtWithFallbackUp(f64(16), eye, target, [0, 1, 0]))).toEqual(
+        Array.from(gl.mat4.create()),
+      );
+      expect(Array.from(xmat4.targetToWithFallbackUp(f64(16), eye, target, [0, 1, 0]))).toEqual(
+        Array.from(gl.mat4.create()),
+      );
+    }
+  });
+  it("finite and rigid for any finite input, from subnormal to 1e300 (never NaN)", () => {
+    const wild = fc.oneof(coordinate, fc.constantFrom(0, -0, 1e300, -1e300, 1e-300, 5e-324, 1e150, -1e-160));
+    const wildVec = fc.tuple(wild, wild, wild);
+    fc.assert(
+      fc.property(wildVec, wildVec, wildVec, (eye, target, up) => {
+        const z = eye.map((v, i) => v - target[i]!);
+        fc.pre(z.every(Number.isFinite));
+        const m = xmat4.targetToWithFallbackUp(f64(16), eye, target, up);
+        expect(Array.from(m).every(Number.isFinite)).toBe(true);
+        const r = xmat4.lookAtWithFallbackUp(f64(16), eye, target, up);
+        expect(Array.from(r.subarray(0, 12)).every(Number.isFinite)).toBe(true); // translation −Rᵀ·eye may overflow at 1e300·3
+        expect(isRigid(m)).toBe(true);
+      }),
+      { numRuns: 500 },
+    );
   });
 });

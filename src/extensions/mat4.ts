@@ -9,7 +9,7 @@
  */
 import { EPSILON } from "../common.js";
 import { outOfSquareRange, rangeDivisor } from "../internal.js";
-import type { EulerSequence, mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { EulerSequence, mat4, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
 /** Writes the affine matrix with linear part (row-major arguments) r and translation t. */
@@ -565,4 +565,308 @@ export function fromEulerAngles<T extends mat4>(
  */
 export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat4, sequence: EulerSequence): V {
   return eulerAnglesFromMatrix(out, m, 4, sequence);
+}
+
+/**
+ * `|up × view|` at or below which {@link targetToWithFallbackUp} and
+ * {@link lookAtWithFallbackUp} treat up as parallel to the view direction (relative to |up|:
+ * up within about 1e-9 rad of it), or up as zero.
+ */
+const PARALLEL_UP = 1e-9;
+
+/** Scratch for the camera axes x, y, z (float64, so that a Float32Array out is rounded once). */
+const cameraAxes = /*@__PURE__*/ new Float64Array(9);
+
+/**
+ * Writes the unit axes x, y, z of a camera at `eye` facing `target` into {@link cameraAxes}
+ * (z = (eye − target)/|…|, x = up × z normalized, y = z × x), with the fallback up of
+ * {@link targetToWithFallbackUp}; false if eye and target are within EPSILON on every axis.
+ */
+function cameraBasis(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3): boolean {
+  let z0 = eye[0] - target[0];
+  let z1 = eye[1] - target[1];
+  let z2 = eye[2] - target[2];
+  let ux = up[0];
+  let uy = up[1];
+  let uz = up[2];
+  if (Math.abs(z0) < EPSILON && Math.abs(z1) < EPSILON && Math.abs(z2) < EPSILON) return false;
+  let zz = z0 * z0 + z1 * z1 + z2 * z2;
+  if (outOfSquareRange(zz)) {
+    const d = rangeDivisor(z0, z1, z2, 0);
+    z0 /= d;
+    z1 /= d;
+    z2 /= d;
+    zz = z0 * z0 + z1 * z1 + z2 * z2;
+  }
+  const zl = Math.sqrt(zz);
+  z0 /= zl;
+  z1 /= zl;
+  z2 /= zl;
+  let uu = ux * ux + uy * uy + uz * uz;
+  if (outOfSquareRange(uu)) {
+    const d = rangeDivisor(ux, uy, uz, 0);
+    ux /= d;
+    uy /= d;
+    uz /= d;
+    uu = ux * ux + uy * uy + uz * uz;
+  }
+  let x0 = uy * z2 - uz * z1;
+  let x1 = uz * z0 - ux * z2;
+  let x2 = ux * z1 - uy * z0;
+  let xx = x0 * x0 + x1 * x1 + x2 * x2;
+  if (!(xx > PARALLEL_UP * PARALLEL_UP * uu)) {
+    // up ∥ view or zero: up = the coordinate axis least aligned with z, x = up × z
+    const a0 = Math.abs(z0);
+    const a1 = Math.abs(z1);
+    const a2 = Math.abs(z2);
+    if (a0 <= a1 && a0 <= a2) {
+      // x̂ × z
+      x0 = 0;
+      x1 = -z2;
+      x2 = z1;
+    } else if (a1 <= a2) {
+      // ŷ × z
+      x0 = z2;
+      x1 = 0;
+      x2 = -z0;
+    } else {
+      // ẑ × z
+      x0 = -z1;
+      x1 = z0;
+      x2 = 0;
+    }
+    xx = x0 * x0 + x1 * x1 + x2 * x2;
+  }
+  const xl = Math.sqrt(xx);
+  x0 /= xl;
+  x1 /= xl;
+  x2 /= xl;
+  const a = cameraAxes;
+  a[0] = x0;
+  a[1] = x1;
+  a[2] = x2;
+  a[3] = z1 * x2 - z2 * x1;
+  a[4] = z2 * x0 - z0 * x2;
+  a[5] = z0 * x1 - z1 * x0;
+  a[6] = z0;
+  a[7] = z1;
+  a[8] = z2;
+  return true;
+}
+
+/**
+ * A model matrix that places an object at `eye` facing `target` (its −z towards the target, +y
+ * as close to `up` as possible): gl-matrix's `targetTo`, but never degenerate.
+ * - `up` parallel to the view direction (within ~1e-9 rad, gl-matrix #466) or zero: the
+ *   fallback up is the coordinate axis least aligned with the view direction (the first of x,
+ *   y, z on ties), so looking straight down with up = +y uses +x as up.
+ * - `eye` within glMatrix.EPSILON of `target` on every axis: the identity (no direction to
+ *   face), as `lookAt` gives.
+ * Any finite coordinates work (lengths beyond ~1e±135 are first divided by their largest
+ * component); the result is then a rigid transform (orthonormal 3×3, det 1). NaN in, NaN out.
+ * @param out the receiving matrix
+ * @param eye position of the object
+ * @param target point the object faces
+ * @param up the up direction (any length, need not be orthogonal to the view direction)
+ * @returns out
+ * @group Lecture extensions
+ */
+export function targetToWithFallbackUp<T extends mat4>(
+  out: T,
+  eye: ReadonlyVec3,
+  target: ReadonlyVec3,
+  up: ReadonlyVec3,
+): T {
+  const ex = eye[0];
+  const ey = eye[1];
+  const ez = eye[2];
+  if (!cameraBasis(eye, target, up)) {
+    // biome-ignore format: one matrix row per line
+    return setAffine(out,
+      1, 0, 0, 0,
+      0, 1, 0, 0,
+      0, 0, 1, 0,
+    );
+  }
+  const a = cameraAxes;
+  // biome-ignore format: one matrix row per line
+  return setAffine(out,
+    a[0], a[3], a[6], ex,
+    a[1], a[4], a[7], ey,
+    a[2], a[5], a[8], ez,
+  );
+}
+
+/**
+ * A view matrix for a camera at `eye` looking at `center`: gl-matrix's `lookAt`, but never
+ * degenerate; the rigid inverse of {@link targetToWithFallbackUp} (the same axes as rows,
+ * translation `−Rᵀ·eye`), with the same rules:
+ * - `up` parallel to the view direction (within ~1e-9 rad) or zero: the fallback up is the
+ *   coordinate axis least aligned with the view direction (first of x, y, z on ties);
+ * - `eye` within glMatrix.EPSILON of `center` on every axis: the identity, as `lookAt`.
+ * Where `up` is well away from the view direction it equals `lookAt` to a few ulps.
+ * @param out the receiving matrix
+ * @param eye position of the viewer
+ * @param center point the viewer looks at
+ * @param up the up direction (any length, need not be orthogonal to the view direction)
+ * @returns out
+ * @group Lecture extensions
+ */
+export function lookAtWithFallbackUp<T extends mat4>(
+  out: T,
+  eye: ReadonlyVec3,
+  center: ReadonlyVec3,
+  up: ReadonlyVec3,
+): T {
+  const ex = eye[0];
+  const ey = eye[1];
+  const ez = eye[2];
+  if (!cameraBasis(eye, center, up)) {
+    // biome-ignore format: one matrix row per line
+    return setAffine(out,
+      1, 0, 0, 0,
+      0, 1, 0, 0,
+      0, 0, 1, 0,
+    );
+  }
+  const a = cameraAxes;
+  const x0 = a[0] as number;
+  const x1 = a[1] as number;
+  const x2 = a[2] as number;
+  const y0 = a[3] as number;
+  const y1 = a[4] as number;
+  const y2 = a[5] as number;
+  const z0 = a[6] as number;
+  const z1 = a[7] as number;
+  const z2 = a[8] as number;
+  // biome-ignore format: one matrix row per line
+  return setAffine(out,
+    x0, x1, x2, -(x0 * ex + x1 * ey + x2 * ez),
+    y0, y1, y2, -(y0 * ex + y1 * ey + y2 * ez),
+    z0, z1, z2, -(z0 * ex + z1 * ey + z2 * ez),
+  );
+}
+
+/**
+ * Decomposes m = T·R·S (as `fromRotationTranslationScale` composes it) also when m mirrors:
+ * gl-matrix's `decompose` returns positive scales, so for det < 0 its rotation is not one. Here
+ * a negative determinant negates the **x** scale (`sx < 0`), as three.js's
+ * `Matrix4.decompose` does, so the two libraries give the same R and S for the same matrix;
+ * any axis would do (they differ by a 180° turn of R), and x keeps sy, sz positive.
+ * R comes from the columns divided by their scales, as a unit quaternion (Shepperd's method on
+ * the largest of the trace and the diagonal, then normalized).
+ * Degenerate input: a zero column (scale 0) has its axis completed as the cross product of the
+ * other two (so R is still a rotation, and no scale is negative); two or three zero columns give
+ * the identity quaternion. Any finite entries work (the lengths use Math.hypot; the sign of the
+ * determinant is taken from the unit columns).
+ * A shear has no slot in T·R·S: R is then the rotation nearest the normalized columns only
+ * roughly, and the three do not recompose to m.
+ * @param outR receives the rotation (unit quaternion)
+ * @param outT receives the translation
+ * @param outS receives the scale, with `sx < 0` when det m < 0
+ * @param m the matrix (affine; the last row is ignored)
+ * @returns outR
+ * @group Lecture extensions
+ */
+export function decomposeWithMirror<T extends quat>(outR: T, outT: vec3, outS: vec3, m: ReadonlyMat4): T {
+  let r00 = m[0];
+  let r10 = m[1];
+  let r20 = m[2];
+  let r01 = m[4];
+  let r11 = m[5];
+  let r21 = m[6];
+  let r02 = m[8];
+  let r12 = m[9];
+  let r22 = m[10];
+  const tx = m[12];
+  const ty = m[13];
+  const tz = m[14];
+  let sx = Math.hypot(r00, r10, r20);
+  const sy = Math.hypot(r01, r11, r21);
+  const sz = Math.hypot(r02, r12, r22);
+  outT[0] = tx;
+  outT[1] = ty;
+  outT[2] = tz;
+  const zeros = (sx === 0 ? 1 : 0) + (sy === 0 ? 1 : 0) + (sz === 0 ? 1 : 0);
+  if (zeros >= 2) {
+    outS[0] = sx;
+    outS[1] = sy;
+    outS[2] = sz;
+    outR[0] = 0;
+    outR[1] = 0;
+    outR[2] = 0;
+    outR[3] = 1;
+    return outR;
+  }
+  // unit columns; a zero one is the cross product of the other two
+  if (sx !== 0) {
+    r00 /= sx;
+    r10 /= sx;
+    r20 /= sx;
+  }
+  if (sy !== 0) {
+    r01 /= sy;
+    r11 /= sy;
+    r21 /= sy;
+  }
+  if (sz !== 0) {
+    r02 /= sz;
+    r12 /= sz;
+    r22 /= sz;
+  }
+  if (sx === 0) {
+    r00 = r11 * r22 - r21 * r12;
+    r10 = r21 * r02 - r01 * r22;
+    r20 = r01 * r12 - r11 * r02;
+  } else if (sy === 0) {
+    r01 = r12 * r20 - r22 * r10;
+    r11 = r22 * r00 - r02 * r20;
+    r21 = r02 * r10 - r12 * r00;
+  } else if (sz === 0) {
+    r02 = r10 * r21 - r20 * r11;
+    r12 = r20 * r01 - r00 * r21;
+    r22 = r00 * r11 - r10 * r01;
+  } else if (r00 * (r11 * r22 - r21 * r12) - r01 * (r10 * r22 - r20 * r12) + r02 * (r10 * r21 - r20 * r11) < 0) {
+    // a mirror (det of the unit columns < 0, no overflow): negate x
+    sx = -sx;
+    r00 = -r00;
+    r10 = -r10;
+    r20 = -r20;
+  }
+  outS[0] = sx;
+  outS[1] = sy;
+  outS[2] = sz;
+  // Shepperd: the largest of 1 + trace and 1 + 2·r_ii − trace gives the best-conditioned root
+  const trace = r00 + r11 + r22;
+  let x: number;
+  let y: number;
+  let z: number;
+  let w: number;
+  if (trace >= r00 && trace >= r11 && trace >= r22) {
+    w = 1 + trace;
+    x = r21 - r12;
+    y = r02 - r20;
+    z = r10 - r01;
+  } else if (r00 >= r11 && r00 >= r22) {
+    x = 1 + r00 - r11 - r22;
+    y = r01 + r10;
+    z = r02 + r20;
+    w = r21 - r12;
+  } else if (r11 >= r22) {
+    x = r01 + r10;
+    y = 1 + r11 - r00 - r22;
+    z = r12 + r21;
+    w = r02 - r20;
+  } else {
+    x = r02 + r20;
+    y = r12 + r21;
+    z = 1 + r22 - r00 - r11;
+    w = r10 - r01;
+  }
+  const n = Math.sqrt(x * x + y * y + z * z + w * w);
+  outR[0] = x / n;
+  outR[1] = y / n;
+  outR[2] = z / n;
+  outR[3] = w / n;
+  return outR;
 }
