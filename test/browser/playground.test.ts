@@ -14,7 +14,7 @@ import { serve } from "../../scripts/serve.mjs";
 import * as glMatrix from "../../src/common.js";
 import * as mat4 from "../../src/mat4.js";
 import * as quat from "../../src/quat.js";
-import type { mat4 as Mat4 } from "../../src/types.js";
+import type { EulerSequence, mat4 as Mat4 } from "../../src/types.js";
 import { browserLaunchOptions } from "./chromium.js";
 
 const RESULTS = fileURLToPath(new URL("../../test-results", import.meta.url));
@@ -106,6 +106,13 @@ async function expectHash(page: Page, hash: string): Promise<void> {
   expect(new URL(page.url()).hash).toBe(hash);
 }
 
+/** The "Eu" step's choices: its axis orders in list order; form 0 is intrinsic (uppercase). */
+const EULER_ORDERS = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"];
+function eulerSequenceOf(order: number, form: number): EulerSequence {
+  const axes = EULER_ORDERS[order] ?? "xyz";
+  return (form === 1 ? axes : axes.toUpperCase()) as EulerSequence;
+}
+
 /** Each kind of step's matrix, computed here with glmx from the values its controls show. */
 const EXPECTED: Record<string, (v: Record<string, number>) => Mat4> = {
   T: (v) => mat4.fromTranslation(mat4.create(), [v.tx, v.ty, v.tz]),
@@ -124,6 +131,7 @@ const EXPECTED: Record<string, (v: Record<string, number>) => Mat4> = {
   M: (v) => [mat4.fromReflectionXY, mat4.fromReflectionYZ, mat4.fromReflectionXZ][v.plane](mat4.create()),
   Hz: (v) => mat4.fromShearZ(mat4.create(), v.lx, v.ly, v.zref),
   E: (v) => mat4.fromHeadingPitchRoll(mat4.create(), rad(v.h), rad(v.p), rad(v.r)),
+  Eu: (v) => mat4.fromEulerAngles(mat4.create(), rad(v.a1), rad(v.a2), rad(v.a3), eulerSequenceOf(v.order, v.form)),
   Q: (v) => {
     const q0 = quat.fromEuler(quat.create(), v.ax, v.ay, v.az);
     const q1 = quat.fromEuler(quat.create(), v.bx, v.by, v.bz);
@@ -251,9 +259,42 @@ describe("playground in Chromium", () => {
     await page.close();
   });
 
+  it("Euler angles in each of the 12 sequences, intrinsic and extrinsic: matrix, lock warning and read-back", async () => {
+    const { page, errors } = await open("#Eu:5,0,30,20,10");
+    expect(await page.$$eval("#steps li.step .label", (l) => l.map((e) => e.textContent))).toEqual([
+      "Euler ZYX(30°, 20°, 10°)",
+    ]);
+    expect(await page.textContent(".selected .extracted")).toBe("read back (ZYX): a1 30°, a2 20°, a3 10°");
+    expect(await page.isHidden(".selected .warning")).toBe(true);
+    for (let order = 0; order < 12; order++) {
+      for (const form of [0, 1]) {
+        const s = eulerSequenceOf(order, form);
+        const lock = s[0]?.toLowerCase() === s[2]?.toLowerCase() ? 180 : -90;
+        await act(page, () =>
+          page.evaluate((h) => {
+            location.hash = h;
+          }, `#Eu:${order},${form},40,${lock},30`),
+        );
+        const M = mat4.fromEulerAngles(mat4.create(), rad(40), rad(lock), rad(30), s);
+        expect(await shownMatrix(page), s).toEqual(product(M));
+        expect(await page.textContent("#banner"), s).toMatch(/gimbal lock/i);
+        expect(await page.textContent(".selected .warning"), s).toContain(`first axis (${s[0]})`);
+        // at the lock the third angle reads back as 0 and the first carries the whole turn
+        const back = mat4.getEulerAngles(new Float64Array(3), M, s);
+        expect(back[2]).toBe(0);
+        const d = (x: number) => `${Number(((x * 180) / Math.PI).toFixed(1))}°`;
+        expect(await page.textContent(".selected .extracted"), s).toBe(
+          `read back (${s}): a1 ${d(back[0])}, a2 ${d(back[1])}, a3 0°`,
+        );
+      }
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   it("the code snippet, run with glmx, reproduces the shown matrix bit for bit", async () => {
     const hash =
-      "#Ra:-1,0,1,1,2,1,60/Sf:1.5,0.5,1,1,0,1/M:1/Hz:0.5,0.3,0.2/Q:1,0.3,0,0,0,20,160,40/Rx:-30/Rp:2,0.5,0,0,30/E:10,-90,5";
+      "#Ra:-1,0,1,1,2,1,60/Sf:1.5,0.5,1,1,0,1/M:1/Hz:0.5,0.3,0.2/Q:1,0.3,0,0,0,20,160,40/Rx:-30/Rp:2,0.5,0,0,30/E:10,-90,5/Eu:10,1,20,35,-70";
     const { page, errors } = await open(hash);
     const code = (await page.textContent("#code")) ?? "";
     expect(code).toMatch(/^import \{ glMatrix, mat4, quat \} from "glmx";/);
@@ -299,7 +340,7 @@ describe("playground in Chromium", () => {
     await page.close();
   });
 
-  it("saves screenshots to test-results/playground.png and playground-slerp.png", async () => {
+  it("saves screenshots to test-results/playground.png, playground-slerp.png and playground-euler.png", async () => {
     mkdirSync(RESULTS, { recursive: true });
     // The axis through p1, p2 and a heading–pitch–roll step at the gimbal lock, selected.
     const first = await open("#Ra:-1,0,1,1,2,1,60/E:30,90,10");
@@ -309,9 +350,13 @@ describe("playground in Chromium", () => {
     const second = await open("#T:0,0.5,0/Q:1,0.35,0,-50,0,30,120,40");
     await act(second.page, () => second.page.click('li[data-index="1"] .step-head'));
     await second.page.screenshot({ path: join(RESULTS, "playground-slerp.png") });
+    // Euler angles in a proper sequence at its lock (ZXZ, a2 = 0): outer and inner ring in one plane.
+    const third = await open("#Eu:10,0,40,0,30");
+    await third.page.screenshot({ path: join(RESULTS, "playground-euler.png") });
     expect(existsSync(join(RESULTS, "playground.png"))).toBe(true);
-    expect([...first.errors, ...second.errors]).toEqual([]);
+    expect([...first.errors, ...second.errors, ...third.errors]).toEqual([]);
     await first.page.close();
     await second.page.close();
+    await third.page.close();
   });
 });

@@ -15,6 +15,8 @@ import {
   decode,
   defaults,
   encode,
+  eulerLockDistance,
+  eulerSequence,
   fmt,
   formula,
   KIND_BY_ID,
@@ -228,7 +230,7 @@ function controls(kind: StepKind, step: Step): HTMLElement {
     play.addEventListener("click", togglePlay);
     box.append(play);
   }
-  if (kind.id === "E") box.append(el("p", { className: "extracted" }));
+  if (kind.id === "E" || kind.id === "Eu") box.append(el("p", { className: "extracted" }));
   const warn = el("p", { className: "warning", hidden: true });
   box.append(warn);
   return box;
@@ -361,10 +363,17 @@ function update(options: { hash?: boolean } = {}): void {
 
   const extracted = ui.steps.querySelector<HTMLElement>(".selected .extracted");
   if (extracted && step) {
-    // Back from the matrix by eq. 31; at the lock h = 0 and r takes r ± h (eq. 30).
-    const hpr = mat4.getHeadingPitchRoll(vec3.create(), tmp);
     const d = (x: number) => `${fmt((x * 180) / Math.PI, 1)}°`;
-    extracted.textContent = `read back (eq. 31): h ${d(hpr[0])}, p ${d(hpr[1])}, r ${d(hpr[2])}`;
+    if (step.kind === "Eu") {
+      // Back from the matrix; at the lock a3 = 0 and a1 carries the whole turn (docs/euler.md).
+      const s = eulerSequence(step.values);
+      const a = mat4.getEulerAngles(vec3.create(), tmp, s);
+      extracted.textContent = `read back (${s}): a1 ${d(a[0])}, a2 ${d(a[1])}, a3 ${d(a[2])}`;
+    } else {
+      // Back from the matrix by eq. 31; at the lock h = 0 and r takes r ± h (eq. 30).
+      const hpr = mat4.getHeadingPitchRoll(vec3.create(), tmp);
+      extracted.textContent = `read back (eq. 31): h ${d(hpr[0])}, p ${d(hpr[1])}, r ${d(hpr[2])}`;
+    }
   }
 
   const q = slerpStep();
@@ -427,6 +436,37 @@ function gimbals(v: readonly number[]): [Mat4, Mat4, Mat4] {
   return [roll, pitch, heading];
 }
 
+/** Turns a unit ring in the xy plane into the plane normal to coordinate axis `axis`. */
+const RING_PLANE = [(m: Mat4) => rot(m, [0, 1, 0], 90), (m: Mat4) => rot(m, [1, 0, 0], 90), (m: Mat4) => m] as const;
+
+/**
+ * The gimbal rings of an "Eu" step, outermost first, each with the angle it turns by: the
+ * intrinsic form R_I(α1)·R_J(α2)·R_K(α3) (an extrinsic sequence reversed), each ring normal to
+ * its axis in the frame of the rings outside it.
+ */
+function eulerGimbals(v: readonly number[]): [Mat4, string][] {
+  const s = eulerSequence(v);
+  const extrinsic = s === s.toLowerCase();
+  const letters = [...s.toLowerCase()];
+  const names = ["a1", "a2", "a3"];
+  const angles = [v[2], v[3], v[4]];
+  if (extrinsic) {
+    letters.reverse();
+    names.reverse();
+    angles.reverse();
+  }
+  const frame = mat4.create();
+  return letters.map((letter, i) => {
+    const axis = "xyz".indexOf(letter);
+    const unit: Vec3 = [0, 0, 0];
+    unit[axis] = 1;
+    rot(frame, unit, angles[i]);
+    const r = [R3, R2, R1][i];
+    const ring = mat4.scale(mat4.create(), RING_PLANE[axis](mat4.clone(frame)), [r, r, r]);
+    return [ring, names[i]];
+  });
+}
+
 function buildFrame(M: Mat4): Frame {
   const frame: Frame = { model: M, ghosts: [], rods: [], markers: [], rings: [], planes: [] };
   state.steps.forEach((step, i) => {
@@ -469,6 +509,17 @@ function buildFrame(M: Mat4): Frame {
         );
         break;
       }
+      case "Eu": {
+        // outer and inner rings yellow when they lie in one plane (within 0.5° of the lock)
+        const locked = eulerLockDistance(v) < 0.5;
+        const [outer, middle, inner] = eulerGimbals(v);
+        frame.rings.push(
+          { model: outer[0], color: locked ? YELLOW : COLORS.BLUE },
+          { model: middle[0], color: COLORS.RED },
+          { model: inner[0], color: locked ? YELLOW : COLORS.GREEN },
+        );
+        break;
+      }
       case "Q": {
         const at = (t: number, mode: number) => {
           const steps = state.steps.map((s, j) => (j === i ? { kind: s.kind, values: [mode, t, ...v.slice(2)] } : s));
@@ -508,6 +559,11 @@ function placeLabels(frame: Frame): void {
     if (step.kind === "Ra") labels.push(["p1", [v[0], v[1], v[2]], "point"], ["p2", [v[3], v[4], v[5]], "point"]);
     if (step.kind === "Sf") labels.push(["f", [v[3], v[4], v[5]], "point"]);
     if (step.kind === "Rp") labels.push(["p", [v[1], v[2], v[3]], "point"]);
+    if (step.kind === "Eu") {
+      for (const [ring, name] of eulerGimbals(v)) {
+        labels.push([name, vec3.transformMat4(vec3.create(), [0.8, 0.6, 0], ring), "ring"]);
+      }
+    }
     if (step.kind === "E") {
       const [roll, pitch, heading] = gimbals(v);
       const at = (m: Mat4, r: number): Vec3 => vec3.transformMat4(vec3.create(), [r * 0.8, r * 0.6, 0], m);

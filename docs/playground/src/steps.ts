@@ -6,7 +6,7 @@
 import * as glMatrix from "../../../src/common.js";
 import * as mat4 from "../../../src/mat4.js";
 import * as quat from "../../../src/quat.js";
-import type { mat4 as Mat4, quat as Quat } from "../../../src/types.js";
+import type { EulerSequence, mat4 as Mat4, quat as Quat } from "../../../src/types.js";
 import * as vec3 from "../../../src/vec3.js";
 
 export interface ParamSpec {
@@ -97,6 +97,40 @@ function axisRotation(id: "Rx" | "Ry" | "Rz"): StepKind {
 
 const p1 = (v: readonly number[]): [number, number, number] => [v[0], v[1], v[2]];
 const p2 = (v: readonly number[]): [number, number, number] => [v[3], v[4], v[5]];
+
+/** The axis orders of the "Eu" step: 6 Tait–Bryan, then 6 proper Euler. */
+export const EULER_ORDERS = [
+  "xyz",
+  "xzy",
+  "yxz",
+  "yzx",
+  "zxy",
+  "zyx",
+  "xyx",
+  "xzx",
+  "yxy",
+  "yzy",
+  "zxz",
+  "zyz",
+] as const;
+const EULER_FORMS = ["body axes: intrinsic, uppercase", "world axes: extrinsic, lowercase"] as const;
+
+/** The sequence of an "Eu" step's values: intrinsic (uppercase, docs/euler.md) unless form = 1. */
+export function eulerSequence(v: readonly number[]): EulerSequence {
+  const order = EULER_ORDERS[v[0]] ?? "xyz";
+  return (v[1] === 1 ? order : order.toUpperCase()) as EulerSequence;
+}
+
+function isProperOrder(s: string): boolean {
+  return s[0]?.toLowerCase() === s[2]?.toLowerCase();
+}
+
+/** How far (degrees) an "Eu" step's middle angle is from the gimbal lock: ±90° Tait–Bryan, 0°/180° proper. */
+export function eulerLockDistance(v: readonly number[]): number {
+  const offset = isProperOrder(eulerSequence(v)) ? 0 : 90;
+  const m = ((((v[3] + offset) % 180) + 180) % 180) as number;
+  return Math.min(m, 180 - m);
+}
 
 export const KINDS: readonly StepKind[] = [
   {
@@ -216,6 +250,35 @@ export const KINDS: readonly StepKind[] = [
         ? `Gimbal lock (eq. 30): at pitch ${v[1] > 0 ? "+" : "−"}90° heading and roll turn about the same axis; ` +
           `only ${v[1] > 0 ? `r + h = ${deg(v[2] + v[0])}` : `r − h = ${deg(v[2] - v[0])}`} matters: one degree of freedom is lost.`
         : null,
+  },
+  {
+    id: "Eu",
+    title: "Euler angles, any of the 12 sequences",
+    eq: "eqs. 28–31, every sequence",
+    params: [
+      { key: "order", label: "axes", min: 0, max: 11, step: 1, def: 5, choices: EULER_ORDERS },
+      { key: "form", label: "turning about", min: 0, max: 1, step: 1, def: 0, choices: EULER_FORMS },
+      angle("a1", "a1 (first)", 30),
+      angle("a2", "a2 (middle)", 20),
+      angle("a3", "a3 (third)", 10),
+    ],
+    label: (v) => `Euler ${eulerSequence(v)}(${deg(v[2])}, ${deg(v[3])}, ${deg(v[4])})`,
+    // Intrinsic "ZYX" is Rz(a1)·Ry(a2)·Rx(a3); extrinsic "zyx" is Rx(a3)·Ry(a2)·Rz(a1).
+    matrix: (out, v) => mat4.fromEulerAngles(out, rad(v[2]), rad(v[3]), rad(v[4]), eulerSequence(v)),
+    code: (v) => [
+      `mat4.fromEulerAngles(S, glMatrix.toRadian(${num(v[2])}), glMatrix.toRadian(${num(v[3])}), glMatrix.toRadian(${num(v[4])}), "${eulerSequence(v)}");`,
+    ],
+    quaternion: (out, v) => quat.fromEulerAngles(out, rad(v[2]), rad(v[3]), rad(v[4]), eulerSequence(v)),
+    warning: (v) => {
+      if (eulerLockDistance(v) !== 0) return null;
+      const s = eulerSequence(v);
+      const limit = isProperOrder(s) ? "0° or 180°" : "±90°";
+      return (
+        `Gimbal lock: with a2 at ${limit} the first axis (${s[0]}) and the third (${s[2]}) line up, so a1 and a3 turn ` +
+        "about the same axis and only their sum or difference matters: one degree of freedom is lost. " +
+        "Read back, a3 is 0 and a1 carries the whole turn."
+      );
+    },
   },
   {
     id: "Q",
@@ -357,5 +420,6 @@ export const PRESETS: readonly Preset[] = [
   { name: "Reflection in the yz plane", hash: "M:1" },
   { name: "Shear along z", hash: "Hz:0.5,0.3,0" },
   { name: "Gimbal lock at pitch 90° (eq. 30)", hash: "E:40,90,20" },
+  { name: "Gimbal lock in a proper Euler sequence: ZXZ at a2 = 0°", hash: "Eu:10,0,40,0,30" },
   { name: "Slerp against lerp", hash: "Q:0,0.3,0,-50,0,30,120,40" },
 ];
