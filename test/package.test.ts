@@ -332,7 +332,9 @@ describe("the script-tag files", () => {
     expect(() => scriptTag(batch)).toThrow(/load glmx\.min\.js before it/);
   });
 
-  it("the main one stays ≤ 16.5 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
+  // 16.25 KB before issue 12; its Euler angles in 24 sequences (1.4 KB), decomposeWithMirror and
+  // the look-at fallback (0.85 KB) and the accuracy fixes (0.6 KB) made it 19.1 KB.
+  it("the main one stays ≤ 19.5 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
     const { main, batch } = scriptFiles();
     const sizes = {
       main: gzipped(main),
@@ -340,7 +342,7 @@ describe("the script-tag files", () => {
       glMatrixMin: gzipped(join(repo, "node_modules/gl-matrix/gl-matrix-min.js")),
     };
     console.log(`script-tag files, gzip -9: ${JSON.stringify(sizes)}`);
-    expect(sizes.main).toBeLessThanOrEqual(16_500);
+    expect(sizes.main).toBeLessThanOrEqual(19_500);
   });
 });
 

@@ -97,39 +97,18 @@ function sequence(name: string): Sequence {
   };
 }
 const AXIS = { x: 0, y: 1, z: 2 } as const;
-const NAMES: readonly EulerSequence[] = [
-  "xyz",
-  "xzy",
-  "yxz",
-  "yzx",
-  "zxy",
-  "zyx",
-  "xyx",
-  "xzx",
-  "yxy",
-  "yzy",
-  "zxz",
-  "zyz",
-  "XYZ",
-  "XZY",
-  "YXZ",
-  "YZX",
-  "ZXY",
-  "ZYX",
-  "XYX",
-  "XZX",
-  "YXY",
-  "YZY",
-  "ZXZ",
-  "ZYZ",
-];
-const SEQUENCES: ReadonlyMap<string, Sequence> = /*@__PURE__*/ new Map(NAMES.map((n) => [n, sequence(n)]));
+/** The 24 sequences: 6 Tait–Bryan and 6 proper orders, each extrinsic and intrinsic. */
+function sequenceTable(): ReadonlyMap<string, Sequence> {
+  const orders = "xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz".split(" ");
+  return new Map(orders.flatMap((o) => [o, o.toUpperCase()]).map((n) => [n, sequence(n)]));
+}
+const SEQUENCES = /*@__PURE__*/ sequenceTable();
 
 /** The parsed sequence; a string that is none of the 24 throws (as gl-matrix's fromEuler does). */
 function parse(name: EulerSequence): Sequence {
   const s = SEQUENCES.get(name);
   if (s === undefined) {
-    throw new RangeError(`Unknown Euler sequence ${String(name)}: use one of ${NAMES.join(", ")}`);
+    throw new RangeError(`Unknown Euler sequence ${String(name)}: 3 axis letters, see docs/euler.md`);
   }
   return s;
 }

@@ -266,15 +266,22 @@ describe("playground in Chromium", () => {
     ]);
     expect(await page.textContent(".selected .extracted")).toBe("read back (ZYX): a1 30°, a2 20°, a3 10°");
     expect(await page.isHidden(".selected .warning")).toBe(true);
+    await setParam(page, "a1", 40);
+    await setParam(page, "a3", 30);
+    // Through the controls, as a user would (each change redraws; setting a value it already has would not).
+    const choose = async (key: string, value: number) => {
+      const selector = `.selected [data-key="${key}"]`;
+      if (Number(await page.inputValue(selector)) === value) return;
+      if (key === "a2") await setParam(page, key, value);
+      else await act(page, () => page.selectOption(selector, String(value)));
+    };
     for (let order = 0; order < 12; order++) {
       for (const form of [0, 1]) {
         const s = eulerSequenceOf(order, form);
         const lock = s[0]?.toLowerCase() === s[2]?.toLowerCase() ? 180 : -90;
-        await act(page, () =>
-          page.evaluate((h) => {
-            location.hash = h;
-          }, `#Eu:${order},${form},40,${lock},30`),
-        );
+        await choose("order", order);
+        await choose("form", form);
+        await choose("a2", lock);
         const M = mat4.fromEulerAngles(mat4.create(), rad(40), rad(lock), rad(30), s);
         expect(await shownMatrix(page), s).toEqual(product(M));
         expect(await page.textContent("#banner"), s).toMatch(/gimbal lock/i);
