@@ -33,6 +33,7 @@ type vec4 = T.vec4;
 export type {
   EulerSequence,
   IndexedCollection,
+  Out,
   ReadonlyMat2,
   ReadonlyMat2d,
   ReadonlyMat3,

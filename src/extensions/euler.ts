@@ -5,7 +5,7 @@
  * @module
  * @internal
  */
-import type { EulerSequence, quat, ReadonlyQuat, vec3 } from "../types.js";
+import type { EulerSequence, Out, quat, ReadonlyQuat, vec3 } from "../types.js";
 
 /**
  * `|cot p|` at or below which the extraction applies the gimbal-lock rule of eq. 30: pitch
@@ -34,7 +34,7 @@ export function headingPitchRollFromEntries<V extends vec3>(
   e13: number,
   e23: number,
   e33: number,
-): V {
+): Out<V, vec3> {
   const cp = Math.sqrt(e31 * e31 + e33 * e33);
   let h: number;
   let p: number;
@@ -136,7 +136,7 @@ export function quatFromEulerAngles<T extends quat>(
   a2: number,
   a3: number,
   name: EulerSequence,
-): T {
+): Out<T, quat> {
   const s = parse(name);
   const a = (s.extrinsic ? a3 : a1) * 0.5;
   const b = a2 * 0.5;
@@ -255,7 +255,7 @@ export function matrixFromEulerAngles(
 }
 
 /** Writes the angles in the user's order: (a, b, c) intrinsic, (c, b, a) extrinsic. */
-function writeAngles<V extends vec3>(out: V, s: Sequence, a: number, b: number, c: number): V {
+function writeAngles<V extends vec3>(out: V, s: Sequence, a: number, b: number, c: number): Out<V, vec3> {
   out[0] = halfOpen(s.extrinsic ? c : a);
   out[1] = b;
   out[2] = halfOpen(s.extrinsic ? a : c);
@@ -274,7 +274,7 @@ export function eulerAnglesFromMatrix<V extends vec3>(
   m: { readonly [index: number]: number },
   stride: number,
   name: EulerSequence,
-): V {
+): Out<V, vec3> {
   const s = parse(name);
   const sigma = s.sigma;
   const I = s.i;
@@ -362,7 +362,7 @@ export function eulerAnglesFromMatrix<V extends vec3>(
  * about J, which takes K to ∓I): middle angle `2B − π/2`, third `−σ·c`. Scale-free: atan2 and
  * hypot of sums of q's components, so any non-zero length works.
  */
-export function eulerAnglesFromQuat<V extends vec3>(out: V, q: ReadonlyQuat, name: EulerSequence): V {
+export function eulerAnglesFromQuat<V extends vec3>(out: V, q: ReadonlyQuat, name: EulerSequence): Out<V, vec3> {
   const s = parse(name);
   const sigma = s.sigma;
   let qI = q[s.i];

@@ -4,7 +4,7 @@
  * 3×3 here means a 3D linear map (as `mat3.fromQuat`), column-major, `p' = E · p`.
  * @module
  */
-import type { EulerSequence, mat3, ReadonlyMat3, vec3 } from "../types.js";
+import type { EulerSequence, mat3, Out, ReadonlyMat3, vec3 } from "../types.js";
 import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
 /**
@@ -20,7 +20,12 @@ import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngl
  * @returns out
  * @group Lecture extensions
  */
-export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pitch: number, roll: number): T {
+export function fromHeadingPitchRoll<T extends mat3>(
+  out: T,
+  heading: number,
+  pitch: number,
+  roll: number,
+): Out<T, mat3> {
   const ch = Math.cos(heading);
   const sh = Math.sin(heading);
   const cp = Math.cos(pitch);
@@ -55,7 +60,7 @@ export function fromHeadingPitchRoll<T extends mat3>(out: T, heading: number, pi
  * @returns out
  * @group Lecture extensions
  */
-export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat3): V {
+export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat3): Out<V, vec3> {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[5], m[6], m[7], m[8]);
 }
 
@@ -81,7 +86,7 @@ export function fromEulerAngles<T extends mat3>(
   a2: number,
   a3: number,
   sequence: EulerSequence,
-): T {
+): Out<T, mat3> {
   matrixFromEulerAngles(out, 3, a1, a2, a3, sequence);
   return out;
 }
@@ -102,6 +107,6 @@ export function fromEulerAngles<T extends mat3>(
  * @throws RangeError if `sequence` is not one of the 24 names
  * @group Lecture extensions
  */
-export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat3, sequence: EulerSequence): V {
+export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat3, sequence: EulerSequence): Out<V, vec3> {
   return eulerAnglesFromMatrix(out, m, 3, sequence);
 }

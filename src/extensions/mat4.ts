@@ -9,7 +9,7 @@
  */
 import { EPSILON } from "../common.js";
 import { outOfSquareRange, rangeDivisor } from "../internal.js";
-import type { EulerSequence, mat4, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { EulerSequence, mat4, Out, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
 /** Writes the affine matrix with linear part (row-major arguments) r and translation t. */
@@ -46,7 +46,7 @@ export function fromRotationAboutLine<T extends mat4>(
   p1: ReadonlyVec3,
   p2: ReadonlyVec3,
   rad: number,
-): T | null {
+): Out<T, mat4> | null {
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
@@ -89,7 +89,7 @@ export function fromRotationAboutLine<T extends mat4>(
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points)
  * @group Lecture extensions
  */
-export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): T | null {
+export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): Out<T, mat4> | null {
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
@@ -140,7 +140,7 @@ export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: Re
  * @returns out
  * @group Lecture extensions
  */
-export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, point: ReadonlyVec3): T {
+export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, point: ReadonlyVec3): Out<T, mat4> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -187,7 +187,7 @@ export function fromQuatAboutPoint<T extends mat4>(out: T, q: ReadonlyQuat, poin
  * @returns out
  * @group Lecture extensions
  */
-export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
+export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): Out<T, mat4> {
   const py = point[1];
   const pz = point[2];
   const s = Math.sin(rad);
@@ -209,7 +209,7 @@ export function fromXRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @returns out
  * @group Lecture extensions
  */
-export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
+export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): Out<T, mat4> {
   const px = point[0];
   const pz = point[2];
   const s = Math.sin(rad);
@@ -231,7 +231,7 @@ export function fromYRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @returns out
  * @group Lecture extensions
  */
-export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): T {
+export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, rad: number): Out<T, mat4> {
   const px = point[0];
   const py = point[1];
   const s = Math.sin(rad);
@@ -254,7 +254,7 @@ export function fromZRotationAboutPoint<T extends mat4>(out: T, point: ReadonlyV
  * @returns out
  * @group Lecture extensions
  */
-export function fromScalingAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, scale: ReadonlyVec3): T {
+export function fromScalingAboutPoint<T extends mat4>(out: T, point: ReadonlyVec3, scale: ReadonlyVec3): Out<T, mat4> {
   const sx = scale[0];
   const sy = scale[1];
   const sz = scale[2];
@@ -280,7 +280,7 @@ export function fromInverseScalingAboutPoint<T extends mat4>(
   out: T,
   point: ReadonlyVec3,
   scale: ReadonlyVec3,
-): T | null {
+): Out<T, mat4> | null {
   const ix = 1 / scale[0];
   const iy = 1 / scale[1];
   const iz = 1 / scale[2];
@@ -299,7 +299,7 @@ export function fromInverseScalingAboutPoint<T extends mat4>(
  * @returns out
  * @group Lecture extensions
  */
-export function fromReflectionXY<T extends mat4>(out: T): T {
+export function fromReflectionXY<T extends mat4>(out: T): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, 0, 0,
@@ -314,7 +314,7 @@ export function fromReflectionXY<T extends mat4>(out: T): T {
  * @returns out
  * @group Lecture extensions
  */
-export function fromReflectionYZ<T extends mat4>(out: T): T {
+export function fromReflectionYZ<T extends mat4>(out: T): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     -1, 0, 0, 0,
@@ -329,7 +329,7 @@ export function fromReflectionYZ<T extends mat4>(out: T): T {
  * @returns out
  * @group Lecture extensions
  */
-export function fromReflectionXZ<T extends mat4>(out: T): T {
+export function fromReflectionXZ<T extends mat4>(out: T): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, 0, 0,
@@ -349,7 +349,11 @@ export function fromReflectionXZ<T extends mat4>(out: T): T {
  * @returns out, or null if |normal| < glMatrix.EPSILON (no plane)
  * @group Lecture extensions
  */
-export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec3, normal: ReadonlyVec3): T | null {
+export function fromReflectionInPlane<T extends mat4>(
+  out: T,
+  point: ReadonlyVec3,
+  normal: ReadonlyVec3,
+): Out<T, mat4> | null {
   let nx = normal[0];
   let ny = normal[1];
   let nz = normal[2];
@@ -387,7 +391,11 @@ export function fromReflectionInPlane<T extends mat4>(out: T, point: ReadonlyVec
  * @returns out, or null if |p2 − p1| < glMatrix.EPSILON (coincident points: no line)
  * @group Lecture extensions
  */
-export function fromReflectionAboutLine<T extends mat4>(out: T, p1: ReadonlyVec3, p2: ReadonlyVec3): T | null {
+export function fromReflectionAboutLine<T extends mat4>(
+  out: T,
+  p1: ReadonlyVec3,
+  p2: ReadonlyVec3,
+): Out<T, mat4> | null {
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
@@ -424,7 +432,7 @@ export function fromReflectionAboutLine<T extends mat4>(out: T, p1: ReadonlyVec3
  * @returns out
  * @group Lecture extensions
  */
-export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: number, zRef: number): T {
+export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: number, zRef: number): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, lambdaX, -lambdaX * zRef,
@@ -443,7 +451,7 @@ export function fromShearZ<T extends mat4>(out: T, lambdaX: number, lambdaY: num
  * @returns out
  * @group Lecture extensions
  */
-export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: number, xRef: number): T {
+export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: number, xRef: number): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, 0, 0, 0,
@@ -462,7 +470,7 @@ export function fromShearX<T extends mat4>(out: T, lambdaY: number, lambdaZ: num
  * @returns out
  * @group Lecture extensions
  */
-export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: number, yRef: number): T {
+export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: number, yRef: number): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   return setAffine(out,
     1, lambdaX, 0, -lambdaX * yRef,
@@ -483,7 +491,12 @@ export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: num
  * @returns out
  * @group Lecture extensions
  */
-export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pitch: number, roll: number): T {
+export function fromHeadingPitchRoll<T extends mat4>(
+  out: T,
+  heading: number,
+  pitch: number,
+  roll: number,
+): Out<T, mat4> {
   const ch = Math.cos(heading);
   const sh = Math.sin(heading);
   const cp = Math.cos(pitch);
@@ -510,7 +523,7 @@ export function fromHeadingPitchRoll<T extends mat4>(out: T, heading: number, pi
  * @returns out
  * @group Lecture extensions
  */
-export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat4): V {
+export function getHeadingPitchRoll<V extends vec3>(out: V, m: ReadonlyMat4): Out<V, vec3> {
   return headingPitchRollFromEntries(out, m[0], m[1], m[2], m[6], m[8], m[9], m[10]);
 }
 
@@ -536,7 +549,7 @@ export function fromEulerAngles<T extends mat4>(
   a2: number,
   a3: number,
   sequence: EulerSequence,
-): T {
+): Out<T, mat4> {
   // biome-ignore format: one matrix row per line
   setAffine(out,
     1, 0, 0, 0,
@@ -563,7 +576,7 @@ export function fromEulerAngles<T extends mat4>(
  * @throws RangeError if `sequence` is not one of the 24 names
  * @group Lecture extensions
  */
-export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat4, sequence: EulerSequence): V {
+export function getEulerAngles<V extends vec3>(out: V, m: ReadonlyMat4, sequence: EulerSequence): Out<V, vec3> {
   return eulerAnglesFromMatrix(out, m, 4, sequence);
 }
 
@@ -676,7 +689,7 @@ export function targetToWithFallbackUp<T extends mat4>(
   eye: ReadonlyVec3,
   target: ReadonlyVec3,
   up: ReadonlyVec3,
-): T {
+): Out<T, mat4> {
   const ex = eye[0];
   const ey = eye[1];
   const ez = eye[2];
@@ -717,7 +730,7 @@ export function lookAtWithFallbackUp<T extends mat4>(
   eye: ReadonlyVec3,
   center: ReadonlyVec3,
   up: ReadonlyVec3,
-): T {
+): Out<T, mat4> {
   const ex = eye[0];
   const ey = eye[1];
   const ez = eye[2];
@@ -768,7 +781,7 @@ export function lookAtWithFallbackUp<T extends mat4>(
  * @returns outR
  * @group Lecture extensions
  */
-export function decomposeWithMirror<T extends quat>(outR: T, outT: vec3, outS: vec3, m: ReadonlyMat4): T {
+export function decomposeWithMirror<T extends quat>(outR: T, outT: vec3, outS: vec3, m: ReadonlyMat4): Out<T, quat> {
   let r00 = m[0];
   let r10 = m[1];
   let r20 = m[2];

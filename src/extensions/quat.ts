@@ -8,7 +8,7 @@
  */
 import { EPSILON } from "../common.js";
 import { differenceOfProducts, outOfSquareRange, rangeDivisor } from "../internal.js";
-import type { EulerSequence, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { EulerSequence, Out, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromQuat, headingPitchRollFromEntries, quatFromEulerAngles } from "./euler.js";
 
 /**
@@ -35,7 +35,7 @@ export function fromRotationAboutLine<T extends quat>(
   p1: ReadonlyVec3,
   p2: ReadonlyVec3,
   rad: number,
-): T | null {
+): Out<T, quat> | null {
   const a = p2[0] - p1[0];
   const b = p2[1] - p1[1];
   const c = p2[2] - p1[2];
@@ -64,7 +64,12 @@ export function fromRotationAboutLine<T extends quat>(
  * @returns out (unit)
  * @group Lecture extensions
  */
-export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pitch: number, roll: number): T {
+export function fromHeadingPitchRoll<T extends quat>(
+  out: T,
+  heading: number,
+  pitch: number,
+  roll: number,
+): Out<T, quat> {
   const h = heading * 0.5;
   const p = pitch * 0.5;
   const r = roll * 0.5;
@@ -93,7 +98,7 @@ export function fromHeadingPitchRoll<T extends quat>(out: T, heading: number, pi
  * @returns out
  * @group Lecture extensions
  */
-export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V {
+export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): Out<V, vec3> {
   let x = q[0];
   let y = q[1];
   let z = q[2];
@@ -138,7 +143,7 @@ export function getHeadingPitchRoll<V extends vec3>(out: V, q: ReadonlyQuat): V 
  *   Infinity only when that ratio is beyond float64
  * @group Lecture extensions
  */
-export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T | null {
+export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): Out<T, quat> | null {
   let ax = a[0];
   let ay = a[1];
   let az = a[2];
@@ -234,7 +239,7 @@ export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
  * @returns out (unit), or null if a or b is the zero vector (no direction)
  * @group Lecture extensions
  */
-export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T | null {
+export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, quat> | null {
   let ax = a[0];
   let ay = a[1];
   let az = a[2];
@@ -324,7 +329,7 @@ export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: Read
  * @returns out (unit unless zero, see above)
  * @group Lecture extensions
  */
-export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
+export function nlerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -384,7 +389,7 @@ export function fromEulerAngles<T extends quat>(
   a2: number,
   a3: number,
   sequence: EulerSequence,
-): T {
+): Out<T, quat> {
   return quatFromEulerAngles(out, a1, a2, a3, sequence);
 }
 
@@ -404,6 +409,6 @@ export function fromEulerAngles<T extends quat>(
  * @throws RangeError if `sequence` is not one of the 24 names
  * @group Lecture extensions
  */
-export function getEulerAngles<V extends vec3>(out: V, q: ReadonlyQuat, sequence: EulerSequence): V {
+export function getEulerAngles<V extends vec3>(out: V, q: ReadonlyQuat, sequence: EulerSequence): Out<V, vec3> {
   return eulerAnglesFromQuat(out, q, sequence);
 }
