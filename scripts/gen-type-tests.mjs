@@ -109,6 +109,7 @@ function input(p, ns) {
   if (p.type === "number") return "1";
   if (p.type === "Float32Array") return "new Float32Array(12)";
   if (p.type === "FieldOfView") return "FOV";
+  if (p.type === "EulerSequence") return '"XYZ"';
   if (p.type === "unknown" || p.type === "any" || p.type.startsWith("NonNullable<")) return "undefined";
   if (p.fn) return `${ns}.normalize`;
   throw new Error(`gen-type-tests: no argument for ${ns} parameter ${p.name}: ${p.type}`);

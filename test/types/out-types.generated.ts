@@ -2140,6 +2140,198 @@ export function mat3_getHeadingPitchRoll_create(): void {
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
+/** mat3.fromEulerAngles: out is a Float32Array, and so is the result. */
+export function mat3_fromEulerAngles_keeps_f32(): void {
+  const r = mat3.fromEulerAngles(new Float32Array(9), 1, 1, 1, "XYZ");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat3.fromEulerAngles: out is a Float64Array, and so is the result. */
+export function mat3_fromEulerAngles_keeps_f64(): void {
+  const r = mat3.fromEulerAngles(new Float64Array(9), 1, 1, 1, "XYZ");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat3.fromEulerAngles: out is a subclass of Float32Array, and so is the result. */
+export function mat3_fromEulerAngles_keeps_subclass(): void {
+  const r = mat3.fromEulerAngles(new Vec(9), 1, 1, 1, "XYZ");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat3.fromEulerAngles: out is a number[] variable, and so is the result. */
+export function mat3_fromEulerAngles_keeps_numbers(): void {
+  const r = mat3.fromEulerAngles(NUMBERS, 1, 1, 1, "XYZ");
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat3.fromEulerAngles: out is a tuple of the right length, and so is the result. */
+export function mat3_fromEulerAngles_keeps_tuple(): void {
+  const r = mat3.fromEulerAngles([0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, "XYZ");
+  const kept: [number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat3.fromEulerAngles: out is []. */
+export function mat3_fromEulerAngles_empty(): void {
+  const r = mat3.fromEulerAngles([], 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is an array literal. */
+export function mat3_fromEulerAngles_literal(): void {
+  const r = mat3.fromEulerAngles([0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is new Array(n). */
+export function mat3_fromEulerAngles_newArray(): void {
+  const r = mat3.fromEulerAngles(new Array(9), 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is a number[] variable. */
+export function mat3_fromEulerAngles_numbers(): void {
+  const out0: number[] = [];
+  const r = mat3.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is an any[] variable. */
+export function mat3_fromEulerAngles_anys(): void {
+  const out0: any[] = [];
+  const r = mat3.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is a Float32Array. */
+export function mat3_fromEulerAngles_f32(): void {
+  const r = mat3.fromEulerAngles(new Float32Array(9), 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is a Float64Array. */
+export function mat3_fromEulerAngles_f64(): void {
+  const r = mat3.fromEulerAngles(new Float64Array(9), 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is gl-matrix's type. */
+export function mat3_fromEulerAngles_glType(): void {
+  const out0: mat3 = mat3.create();
+  const r = mat3.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.fromEulerAngles: out is a create() result. */
+export function mat3_fromEulerAngles_create(): void {
+  const r = mat3.fromEulerAngles(mat3.create(), 1, 1, 1, "XYZ");
+  const x: number = r[8];
+  const declared: mat3 = r;
+  sink(x, mat3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is a Float32Array, and so is the result. */
+export function mat3_getEulerAngles_keeps_f32(): void {
+  const r = mat3.getEulerAngles(new Float32Array(3), R_MAT3, "XYZ");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat3.getEulerAngles: out is a Float64Array, and so is the result. */
+export function mat3_getEulerAngles_keeps_f64(): void {
+  const r = mat3.getEulerAngles(new Float64Array(3), R_MAT3, "XYZ");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat3.getEulerAngles: out is a subclass of Float32Array, and so is the result. */
+export function mat3_getEulerAngles_keeps_subclass(): void {
+  const r = mat3.getEulerAngles(new Vec(3), R_MAT3, "XYZ");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat3.getEulerAngles: out is a number[] variable, and so is the result. */
+export function mat3_getEulerAngles_keeps_numbers(): void {
+  const r = mat3.getEulerAngles(NUMBERS, R_MAT3, "XYZ");
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat3.getEulerAngles: out is a tuple of the right length, and so is the result. */
+export function mat3_getEulerAngles_keeps_tuple(): void {
+  const r = mat3.getEulerAngles([0, 0, 0], R_MAT3, "XYZ");
+  const kept: [number, number, number] = r;
+  sink(kept);
+}
+/** mat3.getEulerAngles: out is []. */
+export function mat3_getEulerAngles_empty(): void {
+  const r = mat3.getEulerAngles([], R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is an array literal. */
+export function mat3_getEulerAngles_literal(): void {
+  const r = mat3.getEulerAngles([0, 0, 0], R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is new Array(n). */
+export function mat3_getEulerAngles_newArray(): void {
+  const r = mat3.getEulerAngles(new Array(3), R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is a number[] variable. */
+export function mat3_getEulerAngles_numbers(): void {
+  const out0: number[] = [];
+  const r = mat3.getEulerAngles(out0, R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is an any[] variable. */
+export function mat3_getEulerAngles_anys(): void {
+  const out0: any[] = [];
+  const r = mat3.getEulerAngles(out0, R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is a Float32Array. */
+export function mat3_getEulerAngles_f32(): void {
+  const r = mat3.getEulerAngles(new Float32Array(3), R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is a Float64Array. */
+export function mat3_getEulerAngles_f64(): void {
+  const r = mat3.getEulerAngles(new Float64Array(3), R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is gl-matrix's type. */
+export function mat3_getEulerAngles_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = mat3.getEulerAngles(out0, R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat3.getEulerAngles: out is a create() result. */
+export function mat3_getEulerAngles_create(): void {
+  const r = mat3.getEulerAngles(vec3.create(), R_MAT3, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
 /** mat4.copy: out is a Float32Array, and so is the result. */
 export function mat4_copy_keeps_f32(): void {
   const r = mat4.copy(new Float32Array(16), R_MAT4);
@@ -5188,6 +5380,492 @@ export function mat4_getHeadingPitchRoll_create(): void {
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
+/** mat4.fromEulerAngles: out is a Float32Array, and so is the result. */
+export function mat4_fromEulerAngles_keeps_f32(): void {
+  const r = mat4.fromEulerAngles(new Float32Array(16), 1, 1, 1, "XYZ");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.fromEulerAngles: out is a Float64Array, and so is the result. */
+export function mat4_fromEulerAngles_keeps_f64(): void {
+  const r = mat4.fromEulerAngles(new Float64Array(16), 1, 1, 1, "XYZ");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.fromEulerAngles: out is a subclass of Float32Array, and so is the result. */
+export function mat4_fromEulerAngles_keeps_subclass(): void {
+  const r = mat4.fromEulerAngles(new Vec(16), 1, 1, 1, "XYZ");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.fromEulerAngles: out is a number[] variable, and so is the result. */
+export function mat4_fromEulerAngles_keeps_numbers(): void {
+  const r = mat4.fromEulerAngles(NUMBERS, 1, 1, 1, "XYZ");
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.fromEulerAngles: out is a tuple of the right length, and so is the result. */
+export function mat4_fromEulerAngles_keeps_tuple(): void {
+  const r = mat4.fromEulerAngles([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, "XYZ");
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.fromEulerAngles: out is []. */
+export function mat4_fromEulerAngles_empty(): void {
+  const r = mat4.fromEulerAngles([], 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is an array literal. */
+export function mat4_fromEulerAngles_literal(): void {
+  const r = mat4.fromEulerAngles([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is new Array(n). */
+export function mat4_fromEulerAngles_newArray(): void {
+  const r = mat4.fromEulerAngles(new Array(16), 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is a number[] variable. */
+export function mat4_fromEulerAngles_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is an any[] variable. */
+export function mat4_fromEulerAngles_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is a Float32Array. */
+export function mat4_fromEulerAngles_f32(): void {
+  const r = mat4.fromEulerAngles(new Float32Array(16), 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is a Float64Array. */
+export function mat4_fromEulerAngles_f64(): void {
+  const r = mat4.fromEulerAngles(new Float64Array(16), 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is gl-matrix's type. */
+export function mat4_fromEulerAngles_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.fromEulerAngles: out is a create() result. */
+export function mat4_fromEulerAngles_create(): void {
+  const r = mat4.fromEulerAngles(mat4.create(), 1, 1, 1, "XYZ");
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is a Float32Array, and so is the result. */
+export function mat4_getEulerAngles_keeps_f32(): void {
+  const r = mat4.getEulerAngles(new Float32Array(3), R_MAT4, "XYZ");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.getEulerAngles: out is a Float64Array, and so is the result. */
+export function mat4_getEulerAngles_keeps_f64(): void {
+  const r = mat4.getEulerAngles(new Float64Array(3), R_MAT4, "XYZ");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.getEulerAngles: out is a subclass of Float32Array, and so is the result. */
+export function mat4_getEulerAngles_keeps_subclass(): void {
+  const r = mat4.getEulerAngles(new Vec(3), R_MAT4, "XYZ");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.getEulerAngles: out is a number[] variable, and so is the result. */
+export function mat4_getEulerAngles_keeps_numbers(): void {
+  const r = mat4.getEulerAngles(NUMBERS, R_MAT4, "XYZ");
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.getEulerAngles: out is a tuple of the right length, and so is the result. */
+export function mat4_getEulerAngles_keeps_tuple(): void {
+  const r = mat4.getEulerAngles([0, 0, 0], R_MAT4, "XYZ");
+  const kept: [number, number, number] = r;
+  sink(kept);
+}
+/** mat4.getEulerAngles: out is []. */
+export function mat4_getEulerAngles_empty(): void {
+  const r = mat4.getEulerAngles([], R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is an array literal. */
+export function mat4_getEulerAngles_literal(): void {
+  const r = mat4.getEulerAngles([0, 0, 0], R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is new Array(n). */
+export function mat4_getEulerAngles_newArray(): void {
+  const r = mat4.getEulerAngles(new Array(3), R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is a number[] variable. */
+export function mat4_getEulerAngles_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.getEulerAngles(out0, R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is an any[] variable. */
+export function mat4_getEulerAngles_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.getEulerAngles(out0, R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is a Float32Array. */
+export function mat4_getEulerAngles_f32(): void {
+  const r = mat4.getEulerAngles(new Float32Array(3), R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is a Float64Array. */
+export function mat4_getEulerAngles_f64(): void {
+  const r = mat4.getEulerAngles(new Float64Array(3), R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is gl-matrix's type. */
+export function mat4_getEulerAngles_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = mat4.getEulerAngles(out0, R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.getEulerAngles: out is a create() result. */
+export function mat4_getEulerAngles_create(): void {
+  const r = mat4.getEulerAngles(vec3.create(), R_MAT4, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is a Float32Array, and so is the result. */
+export function mat4_targetToWithFallbackUp_keeps_f32(): void {
+  const r = mat4.targetToWithFallbackUp(new Float32Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.targetToWithFallbackUp: out is a Float64Array, and so is the result. */
+export function mat4_targetToWithFallbackUp_keeps_f64(): void {
+  const r = mat4.targetToWithFallbackUp(new Float64Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.targetToWithFallbackUp: out is a subclass of Float32Array, and so is the result. */
+export function mat4_targetToWithFallbackUp_keeps_subclass(): void {
+  const r = mat4.targetToWithFallbackUp(new Vec(16), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.targetToWithFallbackUp: out is a number[] variable, and so is the result. */
+export function mat4_targetToWithFallbackUp_keeps_numbers(): void {
+  const r = mat4.targetToWithFallbackUp(NUMBERS, R_VEC3, R_VEC3, R_VEC3);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.targetToWithFallbackUp: out is a tuple of the right length, and so is the result. */
+export function mat4_targetToWithFallbackUp_keeps_tuple(): void {
+  const r = mat4.targetToWithFallbackUp([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_VEC3, R_VEC3, R_VEC3);
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.targetToWithFallbackUp: out is []. */
+export function mat4_targetToWithFallbackUp_empty(): void {
+  const r = mat4.targetToWithFallbackUp([], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is an array literal. */
+export function mat4_targetToWithFallbackUp_literal(): void {
+  const r = mat4.targetToWithFallbackUp([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is new Array(n). */
+export function mat4_targetToWithFallbackUp_newArray(): void {
+  const r = mat4.targetToWithFallbackUp(new Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is a number[] variable. */
+export function mat4_targetToWithFallbackUp_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.targetToWithFallbackUp(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is an any[] variable. */
+export function mat4_targetToWithFallbackUp_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.targetToWithFallbackUp(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is a Float32Array. */
+export function mat4_targetToWithFallbackUp_f32(): void {
+  const r = mat4.targetToWithFallbackUp(new Float32Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is a Float64Array. */
+export function mat4_targetToWithFallbackUp_f64(): void {
+  const r = mat4.targetToWithFallbackUp(new Float64Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is gl-matrix's type. */
+export function mat4_targetToWithFallbackUp_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.targetToWithFallbackUp(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.targetToWithFallbackUp: out is a create() result. */
+export function mat4_targetToWithFallbackUp_create(): void {
+  const r = mat4.targetToWithFallbackUp(mat4.create(), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is a Float32Array, and so is the result. */
+export function mat4_lookAtWithFallbackUp_keeps_f32(): void {
+  const r = mat4.lookAtWithFallbackUp(new Float32Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.lookAtWithFallbackUp: out is a Float64Array, and so is the result. */
+export function mat4_lookAtWithFallbackUp_keeps_f64(): void {
+  const r = mat4.lookAtWithFallbackUp(new Float64Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.lookAtWithFallbackUp: out is a subclass of Float32Array, and so is the result. */
+export function mat4_lookAtWithFallbackUp_keeps_subclass(): void {
+  const r = mat4.lookAtWithFallbackUp(new Vec(16), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.lookAtWithFallbackUp: out is a number[] variable, and so is the result. */
+export function mat4_lookAtWithFallbackUp_keeps_numbers(): void {
+  const r = mat4.lookAtWithFallbackUp(NUMBERS, R_VEC3, R_VEC3, R_VEC3);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.lookAtWithFallbackUp: out is a tuple of the right length, and so is the result. */
+export function mat4_lookAtWithFallbackUp_keeps_tuple(): void {
+  const r = mat4.lookAtWithFallbackUp([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_VEC3, R_VEC3, R_VEC3);
+  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.lookAtWithFallbackUp: out is []. */
+export function mat4_lookAtWithFallbackUp_empty(): void {
+  const r = mat4.lookAtWithFallbackUp([], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is an array literal. */
+export function mat4_lookAtWithFallbackUp_literal(): void {
+  const r = mat4.lookAtWithFallbackUp([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is new Array(n). */
+export function mat4_lookAtWithFallbackUp_newArray(): void {
+  const r = mat4.lookAtWithFallbackUp(new Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is a number[] variable. */
+export function mat4_lookAtWithFallbackUp_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.lookAtWithFallbackUp(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is an any[] variable. */
+export function mat4_lookAtWithFallbackUp_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.lookAtWithFallbackUp(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is a Float32Array. */
+export function mat4_lookAtWithFallbackUp_f32(): void {
+  const r = mat4.lookAtWithFallbackUp(new Float32Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is a Float64Array. */
+export function mat4_lookAtWithFallbackUp_f64(): void {
+  const r = mat4.lookAtWithFallbackUp(new Float64Array(16), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is gl-matrix's type. */
+export function mat4_lookAtWithFallbackUp_glType(): void {
+  const out0: mat4 = mat4.create();
+  const r = mat4.lookAtWithFallbackUp(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.lookAtWithFallbackUp: out is a create() result. */
+export function mat4_lookAtWithFallbackUp_create(): void {
+  const r = mat4.lookAtWithFallbackUp(mat4.create(), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r[15];
+  const declared: mat4 = r;
+  sink(x, mat4.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is a Float32Array, and so is the result. */
+export function mat4_decomposeWithMirror_keeps_f32(): void {
+  const r = mat4.decomposeWithMirror(new Float32Array(4), new Float32Array(3), new Float32Array(3), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.decomposeWithMirror: out is a Float64Array, and so is the result. */
+export function mat4_decomposeWithMirror_keeps_f64(): void {
+  const r = mat4.decomposeWithMirror(new Float64Array(4), new Float64Array(3), new Float64Array(3), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.decomposeWithMirror: out is a subclass of Float32Array, and so is the result. */
+export function mat4_decomposeWithMirror_keeps_subclass(): void {
+  const r = mat4.decomposeWithMirror(new Vec(4), new Vec(3), new Vec(3), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.decomposeWithMirror: out is a number[] variable, and so is the result. */
+export function mat4_decomposeWithMirror_keeps_numbers(): void {
+  const r = mat4.decomposeWithMirror(NUMBERS, NUMBERS, NUMBERS, R_MAT4);
+  const kept: number[] = r;
+  sink(kept);
+}
+/** mat4.decomposeWithMirror: out is a tuple of the right length, and so is the result. */
+export function mat4_decomposeWithMirror_keeps_tuple(): void {
+  const r = mat4.decomposeWithMirror([0, 0, 0, 0], [0, 0, 0], [0, 0, 0], R_MAT4);
+  const kept: [number, number, number, number] = r;
+  sink(kept);
+}
+/** mat4.decomposeWithMirror: out is []. */
+export function mat4_decomposeWithMirror_empty(): void {
+  const r = mat4.decomposeWithMirror([], [], [], R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is an array literal. */
+export function mat4_decomposeWithMirror_literal(): void {
+  const r = mat4.decomposeWithMirror([0, 0, 0, 0], [0, 0, 0], [0, 0, 0], R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is new Array(n). */
+export function mat4_decomposeWithMirror_newArray(): void {
+  const r = mat4.decomposeWithMirror(new Array(4), new Array(3), new Array(3), R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is a number[] variable. */
+export function mat4_decomposeWithMirror_numbers(): void {
+  const out0: number[] = [];
+  const out1: number[] = [];
+  const out2: number[] = [];
+  const r = mat4.decomposeWithMirror(out0, out1, out2, R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is an any[] variable. */
+export function mat4_decomposeWithMirror_anys(): void {
+  const out0: any[] = [];
+  const out1: any[] = [];
+  const out2: any[] = [];
+  const r = mat4.decomposeWithMirror(out0, out1, out2, R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is a Float32Array. */
+export function mat4_decomposeWithMirror_f32(): void {
+  const r = mat4.decomposeWithMirror(new Float32Array(4), new Float32Array(3), new Float32Array(3), R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is a Float64Array. */
+export function mat4_decomposeWithMirror_f64(): void {
+  const r = mat4.decomposeWithMirror(new Float64Array(4), new Float64Array(3), new Float64Array(3), R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is gl-matrix's type. */
+export function mat4_decomposeWithMirror_glType(): void {
+  const out0: quat = quat.create();
+  const out1: vec3 = vec3.create();
+  const out2: vec3 = vec3.create();
+  const r = mat4.decomposeWithMirror(out0, out1, out2, R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** mat4.decomposeWithMirror: out is a create() result. */
+export function mat4_decomposeWithMirror_create(): void {
+  const r = mat4.decomposeWithMirror(quat.create(), vec3.create(), vec3.create(), R_MAT4);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
 /** quat.identity: out is a Float32Array, and so is the result. */
 export function quat_identity_keeps_f32(): void {
   const r = quat.identity(new Float32Array(4));
@@ -6543,6 +7221,198 @@ export function quat_nlerp_create(): void {
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is a Float32Array, and so is the result. */
+export function quat_fromEulerAngles_keeps_f32(): void {
+  const r = quat.fromEulerAngles(new Float32Array(4), 1, 1, 1, "XYZ");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** quat.fromEulerAngles: out is a Float64Array, and so is the result. */
+export function quat_fromEulerAngles_keeps_f64(): void {
+  const r = quat.fromEulerAngles(new Float64Array(4), 1, 1, 1, "XYZ");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** quat.fromEulerAngles: out is a subclass of Float32Array, and so is the result. */
+export function quat_fromEulerAngles_keeps_subclass(): void {
+  const r = quat.fromEulerAngles(new Vec(4), 1, 1, 1, "XYZ");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** quat.fromEulerAngles: out is a number[] variable, and so is the result. */
+export function quat_fromEulerAngles_keeps_numbers(): void {
+  const r = quat.fromEulerAngles(NUMBERS, 1, 1, 1, "XYZ");
+  const kept: number[] = r;
+  sink(kept);
+}
+/** quat.fromEulerAngles: out is a tuple of the right length, and so is the result. */
+export function quat_fromEulerAngles_keeps_tuple(): void {
+  const r = quat.fromEulerAngles([0, 0, 0, 0], 1, 1, 1, "XYZ");
+  const kept: [number, number, number, number] = r;
+  sink(kept);
+}
+/** quat.fromEulerAngles: out is []. */
+export function quat_fromEulerAngles_empty(): void {
+  const r = quat.fromEulerAngles([], 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is an array literal. */
+export function quat_fromEulerAngles_literal(): void {
+  const r = quat.fromEulerAngles([0, 0, 0, 0], 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is new Array(n). */
+export function quat_fromEulerAngles_newArray(): void {
+  const r = quat.fromEulerAngles(new Array(4), 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is a number[] variable. */
+export function quat_fromEulerAngles_numbers(): void {
+  const out0: number[] = [];
+  const r = quat.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is an any[] variable. */
+export function quat_fromEulerAngles_anys(): void {
+  const out0: any[] = [];
+  const r = quat.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is a Float32Array. */
+export function quat_fromEulerAngles_f32(): void {
+  const r = quat.fromEulerAngles(new Float32Array(4), 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is a Float64Array. */
+export function quat_fromEulerAngles_f64(): void {
+  const r = quat.fromEulerAngles(new Float64Array(4), 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is gl-matrix's type. */
+export function quat_fromEulerAngles_glType(): void {
+  const out0: quat = quat.create();
+  const r = quat.fromEulerAngles(out0, 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.fromEulerAngles: out is a create() result. */
+export function quat_fromEulerAngles_create(): void {
+  const r = quat.fromEulerAngles(quat.create(), 1, 1, 1, "XYZ");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is a Float32Array, and so is the result. */
+export function quat_getEulerAngles_keeps_f32(): void {
+  const r = quat.getEulerAngles(new Float32Array(3), R_QUAT, "XYZ");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** quat.getEulerAngles: out is a Float64Array, and so is the result. */
+export function quat_getEulerAngles_keeps_f64(): void {
+  const r = quat.getEulerAngles(new Float64Array(3), R_QUAT, "XYZ");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** quat.getEulerAngles: out is a subclass of Float32Array, and so is the result. */
+export function quat_getEulerAngles_keeps_subclass(): void {
+  const r = quat.getEulerAngles(new Vec(3), R_QUAT, "XYZ");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** quat.getEulerAngles: out is a number[] variable, and so is the result. */
+export function quat_getEulerAngles_keeps_numbers(): void {
+  const r = quat.getEulerAngles(NUMBERS, R_QUAT, "XYZ");
+  const kept: number[] = r;
+  sink(kept);
+}
+/** quat.getEulerAngles: out is a tuple of the right length, and so is the result. */
+export function quat_getEulerAngles_keeps_tuple(): void {
+  const r = quat.getEulerAngles([0, 0, 0], R_QUAT, "XYZ");
+  const kept: [number, number, number] = r;
+  sink(kept);
+}
+/** quat.getEulerAngles: out is []. */
+export function quat_getEulerAngles_empty(): void {
+  const r = quat.getEulerAngles([], R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is an array literal. */
+export function quat_getEulerAngles_literal(): void {
+  const r = quat.getEulerAngles([0, 0, 0], R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is new Array(n). */
+export function quat_getEulerAngles_newArray(): void {
+  const r = quat.getEulerAngles(new Array(3), R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is a number[] variable. */
+export function quat_getEulerAngles_numbers(): void {
+  const out0: number[] = [];
+  const r = quat.getEulerAngles(out0, R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is an any[] variable. */
+export function quat_getEulerAngles_anys(): void {
+  const out0: any[] = [];
+  const r = quat.getEulerAngles(out0, R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is a Float32Array. */
+export function quat_getEulerAngles_f32(): void {
+  const r = quat.getEulerAngles(new Float32Array(3), R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is a Float64Array. */
+export function quat_getEulerAngles_f64(): void {
+  const r = quat.getEulerAngles(new Float64Array(3), R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is gl-matrix's type. */
+export function quat_getEulerAngles_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = quat.getEulerAngles(out0, R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** quat.getEulerAngles: out is a create() result. */
+export function quat_getEulerAngles_create(): void {
+  const r = quat.getEulerAngles(vec3.create(), R_QUAT, "XYZ");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
 }
 /** quat2.fromRotationTranslation: out is a Float32Array, and so is the result. */
 export function quat2_fromRotationTranslation_keeps_f32(): void {
