@@ -386,15 +386,16 @@ describe("getEulerAngles: round trips, ranges, the gimbal lock", () => {
 });
 
 describe("scale: non-unit quaternions, uniformly scaled matrices", () => {
-  const powersOfTwo = [2 ** -1000, 2 ** -500, 2 ** -20, 8, 2 ** 500, 2 ** 1000];
-  const factors = [1e-300, 1e-160, 3e-7, 7.3, 1e160, 1e300];
-  it.each(SEQUENCES)("%s: q·k and −q give q's angles (k a power of two: bit for bit)", (s) => {
+  // Scaling up by a power of two is exact in every step; scaling down can make an intermediate
+  // product subnormal (and round), so there only the rotation is checked.
+  const powersOfTwo = [8, 2 ** 500, 2 ** 1000];
+  const factors = [2 ** -1000, 1e-300, 1e-160, 2 ** -500, 3e-7, 7.3, 1e160, 1e300];
+  it.each(SEQUENCES)("%s: q·k and −q give q's angles (k = 2^n ≥ 1: bit for bit)", (s) => {
     fc.assert(
       fc.property(unitQuat, (q) => {
         const ref = xquat.getEulerAngles(f64(3), q, s);
         for (const k of powersOfTwo) {
-          // bit for bit while no scaled component becomes subnormal
-          if (q.some((v) => v !== 0 && Math.min(Math.abs(v), Math.abs(v * k)) < 2 ** -1020)) continue;
+          if (q.some((v) => v !== 0 && Math.abs(v) < 2 ** -1020)) continue; // a subnormal input
           const back = xquat.getEulerAngles(
             f64(3),
             q.map((v) => v * k),
@@ -417,14 +418,14 @@ describe("scale: non-unit quaternions, uniformly scaled matrices", () => {
       RUNS,
     );
   });
-  it.each(SEQUENCES)("%s: k·R gives R's angles (k a power of two: bit for bit; any k > 0 reproduces R)", (s) => {
+  it.each(SEQUENCES)("%s: k·R gives R's angles (k = 2^n ≥ 1: bit for bit; any k > 0 reproduces R)", (s) => {
     fc.assert(
       fc.property(unitQuat, (q) => {
         const m = mat3.fromQuat(f64(9), q);
         const ref = xmat3.getEulerAngles(f64(3), m, s);
         for (const k of powersOfTwo) {
-          // bit for bit (up to the sign of a zero angle) while no entry is or becomes subnormal
-          if (m.some((v) => v !== 0 && Math.min(Math.abs(v), Math.abs(v * k)) < 2 ** -1020)) continue;
+          // bit for bit, up to the sign of a zero angle
+          if (m.some((v) => v !== 0 && Math.abs(v) < 2 ** -1020)) continue; // a subnormal input
           const back = xmat3.getEulerAngles(
             f64(3),
             m.map((v) => v * k),
