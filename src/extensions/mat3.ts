@@ -12,7 +12,8 @@ import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngl
  * roll about −z, pitch about x, heading about y), entry for entry as matrix (29). In the
  * right-handed rotations of eqs. 4–7 it equals `Rz(roll) · Rx(−pitch) · Ry(−heading)`.
  * A rotation for every input: `E⁻¹ = Eᵀ`, det 1. At `pitch = ±π/2` it is the gimbal-lock
- * matrix of eq. 30 (which depends on `roll ± heading` only).
+ * matrix of eq. 30 (which depends on `roll ± heading` only). As Euler angles it is
+ * `fromEulerAngles(out, roll, −pitch, −heading, "ZXY")` (docs/euler.md).
  * @param out the receiving matrix
  * @param heading h, yaw about y, in radians (the lecture's range: −π < h ≤ π)
  * @param pitch p, about x, in radians (−π/2 ≤ p ≤ π/2)

@@ -482,8 +482,9 @@ export function fromShearY<T extends mat4>(out: T, lambdaX: number, lambdaZ: num
 /**
  * The heading–pitch–roll orientation E(h, p, r) of eqs. 28–29 as a 4×4 rotation (no
  * translation); the 3×3 part is bit for bit `mat3.fromHeadingPitchRoll`. In the right-handed
- * rotations of eqs. 4–7 it equals `Rz(roll) · Rx(−pitch) · Ry(−heading)`; at pitch = ±π/2 it
- * is the gimbal-lock matrix of eq. 30.
+ * rotations of eqs. 4–7 it equals `Rz(roll) · Rx(−pitch) · Ry(−heading)`, the intrinsic
+ * Euler sequence `"ZXY"` with `(roll, −pitch, −heading)`; at pitch = ±π/2 it is the gimbal-lock
+ * matrix of eq. 30.
  * @param out the receiving matrix
  * @param heading h, yaw about y, in radians (−π < h ≤ π)
  * @param pitch p, about x, in radians (−π/2 ≤ p ≤ π/2)

@@ -54,7 +54,8 @@ export function fromRotationAboutLine<T extends quat>(
  * The quaternion of the heading–pitch–roll orientation E(h, p, r) of eq. 29: its matrix
  * (`mat3.fromQuat`) is matrix (29). Matrix (29) equals `Rz(r) · Rx(−p) · Ry(−h)` in the
  * right-handed rotations of eqs. 4–7, so `q = qz(r) · qx(−p) · qy(−h)` with
- * `qz(r) = (0, 0, sin r/2, cos r/2)` etc. (eq. 40, Hamilton products, eq. 38). Note: the
+ * `qz(r) = (0, 0, sin r/2, cos r/2)` etc. (eq. 40, Hamilton products, eq. 38): the intrinsic
+ * Euler sequence `fromEulerAngles(out, r, −p, −h, "ZXY")`. Note: the
  * slide's expansion of `qz(r)·qy(h)·qx(p)` is `Rz(r)·Ry(h)·Rx(p)`, not matrix (29); that one is
  * gl-matrix's `quat.fromEuler(out, p°, h°, r°)` (degrees, order "zyx").
  * @param out the receiving quaternion
