@@ -194,34 +194,46 @@ export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: 
  * @group Lecture extensions
  */
 export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
-  let ax = a[0];
-  let ay = a[1];
-  let az = a[2];
-  let aw = a[3];
-  let bx = b[0];
-  let by = b[1];
-  let bz = b[2];
-  let bw = b[3];
-  if (
-    outOfSquareRange(ax * ax + ay * ay + az * az + aw * aw) ||
-    outOfSquareRange(bx * bx + by * by + bz * bz + bw * bw)
-  ) {
-    const da = rangeDivisor(ax, ay, az, aw);
-    const db = rangeDivisor(bx, by, bz, bw);
-    ax /= da;
-    ay /= da;
-    az /= da;
-    aw /= da;
-    bx /= db;
-    by /= db;
-    bz /= db;
-    bw /= db;
-  }
+  const angle = orientationAngleOf(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
+  if (angle === angle) return angle;
+  // |a|·|b| so large or small that the products over- or underflowed, a zero, or a NaN:
+  // divide each by its largest component and try again (a rare path)
+  const da = rangeDivisor(a[0], a[1], a[2], a[3]);
+  const db = rangeDivisor(b[0], b[1], b[2], b[3]);
+  const again = orientationAngleOf(
+    a[0] / da,
+    a[1] / da,
+    a[2] / da,
+    a[3] / da,
+    b[0] / db,
+    b[1] / db,
+    b[2] / db,
+    b[3] / db,
+  );
+  if (again === again) return again;
+  const zero = (q: ReadonlyQuat) => q[0] === 0 && q[1] === 0 && q[2] === 0 && q[3] === 0;
+  return zero(a) || zero(b) ? 0 : Number.NaN;
+}
+
+/** `2·atan2(|vec(b·a*)|, |w|)`, or NaN when |b·a*|² is outside [2^-900, 2^900] (0 included). */
+function orientationAngleOf(
+  ax: number,
+  ay: number,
+  az: number,
+  aw: number,
+  bx: number,
+  by: number,
+  bz: number,
+  bw: number,
+): number {
   const x = bx * aw - bw * ax - by * az + bz * ay;
   const y = by * aw - bw * ay - bz * ax + bx * az;
   const z = bz * aw - bw * az - bx * ay + by * ax;
   const w = bw * aw + bx * ax + by * ay + bz * az;
-  return 2 * Math.atan2(Math.sqrt(x * x + y * y + z * z), Math.abs(w));
+  const vv = x * x + y * y + z * z;
+  const n = vv + w * w;
+  if (!(n > 1.2e-271 && n < 8.5e270)) return Number.NaN;
+  return 2 * Math.atan2(Math.sqrt(vv), Math.abs(w));
 }
 
 /**
@@ -237,36 +249,22 @@ export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
  * @param out the receiving quaternion
  * @param a the start vector, any non-zero length
  * @param b the target vector, any non-zero length
- * @returns out (unit), or null if a or b is the zero vector (no direction)
+ * @returns out (unit), or null if a or b is the zero vector (no direction); NaN for a NaN or
+ *   infinite component
  * @group Lecture extensions
  */
 export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, quat> | null {
-  let ax = a[0];
-  let ay = a[1];
-  let az = a[2];
-  let bx = b[0];
-  let by = b[1];
-  let bz = b[2];
-  let aa = ax * ax + ay * ay + az * az;
-  if (outOfSquareRange(aa)) {
-    const d = rangeDivisor(ax, ay, az, 0);
-    ax /= d;
-    ay /= d;
-    az /= d;
-    aa = ax * ax + ay * ay + az * az;
-  }
-  let bb = bx * bx + by * by + bz * bz;
-  if (outOfSquareRange(bb)) {
-    const d = rangeDivisor(bx, by, bz, 0);
-    bx /= d;
-    by /= d;
-    bz /= d;
-    bb = bx * bx + by * by + bz * bz;
-  }
-  if (aa === 0 || bb === 0) return null;
-  const la = Math.sqrt(aa);
-  const lb = Math.sqrt(bb);
-  const lab = la * lb;
+  const ax = a[0];
+  const ay = a[1];
+  const az = a[2];
+  const bx = b[0];
+  const by = b[1];
+  const bz = b[2];
+  const aa = ax * ax + ay * ay + az * az;
+  const bb = bx * bx + by * by + bz * bz;
+  // zero, tiny or huge lengths: a rare path, kept out of line so this one stays inlinable
+  if (outOfSquareRange(aa) || outOfSquareRange(bb)) return rotationBetweenRescaled(out, a, b);
+  const lab = Math.sqrt(aa) * Math.sqrt(bb);
   let vx = (ay * bz - az * by) / lab;
   let vy = (az * bx - ax * bz) / lab;
   let vz = (ax * by - ay * bx) / lab;
@@ -279,38 +277,74 @@ export function rotationBetween<T extends quat>(out: T, a: ReadonlyVec3, b: Read
     vv = vx * vx + vy * vy + vz * vz;
   }
   const c = (ax * bx + ay * by + az * bz) / lab; // cos of the angle
-  let s = c >= 0 ? 1 + c : vv / (1 - c); // 1 + c = sin²/(1 − c), without cancellation
-  let n = Math.sqrt(s * s + vv);
-  if (n <= ANTIPARALLEL) {
-    const ux = ax / la;
-    const uy = ay / la;
-    const uz = az / la;
-    const mx = Math.abs(ux);
-    const my = Math.abs(uy);
-    const mz = Math.abs(uz);
-    if (mx <= my && mx <= mz) {
-      // a × x̂
-      vx = 0;
-      vy = uz;
-      vz = -uy;
-    } else if (my <= mz) {
-      // a × ŷ
-      vx = -uz;
-      vy = 0;
-      vz = ux;
-    } else {
-      // a × ẑ
-      vx = uy;
-      vy = -ux;
-      vz = 0;
-    }
-    s = 0;
-    n = Math.sqrt(vx * vx + vy * vy + vz * vz);
-  }
+  const s = c >= 0 ? 1 + c : vv / (1 - c); // 1 + c = sin²/(1 − c), without cancellation
+  const n = Math.sqrt(s * s + vv);
+  if (n <= ANTIPARALLEL) return halfTurnPerpendicularTo(out, ax, ay, az);
   out[0] = vx / n;
   out[1] = vy / n;
   out[2] = vz / n;
   out[3] = s / n;
+  return out;
+}
+
+/** Scratch for {@link rotationBetweenRescaled}: a and b divided by their largest components. */
+const rescaledA = /*@__PURE__*/ new Float64Array(3);
+const rescaledB = /*@__PURE__*/ new Float64Array(3);
+
+/** rotationBetween of a and b whose squared lengths over- or underflow (or are zero). */
+function rotationBetweenRescaled<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, quat> | null {
+  const da = rangeDivisor(a[0], a[1], a[2], 0);
+  const db = rangeDivisor(b[0], b[1], b[2], 0);
+  for (let i = 0; i < 3; i++) {
+    rescaledA[i] = (a[i] as number) / da;
+    rescaledB[i] = (b[i] as number) / db;
+  }
+  const aa = rescaledA[0] ** 2 + rescaledA[1] ** 2 + rescaledA[2] ** 2;
+  const bb = rescaledB[0] ** 2 + rescaledB[1] ** 2 + rescaledB[2] ** 2;
+  if (aa === 0 || bb === 0) return null;
+  // non-finite input stays out of range: NaN, as from the formula
+  if (outOfSquareRange(aa) || outOfSquareRange(bb) || Number.isNaN(aa + bb)) {
+    out[0] = Number.NaN;
+    out[1] = Number.NaN;
+    out[2] = Number.NaN;
+    out[3] = Number.NaN;
+    return out;
+  }
+  return rotationBetween(out, rescaledA, rescaledB);
+}
+
+/**
+ * The 180° rotation `(u, 0)` about `u = a/|a| × e`, e the coordinate axis least aligned with a
+ * (the first such of x, y, z): rotationBetween's answer for antiparallel vectors.
+ */
+function halfTurnPerpendicularTo<T extends quat>(out: T, ax: number, ay: number, az: number): Out<T, quat> {
+  const mx = Math.abs(ax);
+  const my = Math.abs(ay);
+  const mz = Math.abs(az);
+  let vx: number;
+  let vy: number;
+  let vz: number;
+  if (mx <= my && mx <= mz) {
+    // a × x̂
+    vx = 0;
+    vy = az;
+    vz = -ay;
+  } else if (my <= mz) {
+    // a × ŷ
+    vx = -az;
+    vy = 0;
+    vz = ax;
+  } else {
+    // a × ẑ
+    vx = ay;
+    vy = -ax;
+    vz = 0;
+  }
+  const n = Math.sqrt(vx * vx + vy * vy + vz * vz);
+  out[0] = vx / n;
+  out[1] = vy / n;
+  out[2] = vz / n;
+  out[3] = 0;
   return out;
 }
 
