@@ -195,7 +195,7 @@ export function angularDisplacement<T extends quat>(out: T, a: ReadonlyQuat, b: 
  */
 export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
   const angle = orientationAngleOf(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
-  if (angle === angle) return angle;
+  if (!Number.isNaN(angle)) return angle;
   // |a|·|b| so large or small that the products over- or underflowed, a zero, or a NaN:
   // divide each by its largest component and try again (a rare path)
   const da = rangeDivisor(a[0], a[1], a[2], a[3]);
@@ -210,7 +210,7 @@ export function orientationAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
     b[2] / db,
     b[3] / db,
   );
-  if (again === again) return again;
+  if (!Number.isNaN(again)) return again;
   const zero = (q: ReadonlyQuat) => q[0] === 0 && q[1] === 0 && q[2] === 0 && q[3] === 0;
   return zero(a) || zero(b) ? 0 : Number.NaN;
 }
