@@ -96,7 +96,7 @@ await build({
 // 4. Stub folders for subpaths under resolvers without `exports` support (they are in `files`).
 for (const key of Object.keys(pkg.exports)) {
   const name = key.slice(2);
-  if (name === "" || name === "package.json") continue;
+  if (name === "" || name === "package.json" || name.startsWith("development")) continue;
   const stub = {
     main: `../dist/cjs/${name}.js`,
     module: `../dist/esm/${name}.js`,
@@ -106,5 +106,7 @@ for (const key of Object.keys(pkg.exports)) {
   mkdirSync(join(root, name), { recursive: true });
   writeFileSync(join(root, name, "package.json"), `${JSON.stringify(stub, null, 2)}\n`);
 }
+
+await import("./build-development.mjs");
 
 console.log(`build: ${entryPoints.length} modules → dist/esm, dist/cjs, dist/glmx.min.js`);
