@@ -4,7 +4,7 @@
 //       module's exports, each function wrapped by src/development/check.ts with its entry of
 //       the signature table (constants and namespaces re-exported, ARRAY_TYPE stays live)
 //   dist/esm/development/signatures.json    the table, for the tests
-//   dist/glmx.development.js                the script-tag file (global `glMatrix`, not minified)
+//   dist/glmx.development.js, dist/glmx-batch.development.js   the script-tag files (not minified)
 //   package.json exports                    a "development" condition in `import` and `require`
 //       of every entry point, and an explicit "./development[/<name>]" subpath for each
 //       (written here when missing, so entry points that others add get theirs)
@@ -204,17 +204,28 @@ for (const [m, { functions, namespaces, values }] of modules) {
 }
 writeFileSync(join(dist, "esm", "development", "signatures.json"), `${JSON.stringify(table, null, 1)}\n`);
 
-// The script-tag file: the development root, bundled, unminified so that stack frames read well.
+// The script-tag files, as scripts/build.mjs splits the production ones: glmx.development.js
+// (the global `glMatrix` with every root namespace but batch) and glmx-batch.development.js
+// (adds `glMatrix.batch`); unminified, so that stack frames read well.
+const devRoot = join(dist, "esm", "development");
+const rootNamespaces = Object.keys(modules.get("index")?.namespaces ?? {}).filter((n) => n !== "batch");
+const scriptTag = { bundle: true, format: "iife", target: "es2020", platform: "browser", logLevel: "warning" };
+const banner = `/*! ${pkg.name} ${pkg.version} development build | ${pkg.license} */`;
 await build({
-  entryPoints: [join(dist, "esm", "development", "index.js")],
-  bundle: true,
-  format: "iife",
+  ...scriptTag,
+  stdin: { contents: `export { ${rootNamespaces.join(", ")} } from "./index.js";`, resolveDir: devRoot },
   globalName: "glMatrix",
-  target: "es2020",
-  platform: "browser",
-  banner: { js: `/*! ${pkg.name} ${pkg.version} development build | ${pkg.license} */` },
+  banner: { js: banner },
   outfile: join(dist, "glmx.development.js"),
-  logLevel: "warning",
+});
+await build({
+  ...scriptTag,
+  entryPoints: [join(devRoot, "batch.js")],
+  globalName: "glMatrix.batch",
+  banner: {
+    js: `${banner}\n"use strict";\nif (typeof glMatrix !== "object") throw new Error("glmx-batch.development.js adds glMatrix.batch: load glmx.development.js before it");`,
+  },
+  outfile: join(dist, "glmx-batch.development.js"),
 });
 
 // package.json: a development condition on every entry point, types first and default last,
@@ -253,5 +264,5 @@ if (written !== pkgText) {
 }
 const count = Object.values(table).reduce((n, fns) => n + Object.keys(fns).length, 0);
 console.log(
-  `build-development: ${modules.size} modules, ${count} checked exports → dist/*/development, dist/glmx.development.js`,
+  `build-development: ${modules.size} modules, ${count} checked exports → dist/*/development, dist/glmx*.development.js`,
 );
