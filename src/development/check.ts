@@ -177,8 +177,8 @@ interface Found {
 
 /**
  * Checks one array argument: an array or typed array, at least `need` elements (0: any),
- * holding numbers; returns the first NaN or ±Infinity among its first `need` elements
- * (all, for need 0) if `scan`.
+ * holding numbers if the function reads it (`input`; an out's old contents do not matter);
+ * returns the first NaN or ±Infinity among its first `need` elements (all, for need 0) if `scan`.
  */
 function checkArray(
   fn: AnyFunction,
@@ -188,6 +188,7 @@ function checkArray(
   need: number,
   kind: string,
   f32: boolean,
+  input: boolean,
   scan: boolean,
 ): Found | undefined {
   const what = f32
@@ -204,7 +205,7 @@ function checkArray(
     fail(fn, title, `${name} has ${a.length} elements, a ${kind} needs ${need}${likely ? ` (${likely}?)` : ""}`);
   }
   const n = need > 0 ? need : a.length;
-  if (Array.isArray(a)) {
+  if (input && Array.isArray(a)) {
     for (let i = 0; i < n; i++) {
       if (typeof a[i] !== "number") fail(fn, title, `${name}[${i}] must be a number, got ${describeValue(a[i])}`);
     }
@@ -289,7 +290,7 @@ function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction
   const required = params.filter((p) => !p.optional).length;
   const reportNull = entry[1] === 1;
   const checked = function (this: unknown): unknown {
-    // biome-ignore lint/complexity/noArguments: keeps Function.length and reads what was passed
+    // `arguments`, not a rest parameter: Function.length is set below, and this reads what was passed
     const args = arguments;
     let inputNaN: Found | undefined;
     for (let i = 0; i < params.length; i++) {
@@ -301,7 +302,17 @@ function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction
       }
       let found: Found | undefined;
       if (p.type === "array") {
-        found = checkArray(checked, title, p.name, x, p.need, p.kind, p.f32, p.input && inputNaN === undefined);
+        found = checkArray(
+          checked,
+          title,
+          p.name,
+          x,
+          p.need,
+          p.kind,
+          p.f32,
+          p.input,
+          p.input && inputNaN === undefined,
+        );
       } else if (p.type === "number") {
         if (typeof x !== "number" && !(p.nullable && x === null)) {
           fail(checked, title, `${p.name} must be a number, got ${describeValue(x)}`);

@@ -1,0 +1,410 @@
+/**
+ * The development build (dist/…/development/, docs/debugging.md), as built: its exports
+ * mirror production's, with every function checked; the signature table covers every
+ * export; each export rejects three bad calls by name; valid calls give the production
+ * bits on the oracle's inputs; NaN and ±Infinity results are reported once per call site,
+ * at the right file:line.
+ */
+import { execFileSync } from "node:child_process";
+import { existsSync, readFileSync } from "node:fs";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import fc from "fast-check";
+import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
+import { argumentsFor, type Kind, MODES } from "./harness/kinds.js";
+import { type AnyFunction, type Container, runCase } from "./harness/oracle.js";
+
+const repo = fileURLToPath(new URL("..", import.meta.url));
+const dist = join(repo, "dist");
+const THIS_FILE = "test/development.test.ts";
+/** Oracle cases per export and mode (GLMX_RUNS overrides). */
+const RUNS = Number(process.env.GLMX_RUNS ?? 25);
+
+/** One parameter of the table: name, kind, 1 if optional (see src/development/check.ts). */
+type Param = [string, string, 1?];
+type Entry = [Param[], 1?];
+type Module = Record<string, unknown>;
+
+if (!existsSync(join(dist, "esm/development/index.js"))) {
+  execFileSync(process.execPath, ["scripts/build.mjs"], { cwd: repo, stdio: "pipe" });
+}
+const pkg = JSON.parse(readFileSync(join(repo, "package.json"), "utf8"));
+const table: Record<string, Record<string, Entry>> = JSON.parse(
+  readFileSync(join(dist, "esm/development/signatures.json"), "utf8"),
+);
+/** The entry points' module paths, from the exports map ("index", "mat4", …). */
+const ENTRY_MODULES = Object.entries(pkg.exports as Record<string, { import?: { default?: string } }>)
+  .filter(([key, v]) => !key.startsWith("./development") && typeof v === "object")
+  .map(([, v]) => (v.import?.default ?? "").slice("./dist/esm/".length, -".js".length));
+
+const production: Record<string, Module> = {};
+const development: Record<string, Module> = {};
+/** Every name ("mat4.mul", "quat.normalize", …) under which each production function is exported. */
+const namesOf = new Map<unknown, string[]>();
+
+beforeAll(async () => {
+  const modules = new Set([...ENTRY_MODULES, ...Object.keys(table)]);
+  for (const m of modules) {
+    production[m] = await import(join(dist, "esm", `${m}.js`));
+    development[m] = await import(join(dist, "esm/development", `${m}.js`));
+  }
+  const root = production.index as Record<string, Module>;
+  for (const [ns, mod] of Object.entries(root)) {
+    for (const [name, fn] of Object.entries(mod)) {
+      if (typeof fn === "function") namesOf.set(fn, [...(namesOf.get(fn) ?? []), `${ns}.${name}`]);
+    }
+  }
+});
+
+const options = globalThis as { glmxDevelopment?: object };
+afterEach(() => {
+  delete options.glmxDevelopment;
+  vi.restoreAllMocks();
+});
+
+/** Each function of the table once: its module, name, entry, and both builds' function. */
+function everyExport() {
+  return Object.entries(table).flatMap(([m, fns]) =>
+    Object.entries(fns).map(([name, entry]) => ({
+      m,
+      name,
+      entry,
+      prod: production[m]![name] as AnyFunction,
+      dev: development[m]![name] as AnyFunction,
+    })),
+  );
+}
+
+const NEEDS: Record<string, number> = {
+  vec2: 2,
+  vec3: 3,
+  vec4: 4,
+  quat: 4,
+  quat2: 8,
+  mat2: 4,
+  mat2d: 6,
+  mat3: 9,
+  mat4: 16,
+};
+const baseKind = (kind: string) => kind.replace(/^out:/, "");
+
+/** A valid argument of a kind. */
+function validArgument(kind: string, name = ""): unknown {
+  if (name === "type") return Float32Array; // setMatrixArrayType
+  const base = baseKind(kind);
+  if (base in NEEDS) return new Float64Array(NEEDS[base]!).fill(0.5);
+  if (base === "numbers") return new Float64Array(9).fill(0.5);
+  if (base === "f32") return new Float32Array(12).fill(0.5);
+  if (kind === "number" || kind === "number|null") return 1;
+  if (kind.startsWith("string:")) return kind.slice(7).split("|")[0];
+  if (kind === "string") return "xyz";
+  if (kind === "function") return () => undefined;
+  if (kind.startsWith("object:"))
+    return Object.fromEntries(
+      kind
+        .slice(7)
+        .split(",")
+        .map((f) => [f, 30]),
+    );
+  return undefined;
+}
+
+describe("development build: exports and signature table", () => {
+  it("has a development condition in import and require of every entry point, types first and default last", () => {
+    const keys = Object.keys(pkg.exports).filter((k) => k !== "./package.json" && !k.startsWith("./development"));
+    expect(keys.length).toBeGreaterThanOrEqual(12);
+    for (const key of keys) {
+      for (const [format, condition] of Object.entries(pkg.exports[key] as Record<string, Record<string, string>>)) {
+        expect(Object.keys(condition), `${key} ${format}`).toEqual(["types", "development", "default"]);
+        expect(existsSync(join(repo, condition.development!)), condition.development).toBe(true);
+        expect(condition.development).toBe(condition.default!.replace(/dist\/(esm|cjs)\//, "dist/$1/development/"));
+      }
+      const explicit = pkg.exports[key === "." ? "./development" : `./development/${key.slice(2)}`];
+      expect(explicit?.import?.default, `explicit development subpath of ${key}`).toBe(
+        pkg.exports[key].import.development,
+      );
+      expect(explicit?.require?.default).toBe(pkg.exports[key].require.development);
+    }
+  });
+
+  it("mirrors every production module's exports, each function checked and of the same length", () => {
+    let functions = 0;
+    for (const m of Object.keys(development)) {
+      const prod = production[m]!;
+      const dev = development[m]!;
+      expect(Object.keys(dev).sort(), m).toEqual(Object.keys(prod).sort());
+      for (const [name, value] of Object.entries(prod)) {
+        const devValue = dev[name];
+        if (typeof value === "function" && table[m]?.[name]) {
+          functions++;
+          expect(devValue, `${m}.${name} is wrapped`).not.toBe(value);
+          expect((devValue as AnyFunction).length, `${m}.${name}.length`).toBe(value.length);
+          // Function.length counts the parameters before the first default (an optional `far?` counts)
+          const params = table[m]![name]![0];
+          expect(value.length, `${m}.${name}: parameters in the table`).toBeLessThanOrEqual(params.length);
+          expect(value.length, `${m}.${name}: required parameters`).toBeGreaterThanOrEqual(
+            params.filter((p) => p[2] !== 1).length,
+          );
+        } else if (typeof value === "object" && value !== null && Object.getPrototypeOf(value) === null) {
+          expect(typeof devValue, `${m}.${name} is a namespace`).toBe("object"); // module namespaces
+        } else {
+          expect(devValue, `${m}.${name} passes through`).toBe(value);
+        }
+      }
+    }
+    expect(functions).toBeGreaterThan(390);
+  });
+
+  it("has a table entry for every function the production modules export (a new export without one fails)", () => {
+    const missing: string[] = [];
+    for (const m of Object.keys(production)) {
+      for (const [name, value] of Object.entries(production[m]!)) {
+        if (typeof value === "function" && !(name in (table[m] ?? {}))) missing.push(`${m}.${name}`);
+      }
+    }
+    // the two values that are functions but not glmx's: the array constructor and Math.random
+    expect(missing).toEqual(["common.ARRAY_TYPE", "common.RANDOM"]);
+  });
+
+  it("keeps aliases and shared functions one object, as production does", async () => {
+    const prodRoot = production.index as Record<string, Module>;
+    const devRoot = development.index as Record<string, Module>;
+    const byProd = new Map<unknown, unknown>();
+    let shared = 0;
+    for (const [ns, mod] of Object.entries(prodRoot)) {
+      for (const [name, fn] of Object.entries(mod)) {
+        if (typeof fn !== "function") continue;
+        const dev = devRoot[ns]![name];
+        if (byProd.has(fn)) {
+          shared++;
+          expect(dev, `${ns}.${name}`).toBe(byProd.get(fn));
+        } else byProd.set(fn, dev);
+      }
+    }
+    expect(shared).toBeGreaterThan(50);
+    expect(devRoot.mat4!.mul).toBe(devRoot.mat4!.multiply);
+    expect(devRoot.quat!.normalize).toBe(devRoot.vec4!.normalize);
+    // the subpath module is the root's namespace, so identity holds across entry points too
+    expect(development.mat4!.multiply).toBe(devRoot.mat4!.multiply);
+    // one ARRAY_TYPE: the production module's live binding
+    const devCommon = development.common as { ARRAY_TYPE: unknown; setMatrixArrayType(t: unknown): void };
+    devCommon.setMatrixArrayType(Array);
+    expect(devCommon.ARRAY_TYPE).toBe(Array);
+    expect((production.common as { ARRAY_TYPE: unknown }).ARRAY_TYPE).toBe(Array);
+    expect(Array.isArray((devRoot.vec3 as { create(): unknown }).create())).toBe(true);
+    devCommon.setMatrixArrayType(Float32Array);
+    expect((production.common as { ARRAY_TYPE: unknown }).ARRAY_TYPE).toBe(Float32Array);
+  });
+});
+
+describe("development build: three bad calls for every export", () => {
+  /** The message must name one of the function's names and the parameter. */
+  function expectNamed(fn: () => unknown, prod: unknown, m: string, name: string, param: string): void {
+    let error: unknown;
+    try {
+      fn();
+    } catch (e) {
+      error = e;
+    }
+    const names = namesOf.get(prod) ?? [`${m}.${name}`];
+    expect(error, `${names[0]}: ${param}`).toBeInstanceOf(TypeError);
+    const message = (error as Error).message;
+    expect(
+      names.some((n) => message.startsWith(`glmx: ${n.replace(/NO$/, "")}(`)),
+      `${message} names one of ${names}`,
+    ).toBe(true);
+    expect(message).toContain(param);
+    expect(message).toContain(`at ${THIS_FILE}:`);
+  }
+
+  it("throws a TypeError naming function and parameter for a too-short array, a missing argument, a string for a number", () => {
+    options.glmxDevelopment = { nonFinite: "silent" };
+    const applied = { short: 0, missing: 0, string: 0 };
+    const none: string[] = [];
+    for (const { m, name, entry, prod, dev } of everyExport()) {
+      const params = entry[0];
+      const args = params.map((p) => validArgument(p[1], p[0]));
+      expect(() => dev(...args), `${m}.${name} with valid arguments`).not.toThrow();
+      const short = params.findIndex((p) => baseKind(p[1]) in NEEDS);
+      if (short >= 0) {
+        applied.short++;
+        const bad = args.slice();
+        bad[short] = new Float32Array(NEEDS[baseKind(params[short]![1])]! - 1);
+        expectNamed(() => dev(...bad), prod, m, name, `${params[short]![0]} has`);
+      }
+      const required = params.filter((p) => p[2] !== 1).length;
+      if (required > 0) {
+        applied.missing++;
+        const missing = params[required - 1]![0];
+        expectNamed(() => dev(...args.slice(0, required - 1)), prod, m, name, `${missing} is missing`);
+      }
+      // a string for a number: for a number parameter, else for an element of an array the function reads
+      const numeric = params.findIndex((p) => p[1] === "number" || p[1] === "number|null");
+      const element = params.findIndex((p) => p[1] in NEEDS || p[1] === "numbers");
+      if (numeric >= 0 || element >= 0) {
+        applied.string++;
+        const bad = args.slice();
+        const at = numeric >= 0 ? numeric : element;
+        bad[at] = numeric >= 0 ? "1" : ["1", ...Array.from(args[at] as Float64Array).slice(1)];
+        const expected = numeric >= 0 ? `${params[at]![0]} must be a number` : `${params[at]![0]}[0] must be a number`;
+        expectNamed(() => dev(...bad), prod, m, name, expected);
+      }
+      if (short < 0 && required === 0 && numeric < 0 && element < 0) none.push(`${m}.${name}`);
+    }
+    console.log(`development bad calls: ${JSON.stringify(applied)}; no parameters to get wrong: ${none.join(", ")}`);
+    // only functions without parameters escape all three
+    for (const n of none) {
+      const [m, name] = n.split(".") as [string, string];
+      expect(table[m]![name]![0], n).toEqual([]);
+    }
+    expect(applied.missing).toBeGreaterThan(370);
+  });
+
+  it("names a plain array holding a non-number, and a non-array, by element", () => {
+    const vec3 = (development.index as Record<string, Module>).vec3 as Record<string, AnyFunction>;
+    expect(() => vec3.add!(vec3.create!(), [1, 2, "3"], [1, 2, 3])).toThrow(
+      /^glmx: vec3\.add\(out, a, b\): a\[2\] must be a number, got the string "3", at test\/development\.test\.ts:\d+$/,
+    );
+    expect(() => vec3.add!(vec3.create!(), { 0: 1 }, [1, 2, 3])).toThrow(/a must be an array or typed array of 3/);
+  });
+});
+
+describe("development build: valid calls give the production bits", () => {
+  /** The oracle's kind for a table kind, or undefined where the oracle has none. */
+  function oracleKind(kind: string): Kind | undefined {
+    if (baseKind(kind) in NEEDS) return kind as Kind;
+    if (kind === "number") return "number";
+    if (kind === "number|null") return "positive";
+    if (kind === "string:xyz|xzy|yxz|yzx|zxy|zyx") return "order";
+    return undefined;
+  }
+  const containers: Container[] = ["Float32Array", "Float64Array", "Array"];
+
+  for (const m of Object.keys(table).filter((m) => Object.keys(table[m]!).length > 0)) {
+    it(`${m}: the oracle's inputs through the development and the production function`, () => {
+      options.glmxDevelopment = { nonFinite: "silent" };
+      let cases = 0;
+      const other: string[] = [];
+      for (const [name, entry] of Object.entries(table[m]!)) {
+        const prod = production[m]![name] as AnyFunction;
+        const dev = development[m]![name] as AnyFunction;
+        const kinds = entry[0].map((p) => oracleKind(p[1]));
+        if (name === "random" || kinds.includes(undefined)) {
+          other.push(name);
+          continue;
+        }
+        const sig = { args: kinds as Kind[] };
+        // out aliasing each input of its length, as the oracle runs it
+        const aliases: Array<[number, number] | undefined> = [undefined];
+        sig.args.forEach((o, oi) => {
+          if (!o.startsWith("out:")) return;
+          sig.args.forEach((k, ki) => {
+            if (!k.startsWith("out:") && NEEDS[k] !== undefined && NEEDS[k] === NEEDS[baseKind(o)])
+              aliases.push([oi, ki]);
+          });
+        });
+        for (const mode of MODES) {
+          fc.assert(
+            fc.property(argumentsFor(sig.args, mode), (values) => {
+              for (const container of containers) {
+                for (const alias of aliases) {
+                  expect(runCase(dev, prod, sig, values, container, alias), `${m}.${name}`).toBe("identical");
+                  cases++;
+                }
+              }
+            }),
+            { numRuns: RUNS },
+          );
+        }
+      }
+      expect(cases).toBeGreaterThan(0);
+      // the rest (forEach, batch, perspectiveFromFieldOfView, random, setMatrixArrayType, …): the same call on copies
+      for (const name of other) {
+        if (name === "random" || name === "setMatrixArrayType" || name === "setBackend") continue;
+        const entry = table[m]![name]!;
+        const args = () => entry[0].map((p) => validArgument(p[1], p[0]));
+        const a = args();
+        const b = args();
+        const ours = (development[m]![name] as AnyFunction)(...a);
+        const theirs = (production[m]![name] as AnyFunction)(...b);
+        expect(JSON.stringify(Array.from(a, (x) => (ArrayBuffer.isView(x) ? Array.from(x as Float32Array) : x)))).toBe(
+          JSON.stringify(Array.from(b, (x) => (ArrayBuffer.isView(x) ? Array.from(x as Float32Array) : x))),
+        );
+        expect(typeof ours).toBe(typeof theirs);
+      }
+    });
+  }
+});
+
+describe("development build: NaN and Infinity results", () => {
+  /** The line in this file that carries `marker` (a comment on the call's line). */
+  const lineOf = (marker: string) =>
+    readFileSync(join(repo, THIS_FILE), "utf8")
+      .split("\n")
+      .findIndex((l) => l.includes(`${marker} */`)) + 1;
+  const root = () => development.index as Record<string, Record<string, AnyFunction>>;
+
+  it("warns once per call site for finite inputs that give NaN or Infinity, with the caller's file:line", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const { mat4 } = root();
+    for (let i = 0; i < 3; i++) mat4!.perspective!(mat4!.create!(), 0, 1, 0.1, 100); /* site-a */
+    mat4!.perspective!(mat4!.create!(), 0, 1, 0.1, 100); /* site-b */
+    expect(warn.mock.calls.map((c) => c[0])).toEqual([
+      `glmx: mat4.perspective(out, fovy, aspect, near, far): out[0] is Infinity from finite arguments, at ${THIS_FILE}:${lineOf("site-a")}`,
+      `glmx: mat4.perspective(out, fovy, aspect, near, far): out[0] is Infinity from finite arguments, at ${THIS_FILE}:${lineOf("site-b")}`,
+    ]);
+    expect(lineOf("site-b")).toBe(lineOf("site-a") + 1);
+  });
+
+  it("names an input that already held NaN, by argument and index", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const { vec3 } = root();
+    vec3!.normalize!(vec3!.create!(), [1, Number.NaN, 0]); /* site-c */
+    expect(warn).toHaveBeenCalledTimes(1);
+    expect(warn.mock.calls[0]![0]).toBe(
+      `glmx: vec3.normalize(out, a): NaN in argument \`a\`[1], so out[0] is NaN, at ${THIS_FILE}:${lineOf("site-c")}`,
+    );
+  });
+
+  it("reports a returned NaN, and an Infinity input by name", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const { vec3, mat4 } = root();
+    expect(vec3!.dot!([1, 2, Number.POSITIVE_INFINITY], [0, 0, 0])).toBeNaN(); /* site-d */
+    mat4!.translate!(mat4!.create!(), mat4!.create!(), [0, 0, 0]); // finite: no report
+    expect(warn.mock.calls.map((c) => c[0])).toEqual([
+      `glmx: vec3.dot(a, b): Infinity in argument \`a\`[2], so the result is NaN, at ${THIS_FILE}:${lineOf("site-d")}`,
+    ]);
+  });
+
+  it("throws instead when glmxDevelopment.nonFinite is 'throw', says nothing when 'silent'", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const { mat4 } = root();
+    options.glmxDevelopment = { nonFinite: "throw" };
+    expect(() => mat4!.perspective!(mat4!.create!(), 0, 1, 0.1, 100)).toThrow(/out\[0\] is Infinity/);
+    options.glmxDevelopment = { nonFinite: "silent" };
+    mat4!.perspective!(mat4!.create!(), 0, 1, 0.1, 100);
+    expect(warn).not.toHaveBeenCalled();
+  });
+
+  it("reports the documented null returns only when reportNull is set", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const { mat4 } = root();
+    expect(mat4!.invert!(mat4!.create!(), new Float32Array(16))).toBeNull();
+    expect(warn).not.toHaveBeenCalled();
+    options.glmxDevelopment = { reportNull: true };
+    expect(mat4!.invert!(mat4!.create!(), new Float32Array(16))).toBeNull(); /* site-e */
+    expect(warn.mock.calls.map((c) => c[0])).toEqual([
+      `glmx: mat4.invert(out, a): returned null, at ${THIS_FILE}:${lineOf("site-e")}`,
+    ]);
+  });
+
+  it("names the caller's line in a TypeError too, and does not write out", () => {
+    const { mat4, mat3 } = root();
+    const out = mat4!.create!();
+    expect(() => mat4!.multiply!(out, mat4!.create!(), mat3!.create!())).toThrow(
+      /* site-f */
+      `glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at ${THIS_FILE}:${lineOf("site-f")}`,
+    );
+    expect(Array.from(out as Float32Array)).toEqual(Array.from(mat4!.create!() as Float32Array));
+  });
+});
