@@ -1,0 +1,221 @@
+/**
+ * Real tools pick the development build in development and never in production, from the
+ * package as installed (package.json and dist/ copied into a temporary project's
+ * node_modules/glmx): Vite's dev server (in the pinned headless Chromium) and `vite build`,
+ * webpack in development and production mode, Node with and without
+ * `--conditions=development`. The same sample app runs everywhere: it passes a mat3 where
+ * a mat4 belongs. The development build must throw a TypeError naming the app's file:line;
+ * the production build computes on, and its bundle holds none of the check code.
+ */
+import { execFileSync } from "node:child_process";
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+import { createServer, preview } from "vite";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import webpack from "webpack";
+import { browserLaunchOptions } from "./browser/chromium.js";
+
+const repo = fileURLToPath(new URL("..", import.meta.url));
+const vite = join(repo, "node_modules/vite/bin/vite.js");
+let app = "";
+
+/** The sample app: line 6 passes a mat3 as `b` of mat4.multiply. */
+const SCENE = `import { mat3, mat4 } from "glmx";
+
+export function run() {
+  const out = mat4.create();
+  try {
+    mat4.multiply(out, mat4.create(), mat3.create());
+    return "no error";
+  } catch (e) {
+    return \`\${e.constructor.name}: \${e.message}\`;
+  }
+}
+`;
+const SCENE_LINE = 6;
+const EXPECTED = (file: string) =>
+  `TypeError: glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at ${file}:${SCENE_LINE}`;
+/** Strings of the check code (src/development/check.ts) that survive minification. */
+const CHECK_STRINGS = ["from finite arguments", "glmxDevelopment", "arguments given", "needs"];
+const checkCodeIn = (code: string) => CHECK_STRINGS.filter((s) => code.includes(s));
+
+beforeAll(() => {
+  if (!existsSync(join(repo, "dist/esm/development/index.js"))) {
+    execFileSync(process.execPath, ["scripts/build.mjs"], { cwd: repo, stdio: "pipe" });
+  }
+  app = mkdtempSync(join(tmpdir(), "glmx-devtools-"));
+  // glmx as installed: its package.json and dist/, a real folder (Vite pre-bundles it as a dependency)
+  const installed = join(app, "node_modules/glmx");
+  mkdirSync(installed, { recursive: true });
+  cpSync(join(repo, "package.json"), join(installed, "package.json"));
+  cpSync(join(repo, "dist"), join(installed, "dist"), { recursive: true });
+  mkdirSync(join(app, "src"));
+  writeFileSync(join(app, "package.json"), JSON.stringify({ name: "sample-app", private: true, type: "module" }));
+  writeFileSync(join(app, "src/scene.js"), SCENE);
+  writeFileSync(
+    join(app, "index.html"),
+    `<!doctype html><html><body><script type="module">
+import { run } from "/src/scene.js";
+document.body.dataset.result = run();
+</script></body></html>`,
+  );
+});
+
+afterAll(() => {
+  if (app) rmSync(app, { recursive: true, force: true });
+});
+
+/** The result the app's page shows, in the pinned headless Chromium. */
+async function pageResult(url: string): Promise<string> {
+  const browser = await chromium.launch({ ...(await browserLaunchOptions()), headless: true });
+  try {
+    const page = await browser.newPage();
+    await page.goto(url);
+    await page.waitForSelector("body[data-result]", { state: "attached" });
+    return (await page.getAttribute("body", "data-result")) as string;
+  } finally {
+    await browser.close();
+  }
+}
+
+describe("Vite", () => {
+  it("dev server: the development build, whose TypeError names src/scene.js:6", async () => {
+    const server = await createServer({
+      root: app,
+      configFile: false,
+      logLevel: "silent",
+      server: { host: "127.0.0.1", port: 0, strictPort: false },
+    });
+    try {
+      await server.listen();
+      const url = server.resolvedUrls!.local[0]!;
+      const result = await pageResult(url);
+      console.log(`vite dev (Chromium): ${result}`);
+      expect(result).toBe(EXPECTED("src/scene.js"));
+    } finally {
+      await server.close();
+    }
+  });
+
+  it("vite build: the production build, without any check code; it runs on, unchecked", async () => {
+    // The CLI in a child process, as users run it: Vite picks "production" only where NODE_ENV
+    // is unset or "production" (Vitest sets it to "test", under which Vite would pick "development").
+    const env = { ...process.env };
+    delete env.NODE_ENV;
+    const outDir = join(app, "dist-vite");
+    execFileSync(process.execPath, [vite, "build", "--outDir", outDir, "--logLevel", "warn"], { cwd: app, env });
+    const code = readdirSync(join(outDir, "assets"))
+      .filter((f) => f.endsWith(".js"))
+      .map((f) => readFileSync(join(outDir, "assets", f), "utf8"))
+      .join("\n");
+    expect(checkCodeIn(code)).toEqual([]);
+    expect(code).toContain("no error"); // the app is there
+    const server = await preview({
+      root: app,
+      configFile: false,
+      logLevel: "silent",
+      build: { outDir },
+      preview: { host: "127.0.0.1", port: 0, strictPort: false },
+    });
+    try {
+      const result = await pageResult(server.resolvedUrls!.local[0]!);
+      console.log(`vite build + preview (Chromium): ${result}; bundle ${code.length} bytes, no check strings in it`);
+      expect(result).toBe("no error");
+    } finally {
+      await server.close();
+    }
+  });
+
+  it("vite build under NODE_ENV=development: the development build (Vite follows NODE_ENV)", () => {
+    const outDir = join(app, "dist-vite-dev");
+    execFileSync(process.execPath, [vite, "build", "--outDir", outDir, "--logLevel", "warn"], {
+      cwd: app,
+      env: { ...process.env, NODE_ENV: "development" },
+    });
+    const code = readdirSync(join(outDir, "assets"))
+      .map((f) => readFileSync(join(outDir, "assets", f), "utf8"))
+      .join("\n");
+    expect(checkCodeIn(code)).toEqual(CHECK_STRINGS);
+  });
+});
+
+/** webpack in the given mode, as a CommonJS library for Node; the bundle's code. */
+function withWebpack(mode: "development" | "production"): Promise<string> {
+  const outDir = join(app, `dist-webpack-${mode}`);
+  return new Promise((resolve, reject) => {
+    webpack(
+      {
+        mode,
+        context: app,
+        entry: "./src/scene.js",
+        target: "node",
+        output: { path: outDir, filename: "main.cjs", library: { type: "commonjs2" } },
+      },
+      (error, stats) => {
+        if (error || stats?.hasErrors()) reject(error ?? new Error(stats?.toString("errors-only")));
+        else resolve(readFileSync(join(outDir, "main.cjs"), "utf8"));
+      },
+    );
+  });
+}
+
+const runBundle = (mode: string) =>
+  (createRequire(import.meta.url)(join(app, `dist-webpack-${mode}`, "main.cjs")) as { run(): string }).run();
+
+describe("webpack", () => {
+  it("development mode: the development build, whose TypeError names src/scene.js:6", async () => {
+    const code = await withWebpack("development");
+    expect(checkCodeIn(code)).toEqual(CHECK_STRINGS);
+    const result = runBundle("development");
+    console.log(`webpack development: ${result}`);
+    // webpack's default development devtool ("eval") runs each module as rewritten, its imports
+    // turned into a few lines of webpack's own: the line is of that code (docs/debugging.md)
+    const [, line] = /^(?:.*), at src\/scene\.js:(\d+)$/.exec(result) ?? [];
+    expect(result.replace(/:\d+$/, `:${SCENE_LINE}`)).toBe(EXPECTED("src/scene.js"));
+    expect(Number(line)).toBeGreaterThanOrEqual(SCENE_LINE);
+  });
+
+  it("production mode: the production build, without any check code", async () => {
+    const code = await withWebpack("production");
+    expect(checkCodeIn(code)).toEqual([]);
+    expect(runBundle("production")).toBe("no error");
+  });
+});
+
+describe("Node", () => {
+  const node = (args: string[], file: string) =>
+    execFileSync(process.execPath, [...args, file], { cwd: app, encoding: "utf8" }).trim();
+
+  beforeAll(() => {
+    writeFileSync(join(app, "run.mjs"), `import { run } from "./src/scene.js";\nconsole.log(run());\n`);
+    const cjs = SCENE.replace('import { mat3, mat4 } from "glmx";', 'const { mat3, mat4 } = require("glmx");').replace(
+      "export function run",
+      "exports.run = function run",
+    );
+    writeFileSync(join(app, "scene.cjs"), cjs);
+    writeFileSync(join(app, "run.cjs"), `console.log(require("./scene.cjs").run());\n`);
+  });
+
+  it("--conditions=development: the development build, for import and require", () => {
+    expect(node(["--conditions=development"], "run.mjs")).toBe(EXPECTED("src/scene.js"));
+    expect(node(["-C", "development"], "run.cjs")).toBe(EXPECTED("scene.cjs"));
+  });
+
+  it("without conditions: the production build", () => {
+    expect(node([], "run.mjs")).toBe("no error");
+    expect(node([], "run.cjs")).toBe("no error");
+  });
+
+  it("glmx/development, for tools without conditions: the development build", () => {
+    writeFileSync(
+      join(app, "explicit.mjs"),
+      SCENE.replace('from "glmx"', 'from "glmx/development"').replace("export function run", "function run") +
+        "console.log(run());\n",
+    );
+    expect(node([], "explicit.mjs")).toBe(EXPECTED("explicit.mjs"));
+  });
+});
