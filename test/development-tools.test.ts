@@ -2,8 +2,8 @@
  * Real tools pick the development build in development and never in production, from the
  * package as installed (package.json and dist/ copied into a temporary project's
  * node_modules/glmx): Vite's dev server (in the pinned headless Chromium) and `vite build`,
- * webpack in development and production mode, Node with and without
- * `--conditions=development`. The same sample app runs everywhere: it passes a mat3 where
+ * webpack in development and production mode, Rollup's node-resolve by NODE_ENV, Node with
+ * and without `--conditions=development`. The same sample app runs everywhere: it passes a mat3 where
  * a mat4 belongs. The development build must throw a TypeError naming the app's file:line;
  * the production build computes on, and its bundle holds none of the check code.
  */
@@ -13,7 +13,9 @@ import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
+import { nodeResolve } from "@rollup/plugin-node-resolve";
 import { chromium } from "playwright-core";
+import { rollup } from "rollup";
 import { createServer, preview } from "vite";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import webpack from "webpack";
@@ -167,7 +169,7 @@ const runBundle = (mode: string) =>
   (createRequire(import.meta.url)(join(app, `dist-webpack-${mode}`, "main.cjs")) as { run(): string }).run();
 
 describe("webpack", () => {
-  it("development mode: the development build, whose TypeError names src/scene.js:6", async () => {
+  it("development mode: the development build, whose TypeError names src/scene.js (the line of webpack's rewritten module)", async () => {
     const code = await withWebpack("development");
     expect(checkCodeIn(code)).toEqual(CHECK_STRINGS);
     const result = runBundle("development");
@@ -183,6 +185,32 @@ describe("webpack", () => {
     const code = await withWebpack("production");
     expect(checkCodeIn(code)).toEqual([]);
     expect(runBundle("production")).toBe("no error");
+  });
+});
+
+/** Rollup with @rollup/plugin-node-resolve under the given NODE_ENV (undefined: unset); the code. */
+async function withRollup(nodeEnv: string | undefined): Promise<string> {
+  const saved = process.env.NODE_ENV;
+  if (nodeEnv === undefined) delete process.env.NODE_ENV;
+  else process.env.NODE_ENV = nodeEnv;
+  try {
+    const bundle = await rollup({ input: join(app, "src/scene.js"), plugins: [nodeResolve()], logLevel: "silent" });
+    const { output } = await bundle.generate({ format: "es" });
+    await bundle.close();
+    return output[0].code;
+  } finally {
+    if (saved === undefined) delete process.env.NODE_ENV;
+    else process.env.NODE_ENV = saved;
+  }
+}
+
+describe("Rollup with @rollup/plugin-node-resolve 16", () => {
+  it("NODE_ENV=development: the development build", async () => {
+    expect(checkCodeIn(await withRollup("development"))).toEqual(CHECK_STRINGS);
+  });
+  it("NODE_ENV unset or production: the production build", async () => {
+    expect(checkCodeIn(await withRollup(undefined))).toEqual([]);
+    expect(checkCodeIn(await withRollup("production"))).toEqual([]);
   });
 });
 

@@ -401,8 +401,8 @@ describe("development build: NaN and Infinity results", () => {
   it("names the caller's line in a TypeError too, and does not write out", () => {
     const { mat4, mat3 } = root();
     const out = mat4!.create!();
-    expect(() => mat4!.multiply!(out, mat4!.create!(), mat3!.create!())).toThrow(
-      /* site-f */
+    const call = () => mat4!.multiply!(out, mat4!.create!(), mat3!.create!()); /* site-f */
+    expect(call).toThrow(
       `glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at ${THIS_FILE}:${lineOf("site-f")}`,
     );
     expect(Array.from(out as Float32Array)).toEqual(Array.from(mat4!.create!() as Float32Array));

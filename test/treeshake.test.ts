@@ -53,7 +53,10 @@ function entry(name: string, source: string): string {
 
 /** Rollup + node-resolve + terser, ES module output; the code. */
 async function withRollup(file: string, treeshake: object = {}): Promise<string> {
-  const bundle = await rollup({ input: file, plugins: [nodeResolve()], treeshake, logLevel: "silent" });
+  // "production" as a production build resolves it: under Vitest NODE_ENV is "test", for which
+  // plugin-node-resolve 16 would add "development" and bundle glmx's development build.
+  const plugins = [nodeResolve({ exportConditions: ["production"] })];
+  const bundle = await rollup({ input: file, plugins, treeshake, logLevel: "silent" });
   const { output } = await bundle.generate({ format: "es", plugins: [terser()] });
   await bundle.close();
   return output[0].code;

@@ -76,8 +76,14 @@ function options(): DevelopmentOptions {
 /** `x` is NaN or ±Infinity (x − x is NaN exactly then). */
 const nonFinite = (x: number): boolean => x - x !== 0;
 
+/** An array or a typed array (Float32Array and Float64Array first: V8 inlines those tests, not isView). */
 function isArrayLike(x: unknown): x is ArrayLike<unknown> {
-  return Array.isArray(x) || (ArrayBuffer.isView(x) && !(x instanceof DataView));
+  return (
+    x instanceof Float32Array ||
+    x instanceof Float64Array ||
+    Array.isArray(x) ||
+    (ArrayBuffer.isView(x) && !(x instanceof DataView))
+  );
 }
 
 function describeValue(x: unknown): string {
@@ -191,12 +197,12 @@ function checkArray(
   input: boolean,
   scan: boolean,
 ): Found | undefined {
-  const what = f32
-    ? "a Float32Array"
-    : need > 0
-      ? `an array or typed array of ${need} numbers (a ${kind})`
-      : "an array";
   if (f32 ? !(x instanceof Float32Array) : !isArrayLike(x)) {
+    const what = f32
+      ? "a Float32Array"
+      : need > 0
+        ? `an array or typed array of ${need} numbers (a ${kind})`
+        : "an array";
     fail(fn, title, `${name} must be ${what}, got ${describeValue(x)}`);
   }
   const a = x as ArrayLike<unknown>;
@@ -289,9 +295,8 @@ function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction
   const params = entry[0].map(parse);
   const required = params.filter((p) => !p.optional).length;
   const reportNull = entry[1] === 1;
-  const checked = function (this: unknown): unknown {
-    // `arguments`, not a rest parameter: Function.length is set below, and this reads what was passed
-    const args = arguments;
+  // A rest parameter (Function.length is set below): a plain array, cheaper than `arguments`.
+  const checked = function (this: unknown, ...args: unknown[]): unknown {
     let inputNaN: Found | undefined;
     for (let i = 0; i < params.length; i++) {
       const p = params[i] as ParsedParam;
@@ -337,7 +342,7 @@ function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction
       }
       if (inputNaN === undefined) inputNaN = found;
     }
-    const result = production.apply(this, args as unknown as unknown[]);
+    const result = production.apply(this, args);
     // The result: every array the function wrote, and a returned number or new array.
     let bad: Found | undefined;
     if (typeof result === "number") {
@@ -345,7 +350,7 @@ function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction
     } else if (result === null) {
       if (reportNull && options().reportNull) report(checked, title, "returned null");
       return result;
-    } else if (isArrayLike(result) && !Array.prototype.includes.call(args, result)) {
+    } else if (typeof result === "object" && !args.includes(result) && isArrayLike(result)) {
       bad = scanResult(result, 0, "the result");
     }
     for (let i = 0; i < params.length && bad === undefined; i++) {
