@@ -39,6 +39,33 @@ export function run() {
 }
 `;
 const SCENE_LINE = 6;
+/**
+ * The same in TypeScript, with lines that compile to nothing before the calls: a
+ * perspective with fovy = 0 (Infinity in out[0]) three times on line 13, the mat3 on line 15.
+ */
+const SCENE_TS = `import type { mat4 as Mat4 } from "glmx";
+import { mat3, mat4 } from "glmx";
+
+/** A camera: its lines vanish from the served JavaScript. */
+interface Camera {
+  fov: number;
+
+  view: Mat4;
+}
+
+export function run(): string {
+  const camera: Camera = { fov: 1, view: mat4.create() };
+  for (let i = 0; i < 3; i++) mat4.perspective(camera.view, 0, 1, 0.1, 100);
+  try {
+    mat4.multiply(camera.view, mat4.create(), mat3.create() as unknown as Mat4);
+    return "no error";
+  } catch (e) {
+    return \`\${(e as Error).constructor.name}: \${(e as Error).message}\`;
+  }
+}
+`;
+const SCENE_TS_LINE = 15;
+const SCENE_TS_NAN_LINE = 13;
 const EXPECTED = (file: string) =>
   `TypeError: glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at ${file}:${SCENE_LINE}`;
 /** Strings of the check code (src/development/check.ts) that survive minification. */
@@ -58,10 +85,18 @@ beforeAll(() => {
   mkdirSync(join(app, "src"));
   writeFileSync(join(app, "package.json"), JSON.stringify({ name: "sample-app", private: true, type: "module" }));
   writeFileSync(join(app, "src/scene.js"), SCENE);
+  writeFileSync(join(app, "src/scene.ts"), SCENE_TS);
   writeFileSync(
     join(app, "index.html"),
     `<!doctype html><html><body><script type="module">
 import { run } from "/src/scene.js";
+document.body.dataset.result = run();
+</script></body></html>`,
+  );
+  writeFileSync(
+    join(app, "typescript.html"),
+    `<!doctype html><html><body><script type="module">
+import { run } from "/src/scene.ts";
 document.body.dataset.result = run();
 </script></body></html>`,
   );
@@ -71,11 +106,14 @@ afterAll(() => {
   if (app) rmSync(app, { recursive: true, force: true });
 });
 
-/** The result the app's page shows, in the pinned headless Chromium. */
-async function pageResult(url: string): Promise<string> {
+/** The result the app's page shows, in the pinned headless Chromium, and the page's console warnings. */
+async function pageResult(url: string, warnings: string[] = []): Promise<string> {
   const browser = await chromium.launch({ ...(await browserLaunchOptions()), headless: true });
   try {
     const page = await browser.newPage();
+    page.on("console", (message) => {
+      if (message.type() === "warning" && message.text().startsWith("glmx:")) warnings.push(message.text());
+    });
     await page.goto(url);
     await page.waitForSelector("body[data-result]", { state: "attached" });
     return (await page.getAttribute("body", "data-result")) as string;
@@ -85,7 +123,7 @@ async function pageResult(url: string): Promise<string> {
 }
 
 describe("Vite", () => {
-  it("dev server: the development build, whose TypeError names src/scene.js:6", async () => {
+  it("dev server: the development build, whose TypeError names src/scene.js:6 (and src/scene.ts:15)", async () => {
     const server = await createServer({
       root: app,
       configFile: false,
@@ -98,6 +136,14 @@ describe("Vite", () => {
       const result = await pageResult(url);
       console.log(`vite dev (Chromium): ${result}`);
       expect(result).toBe(EXPECTED("src/scene.js"));
+      // TypeScript: the served module's lines moved; its inline source map gives the source's
+      const warnings: string[] = [];
+      const typescript = await pageResult(`${url}typescript.html`, warnings);
+      console.log(`vite dev, TypeScript (Chromium): ${typescript}\n  console.warn: ${warnings.join("\n  ")}`);
+      expect(typescript).toBe(EXPECTED("src/scene.ts").replace(/:\d+$/, `:${SCENE_TS_LINE}`));
+      expect(warnings).toEqual([
+        `glmx: mat4.perspective(out, fovy, aspect, near, far): out[0] is Infinity from finite arguments, at src/scene.ts:${SCENE_TS_NAN_LINE}`,
+      ]);
     } finally {
       await server.close();
     }

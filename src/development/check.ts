@@ -103,9 +103,9 @@ function describeValue(x: unknown): string {
 let ownFile: string | undefined;
 const FRAME = /(?:^|[\s(@])([^\s(@]+):(\d+):(\d+)\)?\s*$/;
 
-function frameLocation(line: string): { file: string; line: string } | undefined {
+function frameLocation(line: string): { file: string; line: number; column: number } | undefined {
   const m = FRAME.exec(line);
-  return m ? { file: m[1] as string, line: m[2] as string } : undefined;
+  return m ? { file: m[1] as string, line: Number(m[2]), column: Number(m[3]) } : undefined;
 }
 
 /** A frame of glmx itself: this file, the dist/ folder around it, or an installed glmx. */
@@ -131,6 +131,75 @@ function shorten(file: string): string {
   return f;
 }
 
+// --- source maps: a browser's stack names the line of the code it runs, and a dev server
+// such as Vite's serves TypeScript compiled, its lines moved (types and blank lines gone) ---
+
+/** Each served file's decoded mappings (by generated line: [column, original line] pairs), or null. */
+const mappingsOf = new Map<string, Array<Array<[number, number]>> | null>();
+const BASE64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+/** The source map's `mappings` (base64 VLQ), as generated column → original line, per generated line. */
+function decodeMappings(mappings: string): Array<Array<[number, number]>> {
+  const lines: Array<Array<[number, number]>> = [];
+  const fields = [0, 0, 0, 0, 0]; // column, source, original line, original column, name
+  for (const lineText of mappings.split(";")) {
+    const segments: Array<[number, number]> = [];
+    fields[0] = 0; // the generated column restarts on each line; the other fields run on
+    for (const segment of lineText.split(",")) {
+      if (segment === "") continue;
+      let field = 0;
+      let value = 0;
+      let shift = 0;
+      for (const char of segment) {
+        const digit = BASE64.indexOf(char);
+        value += (digit & 31) << shift;
+        if (digit & 32) {
+          shift += 5;
+          continue;
+        }
+        fields[field] = (fields[field] as number) + (value & 1 ? -(value >>> 1) : value >>> 1);
+        field++;
+        value = 0;
+        shift = 0;
+      }
+      if (field >= 4) segments.push([fields[0] as number, fields[2] as number]);
+    }
+    lines.push(segments);
+  }
+  return lines;
+}
+
+/**
+ * The original line of a position in an http(s) module whose source map is inline (a data:
+ * URL, as Vite's dev server serves every transformed module), fetched once per module by a
+ * synchronous request; undefined elsewhere (Node maps stacks itself where asked to).
+ */
+function originalLine(file: string, line: number, column: number): number | undefined {
+  if (!/^https?:/.test(file) || typeof XMLHttpRequest !== "function") return undefined;
+  let mappings = mappingsOf.get(file);
+  if (mappings === undefined) {
+    mappings = null;
+    try {
+      const request = new XMLHttpRequest();
+      request.open("GET", file, false);
+      request.send();
+      const inline =
+        /\/\/# sourceMappingURL=data:application\/json;(?:charset=utf-8;)?base64,([A-Za-z0-9+/=]+)\s*$/.exec(
+          request.responseText,
+        );
+      if (inline) mappings = decodeMappings(JSON.parse(atob(inline[1] as string)).mappings);
+    } catch {
+      // no map: the served line stands
+    }
+    mappingsOf.set(file, mappings);
+  }
+  const segments = mappings?.[line - 1];
+  if (!segments || segments.length === 0) return undefined;
+  let best = segments[0] as [number, number];
+  for (const segment of segments) if (segment[0] <= column - 1) best = segment;
+  return best[1] + 1;
+}
+
 /** V8's extensions of Error (Chrome, Node, Deno); other engines lack them. */
 const V8Error = Error as ErrorConstructor & {
   stackTraceLimit?: number;
@@ -147,7 +216,8 @@ function callSite(fn: AnyFunction): string | undefined {
   V8Error.stackTraceLimit = limit;
   for (const line of (holder.stack ?? "").split("\n")) {
     const at = frameLocation(line);
-    if (at && !insideGlmx(at.file)) return `${shorten(at.file)}:${at.line}`;
+    if (at && !insideGlmx(at.file))
+      return `${shorten(at.file)}:${originalLine(at.file, at.line, at.column) ?? at.line}`;
   }
   return undefined;
 }
