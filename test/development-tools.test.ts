@@ -2,7 +2,7 @@
  * Real tools pick the development build in development and never in production, from the
  * package as installed (package.json and dist/ copied into a temporary project's
  * node_modules/glmx): Vite's dev server (in the pinned headless Chromium) and `vite build`,
- * webpack in development and production mode, Rollup's node-resolve by NODE_ENV, Node with
+ * webpack in development and production mode, Rollup's node-resolve by NODE_ENV, esbuild by its conditions, Node with
  * and without `--conditions=development`. The same sample app runs everywhere: it passes a mat3 where
  * a mat4 belongs. The development build must throw a TypeError naming the app's file:line;
  * the production build computes on, and its bundle holds none of the check code.
@@ -14,6 +14,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { nodeResolve } from "@rollup/plugin-node-resolve";
+import { build as esbuild } from "esbuild";
 import { chromium } from "playwright-core";
 import { rollup } from "rollup";
 import { createServer, preview } from "vite";
@@ -257,6 +258,26 @@ describe("Rollup with @rollup/plugin-node-resolve 16", () => {
   it("NODE_ENV unset or production: the production build", async () => {
     expect(checkCodeIn(await withRollup(undefined))).toEqual([]);
     expect(checkCodeIn(await withRollup("production"))).toEqual([]);
+  });
+});
+
+describe("esbuild", () => {
+  const bundle = async (conditions: string[] | undefined) =>
+    (
+      await esbuild({
+        entryPoints: [join(app, "src/scene.js")],
+        bundle: true,
+        format: "esm",
+        write: false,
+        logLevel: "silent",
+        ...(conditions ? { conditions } : {}),
+      })
+    ).outputFiles[0]!.text;
+  it("--conditions=development,module: the development build", async () => {
+    expect(checkCodeIn(await bundle(["development", "module"]))).toEqual(CHECK_STRINGS);
+  });
+  it("without conditions: the production build", async () => {
+    expect(checkCodeIn(await bundle(undefined))).toEqual([]);
   });
 });
 

@@ -9,6 +9,7 @@ import { execFileSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
+import vm from "node:vm";
 import fc from "fast-check";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
 import { argumentsFor, type Kind, MODES } from "./harness/kinds.js";
@@ -406,5 +407,31 @@ describe("development build: NaN and Infinity results", () => {
       `glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at ${THIS_FILE}:${lineOf("site-f")}`,
     );
     expect(Array.from(out as Float32Array)).toEqual(Array.from(mat4!.create!() as Float32Array));
+  });
+});
+
+describe("development build: the script-tag files", () => {
+  it("define glMatrix (and glMatrix.batch) as the production ones do, checked", () => {
+    const context = vm.createContext({ console, Float32Array, Float64Array, WebAssembly });
+    vm.runInContext(readFileSync(join(dist, "glmx.development.js"), "utf8"), context, {
+      filename: "glmx.development.js",
+    });
+    vm.runInContext(readFileSync(join(dist, "glmx-batch.development.js"), "utf8"), context);
+    const prod = vm.createContext({ Float32Array, Float64Array, WebAssembly });
+    vm.runInContext(readFileSync(join(dist, "glmx.min.js"), "utf8"), prod);
+    vm.runInContext(readFileSync(join(dist, "glmx-batch.min.js"), "utf8"), prod);
+    const keys = (g: Record<string, object>) => Object.keys(g).map((ns) => `${ns}: ${Object.keys(g[ns]!).sort()}`);
+    const glMatrix = context.glMatrix as Record<string, Record<string, AnyFunction>>;
+    expect(keys(glMatrix)).toEqual(keys(prod.glMatrix));
+    const page = vm.runInContext(
+      `(() => { try { glMatrix.mat4.multiply(glMatrix.mat4.create(), glMatrix.mat4.create(), glMatrix.mat3.create()); }
+      catch (e) { return e.message; } })()`,
+      context,
+      { filename: "page.js" },
+    );
+    expect(page).toBe("glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at page.js:1");
+    expect(() => glMatrix.batch!.transformPoints!(new Float32Array(3), [1, 2, 3], glMatrix.mat4!.create!())).toThrow(
+      /batch\.transformPoints\(out, points, m(, count)?\): points must be a Float32Array/,
+    );
   });
 });
