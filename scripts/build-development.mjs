@@ -8,6 +8,7 @@
 //   package.json exports                    a "development" condition in `import` and `require`
 //       of every entry point, and an explicit "./development[/<name>]" subpath for each
 //       (written here when missing, so entry points that others add get theirs)
+//   development/[<name>/]package.json       stubs for resolvers without `exports` (node10)
 // The table is derived once, from the declarations in src/ through the TypeScript compiler
 // API: each parameter's name and declared type (ReadonlyVec3, T extends mat4, number, …).
 // A type it does not know fails the build. Usage: node scripts/build-development.mjs
@@ -253,14 +254,29 @@ for (const { key, module } of entries) {
     require: { types: value.require.types, default: `./dist/cjs/development/${module}.js` },
   };
 }
+// Stub folders development/[<name>/]package.json for resolvers without `exports` (TypeScript's
+// node10), as scripts/build.mjs writes for the production subpaths; "development" in `files`.
+for (const { key, module } of entries) {
+  const folder = key === "." ? "development" : `development/${key.slice(2)}`;
+  const up = "../".repeat(folder.split("/").length);
+  const stub = {
+    main: `${up}dist/cjs/development/${module}.js`,
+    module: `${up}dist/esm/development/${module}.js`,
+    types: `${up}dist/cjs/${module}.d.ts`,
+    sideEffects: false,
+  };
+  mkdirSync(join(root, folder), { recursive: true });
+  writeFileSync(join(root, folder, "package.json"), `${JSON.stringify(stub, null, 2)}\n`);
+}
+const files = pkg.files.includes("development") ? pkg.files : [...pkg.files, "development"];
 // "./package.json" and other plain entries stay last, as they were
 const ordered = Object.fromEntries(
   [...Object.entries(exportsMap)].sort(([, a], [, b]) => (typeof a === "string") - (typeof b === "string")),
 );
-const written = `${JSON.stringify({ ...pkg, exports: ordered }, null, 2)}\n`;
+const written = `${JSON.stringify({ ...pkg, exports: ordered, files }, null, 2)}\n`;
 if (written !== pkgText) {
   writeFileSync(pkgPath, written);
-  console.log("build-development: added development conditions to package.json exports");
+  console.log("build-development: added development conditions to package.json exports and files");
 }
 const count = Object.values(table).reduce((n, fns) => n + Object.keys(fns).length, 0);
 console.log(

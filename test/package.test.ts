@@ -7,10 +7,12 @@
  */
 import { execFileSync, spawnSync } from "node:child_process";
 import {
+  closeSync,
   cpSync,
   existsSync,
   mkdirSync,
   mkdtempSync,
+  openSync,
   readdirSync,
   readFileSync,
   rmSync,
@@ -32,6 +34,13 @@ const tsc = require.resolve("typescript/bin/tsc");
 
 /** The subpaths of the exports map besides "." and "./package.json". */
 const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4", "batch"];
+/** The exports map's keys: the root, the subpaths, their development builds, package.json. */
+const EXPORT_KEYS = [
+  ".",
+  "./package.json",
+  "./development",
+  ...SUBPATHS.flatMap((s) => [`./${s}`, `./development/${s}`]),
+].sort();
 /** gl-matrix's namespaces, by their name on the root export. */
 const GL_NAMESPACES = ["glMatrix", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4"] as const;
 /** gl-matrix's root export, looked up by namespace name. */
@@ -118,7 +127,13 @@ afterAll(() => {
 
 describe("the tarball", () => {
   it("holds dist/, the subpath stubs, README.md and package.json, and nothing else", () => {
-    const allowed = new Set(["package.json", "README.md", "LICENSE", ...SUBPATHS.map((s) => `${s}/package.json`)]);
+    const allowed = new Set([
+      "package.json",
+      "README.md",
+      "LICENSE",
+      "development/package.json",
+      ...SUBPATHS.flatMap((s) => [`${s}/package.json`, `development/${s}/package.json`]),
+    ]);
     const stray = packed.map((f) => f.path).filter((p) => !p.startsWith("dist/") && !allowed.has(p));
     expect(stray).toEqual([]);
     expect(packed.map((f) => f.path)).toContain("README.md");
@@ -145,13 +160,15 @@ describe("the tarball", () => {
 
   it("maps every subpath to its own ESM and CJS files, types first, each with its own declarations", () => {
     const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
-    expect(Object.keys(pkg.exports).sort()).toEqual([".", "./package.json", ...SUBPATHS.map((s) => `./${s}`)].sort());
+    expect(Object.keys(pkg.exports).sort()).toEqual(EXPORT_KEYS);
     for (const [key, target] of Object.entries(pkg.exports)) {
       if (key === "./package.json") continue;
       const t = target as Record<string, Record<string, string>>;
       expect(Object.keys(t), key).toEqual(["import", "require"]);
       for (const cond of ["import", "require"]) {
-        expect(Object.keys(t[cond]!), `${key} ${cond}`).toEqual(["types", "default"]);
+        // the development build (docs/debugging.md) as a condition, and as an explicit subpath
+        const conditions = key.startsWith("./development") ? ["types", "default"] : ["types", "development", "default"];
+        expect(Object.keys(t[cond]!), `${key} ${cond}`).toEqual(conditions);
         for (const file of Object.values(t[cond]!)) expect(existsSync(join(installed, file)), file).toBe(true);
       }
       expect(t.import!.types).not.toBe(t.require!.types);
@@ -184,17 +201,21 @@ describe("the tarball", () => {
 
   it("passes arethetypeswrong in every resolution mode (node10, node16 from CJS and ESM, bundler)", () => {
     const cli = join(repo, "node_modules/@arethetypeswrong/cli/dist/index.js");
+    // into a file: the report outgrows what a pipe holds when attw exits
+    const file = join(work, "attw.json");
+    const out = openSync(file, "w");
     const r = spawnSync(process.execPath, [cli, tarball, "--no-definitely-typed", "--format", "json"], {
       cwd: work,
-      encoding: "utf8",
+      stdio: ["ignore", out, "pipe"],
     });
-    const report = JSON.parse(r.stdout);
+    closeSync(out);
+    const report = JSON.parse(readFileSync(file, "utf8"));
     const problems = report.analysis.problems;
     const entrypoints = Object.keys(report.analysis.entrypoints);
     console.log(`attw: ${entrypoints.length} entry points, ${problems.length} problems`);
     expect(problems).toEqual([]);
     expect(r.status).toBe(0);
-    expect(entrypoints.sort()).toEqual([".", "./package.json", ...SUBPATHS.map((s) => `./${s}`)].sort());
+    expect(entrypoints.sort()).toEqual(EXPORT_KEYS);
   });
 });
 
