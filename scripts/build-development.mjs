@@ -3,7 +3,8 @@
 //   dist/{esm,cjs}/development/<module>.js  one per module of an entry point: the production
 //       module's exports, each function wrapped by src/development/check.ts with its entry of
 //       the signature table (constants and namespaces re-exported, ARRAY_TYPE stays live)
-//   dist/esm/development/signatures.json    the table, for the tests
+//   dist/esm/development/signatures.json    the table, for the tests (and unchecked.json: parameters
+//       whose type has no check yet, checked as "any"; the tests require it to be empty)
 //   dist/glmx.development.js, dist/glmx-batch.development.js   the script-tag files (not minified)
 //   package.json exports                    a "development" condition in `import` and `require`
 //       of every entry point, and an explicit "./development[/<name>]" subpath for each
@@ -11,7 +12,7 @@
 //   development/[<name>/]package.json       stubs for resolvers without `exports` (node10)
 // The table is derived once, from the declarations in src/ through the TypeScript compiler
 // API: each parameter's name and declared type (ReadonlyVec3, T extends mat4, number, …).
-// A type it does not know fails the build. Usage: node scripts/build-development.mjs
+// Usage: node scripts/build-development.mjs
 import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -67,10 +68,18 @@ function functionDeclaration(symbol, seen = 0) {
   return undefined;
 }
 
+/** Parameters whose type has no check yet ("module.function(parameter): type"); the tests require none. */
+const unchecked = [];
+const TYPED_ARRAY = /^(Float32|Float64|Int8|Uint8|Uint8Clamped|Int16|Uint16|Int32|Uint32|BigInt64|BigUint64)Array$/;
+
 /** The table's kind for one parameter declaration (see ParamKind in src/development/check.ts). */
 function kindOf(param, where) {
   let node = param.type;
-  if (node === undefined) throw new Error(`build-development: ${where}: no declared type`);
+  if (node === undefined) {
+    // `offset = 0`: the type of the initializer
+    const type = checker.getTypeAtLocation(param);
+    return kindOfType(type, param) ?? uncheckedKind(where, checker.typeToString(type));
+  }
   let generic = false;
   if (ts.isTypeReferenceNode(node)) {
     const s = checker.getSymbolAtLocation(node.typeName);
@@ -82,27 +91,56 @@ function kindOf(param, where) {
     }
   }
   if (ts.isFunctionTypeNode(node)) return "function";
+  // Readonly<X>: X, only read
+  let readonly = false;
+  if (ts.isTypeReferenceNode(node) && node.typeName.getText() === "Readonly" && node.typeArguments?.length === 1) {
+    node = node.typeArguments[0];
+    readonly = true;
+  }
   const text = node.getText();
-  if (text === "number") return "number";
   if (text === "number | null") return "number|null";
+  if (ts.isTypeOperatorNode(node) || ts.isArrayTypeNode(node)) {
+    const array = ts.isTypeOperatorNode(node) ? node.type : node;
+    if (ts.isArrayTypeNode(array) && array.elementType.getText() === "number") {
+      return ts.isTypeOperatorNode(node) ? "in:numbers" : "numbers";
+    }
+  }
   if (ts.isTypeReferenceNode(node)) {
     const name = resolve(checker.getSymbolAtLocation(node.typeName)).name;
     const lower = name.replace(/^Readonly/, "").toLowerCase();
-    if (ARRAY_KINDS.has(lower)) return name.startsWith("Readonly") ? lower : `out:${lower}`;
-    if (name === "IndexedCollection") return "numbers";
-    if (name === "Float32Array") return generic ? "out:f32" : "f32";
+    if (ARRAY_KINDS.has(lower)) return name.startsWith("Readonly") || readonly ? lower : `out:${lower}`;
+    // a collection of any length: written (and read, as forEach does) where it is the generic out
+    if (name === "IndexedCollection") return generic && !readonly ? "numbers" : "in:numbers";
+    if (name === "ArrayLike" || name === "ReadonlyArray") return "in:numbers";
+    if (name === "Float32Array") return generic && !readonly ? "out:f32" : "f32";
   }
-  const type = checker.getTypeFromTypeNode(node);
+  return kindOfType(checker.getTypeFromTypeNode(node), node) ?? uncheckedKind(where, text);
+}
+
+/** The kind of a resolved type: scalars, string choices, typed arrays, functions, objects; undefined if none fits. */
+function kindOfType(type, node) {
+  const F = ts.TypeFlags;
+  if (type.flags & F.NumberLike) return "number";
+  if (type.flags & F.BooleanLike) return "boolean";
   if (type.isUnion() && type.types.every((t) => t.isStringLiteral())) {
     return `string:${type.types.map((t) => t.value).join("|")}`;
   }
-  if (type.isUnion() && type.types.every((t) => t.getConstructSignatures().length > 0)) return "function";
-  const props = type.getProperties();
-  if (type.flags & ts.TypeFlags.Object && props.length > 0 && !type.getCallSignatures().length) {
-    const numeric = props.every((p) => checker.getTypeOfSymbolAtLocation(p, node).flags & ts.TypeFlags.Number);
-    if (numeric) return `object:${props.map((p) => p.name).join(",")}`;
+  if (type.flags & F.StringLike) return "string";
+  const parts = type.isUnion() ? type.types : [type];
+  const typed = parts.map((t) => (t.symbol ? t.symbol.name : "")).filter((n) => TYPED_ARRAY.test(n));
+  if (typed.length === parts.length) return `typed:${[...new Set(typed)].join("|")}`;
+  if (parts.every((t) => t.getConstructSignatures().length > 0 || t.getCallSignatures().length > 0)) return "function";
+  if (type.flags & F.Object) {
+    const props = type.getProperties();
+    const numeric = props.length > 0 && props.every((p) => checker.getTypeOfSymbolAtLocation(p, node).flags & F.Number);
+    return numeric ? `object:${props.map((p) => p.name).join(",")}` : "object";
   }
-  throw new Error(`build-development: ${where}: type ${text} has no check; add it to kindOf`);
+  return undefined;
+}
+
+function uncheckedKind(where, text) {
+  unchecked.push(`${where}: ${text}`);
+  return "any";
 }
 
 /** One module's exports: functions with their table entries, namespaces, other values. */
@@ -204,6 +242,8 @@ for (const [m, { functions, namespaces, values }] of modules) {
   }
 }
 writeFileSync(join(dist, "esm", "development", "signatures.json"), `${JSON.stringify(table, null, 1)}\n`);
+writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.stringify(unchecked, null, 1)}\n`);
+if (unchecked.length > 0) console.warn(`build-development: no check for ${unchecked.join("; ")} (add it to kindOf)`);
 
 // The script-tag files, as scripts/build.mjs splits the production ones: glmx.development.js
 // (the global `glMatrix` with every root namespace but batch) and glmx-batch.development.js

@@ -40,8 +40,8 @@ const ENTRY_MODULES = Object.entries(pkg.exports as Record<string, { import?: { 
 
 const production: Record<string, Module> = {};
 const development: Record<string, Module> = {};
-/** Every name ("mat4.mul", "quat.normalize", …) under which each production function is exported. */
-const namesOf = new Map<unknown, string[]>();
+/** Every export name ("mul", "multiply", "normalize", …) under which each production function is exported, in any module. */
+const namesOf = new Map<unknown, Set<string>>();
 
 beforeAll(async () => {
   const modules = new Set([...ENTRY_MODULES, ...Object.keys(table)]);
@@ -49,10 +49,9 @@ beforeAll(async () => {
     production[m] = await import(join(dist, "esm", `${m}.js`));
     development[m] = await import(join(dist, "esm/development", `${m}.js`));
   }
-  const root = production.index as Record<string, Module>;
-  for (const [ns, mod] of Object.entries(root)) {
+  for (const mod of Object.values(production)) {
     for (const [name, fn] of Object.entries(mod)) {
-      if (typeof fn === "function") namesOf.set(fn, [...(namesOf.get(fn) ?? []), `${ns}.${name}`]);
+      if (typeof fn === "function") namesOf.set(fn, (namesOf.get(fn) ?? new Set()).add(name.replace(/NO$/, "")));
     }
   }
 });
@@ -87,7 +86,7 @@ const NEEDS: Record<string, number> = {
   mat3: 9,
   mat4: 16,
 };
-const baseKind = (kind: string) => kind.replace(/^out:/, "");
+const baseKind = (kind: string) => kind.replace(/^(out|in):/, "");
 
 /** A valid argument of a kind. */
 function validArgument(kind: string, name = ""): unknown {
@@ -107,6 +106,12 @@ function validArgument(kind: string, name = ""): unknown {
         .split(",")
         .map((f) => [f, 30]),
     );
+  if (kind === "object") return {};
+  if (kind === "boolean") return true;
+  if (kind.startsWith("typed:")) {
+    const name = kind.slice(6).split("|")[0]!;
+    return new (globalThis as unknown as Record<string, new (n: number) => unknown>)[name]!(16);
+  }
   return undefined;
 }
 
@@ -158,13 +163,27 @@ describe("development build: exports and signature table", () => {
 
   it("has a table entry for every function the production modules export (a new export without one fails)", () => {
     const missing: string[] = [];
+    const classes: string[] = [];
     for (const m of Object.keys(production)) {
       for (const [name, value] of Object.entries(production[m]!)) {
-        if (typeof value === "function" && !(name in (table[m] ?? {}))) missing.push(`${m}.${name}`);
+        if (typeof value !== "function" || name in (table[m] ?? {})) continue;
+        // classes pass through unchecked (docs/debugging.md)
+        if (/^class\b/.test(Function.prototype.toString.call(value))) classes.push(`${m}.${name}`);
+        else missing.push(`${m}.${name}`);
       }
     }
+    if (classes.length > 0) console.log(`development build: classes not checked: ${classes.join(", ")}`);
     // the two values that are functions but not glmx's: the array constructor and Math.random
     expect(missing).toEqual(["common.ARRAY_TYPE", "common.RANDOM"]);
+  });
+
+  it("has a check for every parameter's type (the build lists those without one in unchecked.json)", () => {
+    const unchecked = JSON.parse(readFileSync(join(dist, "esm/development/unchecked.json"), "utf8"));
+    expect(unchecked).toEqual([]);
+    const kinds = new Set(
+      Object.values(table).flatMap((fns) => Object.values(fns).flatMap((e) => e[0].map((p) => p[1]))),
+    );
+    expect([...kinds].filter((k) => k === "any")).toEqual(["any"]); // forEach's `arg`, declared as an unconstrained U
   });
 
   it("keeps aliases and shared functions one object, as production does", async () => {
@@ -207,13 +226,12 @@ describe("development build: three bad calls for every export", () => {
     } catch (e) {
       error = e;
     }
-    const names = namesOf.get(prod) ?? [`${m}.${name}`];
-    expect(error, `${names[0]}: ${param}`).toBeInstanceOf(TypeError);
+    const names = [...(namesOf.get(prod) ?? [])];
+    expect(error, `${m}.${name}: ${param}`).toBeInstanceOf(TypeError);
     const message = (error as Error).message;
-    expect(
-      names.some((n) => message.startsWith(`glmx: ${n.replace(/NO$/, "")}(`)),
-      `${message} names one of ${names}`,
-    ).toBe(true);
+    // "glmx: <namespace>.<one of the function's names>(": quat.normalize may be named vec4.normalize
+    const named = /^glmx: \w+\.(\w+)\(/.exec(message)?.[1];
+    expect(names, `${message} names ${m}.${name} or an alias`).toContain(named);
     expect(message).toContain(param);
     expect(message).toContain(`at ${THIS_FILE}:`);
   }
@@ -241,7 +259,7 @@ describe("development build: three bad calls for every export", () => {
       }
       // a string for a number: for a number parameter, else for an element of an array the function reads
       const numeric = params.findIndex((p) => p[1] === "number" || p[1] === "number|null");
-      const element = params.findIndex((p) => p[1] in NEEDS || p[1] === "numbers");
+      const element = params.findIndex((p) => p[1] in NEEDS || baseKind(p[1]) === "numbers");
       if (numeric >= 0 || element >= 0) {
         applied.string++;
         const bad = args.slice();

@@ -16,8 +16,11 @@
  *   `"function"`, `"any"`;
  * - an array kind (`"vec3"`, `"mat4"`, …) for an array the function reads, `"out:vec3"`,
  *   … for one it writes; `"numbers"` for an array of numbers of any length that it reads
- *   and writes (forEach); `"f32"` / `"out:f32"` for a Float32Array of any length (batch);
- * - `"object:p,q"` for an object whose properties p, q are numbers.
+ *   and writes (forEach), `"in:numbers"` for one it only reads; `"f32"` / `"out:f32"` for
+ *   a Float32Array of any length (batch);
+ * - `"typed:Uint8Array|Uint16Array"` for one of those typed arrays (any length);
+ * - `"object:p,q"` for an object whose properties p, q are numbers, `"object"` for any
+ *   object; `"boolean"`.
  */
 export type ParamKind = string;
 
@@ -308,9 +311,9 @@ function scanResult(a: ArrayLike<unknown>, n: number, name: string): Found | und
 interface ParsedParam {
   name: string;
   optional: boolean;
-  /** "number", "string", "function", "object", "any", "array" */
+  /** "number", "string", "function", "object", "any", "array", "typed", "boolean" */
   type: string;
-  /** array: the kind's name ("mat4", "numbers", "f32"); string: the allowed values, if listed */
+  /** array: the kind's name ("mat4", "numbers", "f32") */
   kind: string;
   need: number;
   /** written by the function (its out), scanned after the call */
@@ -319,6 +322,7 @@ interface ParsedParam {
   input: boolean;
   nullable: boolean;
   f32: boolean;
+  /** string: the allowed values, if listed; typed: the typed-array names */
   choices: readonly string[] | undefined;
   fields: readonly string[];
 }
@@ -337,13 +341,13 @@ function parse([name, kind, optional]: Param): ParsedParam {
     choices: undefined,
     fields: [],
   };
-  const base = kind.startsWith("out:") ? kind.slice(4) : kind;
+  const base = kind.replace(/^(out|in):/, "");
   if (base in LENGTHS || base === "numbers" || base === "f32") {
     p.type = "array";
     p.kind = base;
     p.need = LENGTHS[base] ?? 0;
     p.f32 = base === "f32";
-    p.out = kind.startsWith("out:") || base === "numbers";
+    p.out = kind.startsWith("out:") || kind === "numbers";
     p.input = !kind.startsWith("out:");
   } else if (kind === "number|null") {
     p.type = "number";
@@ -351,10 +355,13 @@ function parse([name, kind, optional]: Param): ParsedParam {
   } else if (kind.startsWith("string")) {
     p.type = "string";
     p.choices = kind.length > 6 ? kind.slice(7).split("|") : undefined;
-  } else if (kind.startsWith("object:")) {
+  } else if (kind.startsWith("object")) {
     p.type = "object";
-    p.fields = kind.slice(7).split(",");
-  } else if (kind !== "number" && kind !== "function" && kind !== "any") {
+    p.fields = kind.length > 6 ? kind.slice(7).split(",") : [];
+  } else if (kind.startsWith("typed:")) {
+    p.type = "typed";
+    p.choices = kind.slice(6).split("|");
+  } else if (kind !== "number" && kind !== "function" && kind !== "any" && kind !== "boolean") {
     throw new Error(`glmx development build: unknown parameter kind ${kind}`);
   }
   return p;
@@ -398,6 +405,14 @@ function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction
           const expected = p.choices ? `one of ${p.choices.map((c) => `"${c}"`).join(", ")}` : "a string";
           fail(checked, title, `${p.name} must be ${expected}, got ${describeValue(x)}`);
         }
+      } else if (p.type === "typed") {
+        const names = p.choices as readonly string[];
+        const constructors = globalThis as unknown as Record<string, abstract new () => unknown>;
+        if (!names.some((n) => typeof constructors[n] === "function" && x instanceof constructors[n])) {
+          fail(checked, title, `${p.name} must be a ${names.join(" or ")}, got ${describeValue(x)}`);
+        }
+      } else if (p.type === "boolean") {
+        if (typeof x !== "boolean") fail(checked, title, `${p.name} must be true or false, got ${describeValue(x)}`);
       } else if (p.type === "function") {
         if (typeof x !== "function") fail(checked, title, `${p.name} must be a function, got ${describeValue(x)}`);
       } else if (p.type === "object") {
