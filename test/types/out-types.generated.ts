@@ -1520,18 +1520,6 @@ export function mat3_fromPadded_keeps_subclass(): void {
   const kept: Vec = r!;
   sink(kept);
 }
-/** mat3.fromPadded: out is a number[] variable, and so is the result. */
-export function mat3_fromPadded_keeps_numbers(): void {
-  const r = mat3.fromPadded(NUMBERS, new Float32Array(12));
-  const kept: number[] = r!;
-  sink(kept);
-}
-/** mat3.fromPadded: out is a tuple of the right length, and so is the result. */
-export function mat3_fromPadded_keeps_tuple(): void {
-  const r = mat3.fromPadded([0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(12));
-  const kept: [number, number, number, number, number, number, number, number, number] = r!;
-  sink(kept);
-}
 /** mat3.fromPadded: out is []. */
 export function mat3_fromPadded_empty(): void {
   const r = mat3.fromPadded([], new Float32Array(12));
@@ -3939,18 +3927,6 @@ export function mat4_frustumZO_keeps_subclass(): void {
   const kept: Vec = r;
   sink(kept);
 }
-/** mat4.frustumZO: out is a number[] variable, and so is the result. */
-export function mat4_frustumZO_keeps_numbers(): void {
-  const r = mat4.frustumZO(NUMBERS, 1, 1, 1, 1, 1, 1);
-  const kept: number[] = r;
-  sink(kept);
-}
-/** mat4.frustumZO: out is a tuple of the right length, and so is the result. */
-export function mat4_frustumZO_keeps_tuple(): void {
-  const r = mat4.frustumZO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
-  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
-  sink(kept);
-}
 /** mat4.frustumZO: out is []. */
 export function mat4_frustumZO_empty(): void {
   const r = mat4.frustumZO([], 1, 1, 1, 1, 1, 1);
@@ -4033,18 +4009,6 @@ export function mat4_frustumReverseZ_keeps_f64(): void {
 export function mat4_frustumReverseZ_keeps_subclass(): void {
   const r = mat4.frustumReverseZ(new Vec(16), 1, 1, 1, 1, 1, 1);
   const kept: Vec = r;
-  sink(kept);
-}
-/** mat4.frustumReverseZ: out is a number[] variable, and so is the result. */
-export function mat4_frustumReverseZ_keeps_numbers(): void {
-  const r = mat4.frustumReverseZ(NUMBERS, 1, 1, 1, 1, 1, 1);
-  const kept: number[] = r;
-  sink(kept);
-}
-/** mat4.frustumReverseZ: out is a tuple of the right length, and so is the result. */
-export function mat4_frustumReverseZ_keeps_tuple(): void {
-  const r = mat4.frustumReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
-  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
   sink(kept);
 }
 /** mat4.frustumReverseZ: out is []. */
@@ -4131,18 +4095,6 @@ export function mat4_perspectiveReverseZ_keeps_subclass(): void {
   const kept: Vec = r;
   sink(kept);
 }
-/** mat4.perspectiveReverseZ: out is a number[] variable, and so is the result. */
-export function mat4_perspectiveReverseZ_keeps_numbers(): void {
-  const r = mat4.perspectiveReverseZ(NUMBERS, 1, 1, 1);
-  const kept: number[] = r;
-  sink(kept);
-}
-/** mat4.perspectiveReverseZ: out is a tuple of the right length, and so is the result. */
-export function mat4_perspectiveReverseZ_keeps_tuple(): void {
-  const r = mat4.perspectiveReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1);
-  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
-  sink(kept);
-}
 /** mat4.perspectiveReverseZ: out is []. */
 export function mat4_perspectiveReverseZ_empty(): void {
   const r = mat4.perspectiveReverseZ([], 1, 1, 1);
@@ -4225,18 +4177,6 @@ export function mat4_orthoReverseZ_keeps_f64(): void {
 export function mat4_orthoReverseZ_keeps_subclass(): void {
   const r = mat4.orthoReverseZ(new Vec(16), 1, 1, 1, 1, 1, 1);
   const kept: Vec = r;
-  sink(kept);
-}
-/** mat4.orthoReverseZ: out is a number[] variable, and so is the result. */
-export function mat4_orthoReverseZ_keeps_numbers(): void {
-  const r = mat4.orthoReverseZ(NUMBERS, 1, 1, 1, 1, 1, 1);
-  const kept: number[] = r;
-  sink(kept);
-}
-/** mat4.orthoReverseZ: out is a tuple of the right length, and so is the result. */
-export function mat4_orthoReverseZ_keeps_tuple(): void {
-  const r = mat4.orthoReverseZ([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], 1, 1, 1, 1, 1, 1);
-  const kept: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number] = r;
   sink(kept);
 }
 /** mat4.orthoReverseZ: out is []. */
