@@ -420,7 +420,7 @@ describe("the playground on WebGPU", () => {
           scene as unknown as { capture(): Promise<{ width: number; height: number; rgba: Uint8Array }> }
         ).capture());
       } else {
-        const gl = canvas.getContext("webgl2") as WebGL2RenderingContext;
+        const gl = canvas.getContext(scene.backend as "webgl2" | "webgl") as WebGLRenderingContext;
         width = gl.drawingBufferWidth;
         height = gl.drawingBufferHeight;
         const up = new Uint8Array(width * height * 4);
@@ -492,6 +492,18 @@ describe("the playground on WebGPU", () => {
     expect(Number(shown.reverseStep)).toBe(depthStep(reverse, 11.5).step);
     expect(Number(shown.reverseStep)).toBeLessThan(Number(shown.standardStep) / 10);
 
+    // Opening the depth view resized the canvas, which clears it: wait until the visible
+    // canvas shows a read-back WebGPU frame again (as many drawn pixels as a captured frame).
+    await gpu.p.waitForFunction((least) => {
+      const canvas = document.querySelector<HTMLCanvasElement>("#gl")!;
+      const { data } = canvas.getContext("2d")!.getImageData(0, 0, canvas.width, canvas.height);
+      let drawn = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (Math.abs(data[i]! - data[0]!) + Math.abs(data[i + 1]! - data[1]!) + Math.abs(data[i + 2]! - data[2]!) > 12)
+          drawn++;
+      }
+      return drawn > least;
+    }, ours.drawn / 2);
     mkdirSync(RESULTS, { recursive: true });
     await gpu.p.screenshot({ path: join(RESULTS, "playground-webgpu.png") });
     console.log(`playground screenshot on WebGPU: ${join(RESULTS, "playground-webgpu.png")}`);
@@ -500,14 +512,14 @@ describe("the playground on WebGPU", () => {
     // headless browser down with it; afterAll closes the browser.
   });
 
-  it("by default presents to the canvas's WebGPU context (which this headless browser then loses)", async () => {
+  it("by default tries a WebGPU canvas on a scratch canvas first, and falls back to WebGL where it cannot present (here)", async () => {
     const { p, pageErrors } = await open("");
-    expect(await p.evaluate(() => document.body.dataset.renderer)).toBe("webgpu");
-    expect(await p.evaluate(() => document.body.dataset.presentation)).toBe("canvas");
-    expect(await p.textContent("#renderer")).toMatch(/^WebGPU \(swiftshader\), reverse-Z depth32float/);
-    await p.waitForTimeout(500);
-    // Recorded, not required: a browser that composites WebGPU canvases keeps its device.
-    console.log(`playground, canvas presentation: the label reads "${await p.textContent("#renderer")}"`);
+    // This headless browser loses the device when a WebGPU canvas presents: the probe sees
+    // it, and the visible canvas gets WebGL, with a drawn frame, instead of a blank view.
+    // (WebGL 1 or 2: after the lost WebGPU instance, this single-process browser may refuse WebGL 2.)
+    expect(await p.evaluate(() => document.body.dataset.renderer)).toMatch(/^webgl2?$/);
+    expect(await p.textContent("#renderer")).toContain("WebGL");
+    expect((await blocks(p)).drawn).toBeGreaterThan(1000);
     expect(pageErrors.filter((e) => !e.includes("external Instance"))).toEqual([]);
   });
 });
