@@ -12,7 +12,7 @@ import { fileURLToPath } from "node:url";
 import vm from "node:vm";
 import fc from "fast-check";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
-import { argumentsFor, type Kind, MODES } from "./harness/kinds.js";
+import { ARRAY_SIZES, argumentsFor, type Kind, MODES } from "./harness/kinds.js";
 import { type AnyFunction, type Container, runCase } from "./harness/oracle.js";
 
 const repo = fileURLToPath(new URL("..", import.meta.url));
@@ -75,17 +75,8 @@ function everyExport() {
   );
 }
 
-const NEEDS: Record<string, number> = {
-  vec2: 2,
-  vec3: 3,
-  vec4: 4,
-  quat: 4,
-  quat2: 8,
-  mat2: 4,
-  mat2d: 6,
-  mat3: 9,
-  mat4: 16,
-};
+/** The elements each array kind needs, by kind name. */
+const NEEDS: Record<string, number> = ARRAY_SIZES;
 const baseKind = (kind: string) => kind.replace(/^(out|in):/, "");
 
 /** A valid argument of a kind. */
