@@ -97,10 +97,12 @@ await build({
 for (const key of Object.keys(pkg.exports)) {
   const name = key.slice(2);
   if (name === "" || name === "package.json") continue;
+  const up = "../".repeat(name.split("/").length); // nested subpaths (f64/classes) sit deeper
+  const file = pkg.exports[key].require.default.replace(/^\.\/dist\/cjs\//, "").replace(/\.js$/, "");
   const stub = {
-    main: `../dist/cjs/${name}.js`,
-    module: `../dist/esm/${name}.js`,
-    types: `../dist/cjs/${name}.d.ts`,
+    main: `${up}dist/cjs/${file}.js`,
+    module: `${up}dist/esm/${file}.js`,
+    types: `${up}dist/cjs/${file}.d.ts`,
     sideEffects: false,
   };
   mkdirSync(join(root, name), { recursive: true });

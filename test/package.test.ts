@@ -31,6 +31,9 @@ const tsc = require.resolve("typescript/bin/tsc");
 
 /** The subpaths of the exports map besides "." and "./package.json". */
 const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4", "batch"];
+/** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
+const CLASS_SUBPATHS = ["classes"];
+const ALL_SUBPATHS = [...SUBPATHS, ...CLASS_SUBPATHS];
 /** gl-matrix's namespaces, by their name on the root export. */
 const GL_NAMESPACES = ["glMatrix", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4"] as const;
 /** gl-matrix's root export, looked up by namespace name. */
@@ -117,7 +120,7 @@ afterAll(() => {
 
 describe("the tarball", () => {
   it("holds dist/, the subpath stubs, README.md and package.json, and nothing else", () => {
-    const allowed = new Set(["package.json", "README.md", "LICENSE", ...SUBPATHS.map((s) => `${s}/package.json`)]);
+    const allowed = new Set(["package.json", "README.md", "LICENSE", ...ALL_SUBPATHS.map((s) => `${s}/package.json`)]);
     const stray = packed.map((f) => f.path).filter((p) => !p.startsWith("dist/") && !allowed.has(p));
     expect(stray).toEqual([]);
     expect(packed.map((f) => f.path)).toContain("README.md");
@@ -144,7 +147,9 @@ describe("the tarball", () => {
 
   it("maps every subpath to its own ESM and CJS files, types first, each with its own declarations", () => {
     const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
-    expect(Object.keys(pkg.exports).sort()).toEqual([".", "./package.json", ...SUBPATHS.map((s) => `./${s}`)].sort());
+    expect(Object.keys(pkg.exports).sort()).toEqual(
+      [".", "./package.json", ...ALL_SUBPATHS.map((s) => `./${s}`)].sort(),
+    );
     for (const [key, target] of Object.entries(pkg.exports)) {
       if (key === "./package.json") continue;
       const t = target as Record<string, Record<string, string>>;
@@ -193,7 +198,7 @@ describe("the tarball", () => {
     console.log(`attw: ${entrypoints.length} entry points, ${problems.length} problems`);
     expect(problems).toEqual([]);
     expect(r.status).toBe(0);
-    expect(entrypoints.sort()).toEqual([".", "./package.json", ...SUBPATHS.map((s) => `./${s}`)].sort());
+    expect(entrypoints.sort()).toEqual([".", "./package.json", ...ALL_SUBPATHS.map((s) => `./${s}`)].sort());
   });
 });
 
@@ -246,6 +251,27 @@ console.log(JSON.stringify({
     );
     checkNode(node("cjs.cjs"), "dist/cjs/mat4.js");
   });
+});
+
+describe("in Node: the class subpaths", () => {
+  const script = (load: string) => `${load}
+const v = new Vec3(1, 2, 3).scale(2);
+console.log(JSON.stringify({ v: Array.from(v), x: v.x, m: Array.from(Mat4.create().translate([1, 2, 3])), str: v.str }));
+`;
+  for (const [file, load] of [
+    ["classes.mjs", `import { Mat4, Vec3 } from "glmx/classes";`],
+    ["classes.cjs", `const { Mat4, Vec3 } = require("glmx/classes");`],
+  ]) {
+    it(`loads glmx/classes (${file})`, () => {
+      writeFileSync(join(consumer, file as string), script(load as string));
+      expect(node(file as string)).toEqual({
+        v: [2, 4, 6],
+        x: 2,
+        m: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1],
+        str: "Vec3(2, 4, 6)",
+      });
+    });
+  }
 });
 
 /** What the ESM and the CJS child report must show. */

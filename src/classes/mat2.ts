@@ -1,0 +1,178 @@
+import * as mat2 from "../mat2.js";
+import type { ReadonlyMat2, ReadonlyVec2 } from "../types.js";
+
+/** The identity, copied by the constructor with no arguments. */
+const IDENTITY = [1, 0, 0, 1];
+
+/**
+ * A 2×2 matrix, column-major, as gl-matrix 4's `Mat2` class: a Float32Array of 4 with static methods
+ * (glmx's `mat2` functions) and instance methods that change `this` and return it.
+ * `subarray`, `slice`, `map` and `filter` give plain Float32Arrays (see docs/classes.md).
+ */
+export class Mat2 extends Float32Array {
+  /** Bytes in one Mat2: 4 elements of this class's array type. */
+  static readonly BYTE_LENGTH: number = 4 * Float32Array.BYTES_PER_ELEMENT;
+
+  /** Derived arrays (`subarray`, `slice`, `map`, `filter`) are plain Float32Arrays: they need not hold 4 elements. */
+  static get [Symbol.species](): Float32ArrayConstructor {
+    return Float32Array;
+  }
+
+  /**
+   * `new Mat2()` is the identity; 4 numbers are the values; one number fills every element;
+   * one array is copied (all of it), one ArrayBuffer viewed; `(buffer, byteOffset)` views 4 elements.
+   * Other argument counts give the default, as in gl-matrix 4.
+   * @param values the values, a fill value, an array to copy, or a buffer and byte offset
+   */
+  constructor(...values: [ReadonlyMat2 | ArrayBufferLike, number?] | number[]) {
+    switch (values.length) {
+      case 4:
+        super(values as number[]);
+        break;
+      case 2:
+        super(values[0] as ArrayBuffer, values[1] as number, 4);
+        break;
+      case 1: {
+        const v = values[0];
+        if (typeof v === "number") {
+          super(4);
+          this.fill(v);
+        } else super(v as ArrayBuffer, 0, 4);
+        break;
+      }
+      default:
+        super(IDENTITY);
+    }
+  }
+
+  /** `Mat2.str(this)`: `"Mat2(…)"`. */
+  get str(): string {
+    return Mat2.str(this);
+  }
+
+  /** Copies `a` into `this`: `mat2.copy(this, a)`. @param a the source @returns this */
+  copy(a: ReadonlyMat2): this {
+    return mat2.copy(this, a);
+  }
+
+  /** Sets `this` to the identity: `mat2.identity(this)`. @returns this */
+  identity(): this {
+    return mat2.identity(this);
+  }
+
+  /** `this = this · b`: `mat2.multiply(this, this, b)`. @param b the right operand @returns this */
+  multiply(b: ReadonlyMat2): this {
+    return mat2.multiply(this, this, b);
+  }
+
+  /** Alias for {@link Mat2#multiply | multiply}. @param b the right operand @returns this */
+  mul(b: ReadonlyMat2): this {
+    return mat2.multiply(this, this, b);
+  }
+
+  /** Transposes `this`: `mat2.transpose(this, this)`. @returns this */
+  transpose(): this {
+    return mat2.transpose(this, this);
+  }
+
+  /** Inverts `this`: `mat2.invert(this, this)`. @returns this, or null (and `this` unchanged) if it is singular at run time (declared `this`, as gl-matrix 4 declares it, so strict code written against it compiles) */
+  invert(): this {
+    return mat2.invert(this, this) as this;
+  }
+
+  /** `this = this · S(v)`: `mat2.scale(this, this, v)`. @param v the scale per axis @returns this */
+  scale(v: ReadonlyVec2): this {
+    return mat2.scale(this, this, v);
+  }
+
+  /** `this = this · R(rad)`: `mat2.rotate(this, this, rad)`. @param rad the angle in radians @returns this */
+  rotate(rad: number): this {
+    return mat2.rotate(this, this, rad);
+  }
+
+  /** A new Mat2, the identity. @returns a new Mat2 */
+  static create(): Mat2 {
+    return new Mat2();
+  }
+
+  /** A new Mat2 with the values of `a` (a copy of all of `a`, as the constructor). @param a the source @returns a new Mat2 */
+  static clone(a: ReadonlyMat2): Mat2 {
+    return new Mat2(a);
+  }
+
+  /** A new Mat2 from values, as the constructor. @returns a new Mat2 */
+  static fromValues(...values: number[]): Mat2 {
+    return new Mat2(...values);
+  }
+
+  /** `"Mat2(v0, v1, …)"`: the values joined by ", " (gl-matrix 4's format; `mat2.str` gives `"mat2(…)"`). @param a the mat2 @returns the string */
+  static str(a: ReadonlyMat2): string {
+    return `Mat2(${Array.prototype.join.call(a, ", ")})`;
+  }
+
+  /** `mat2.copy`. */
+  static copy = mat2.copy;
+
+  /** `mat2.set`. */
+  static set = mat2.set;
+
+  /** `mat2.identity`. */
+  static identity = mat2.identity;
+
+  /** `mat2.transpose`. */
+  static transpose = mat2.transpose;
+
+  /** `mat2.invert`. */
+  static invert = mat2.invert;
+
+  /** `mat2.adjoint`. */
+  static adjoint = mat2.adjoint;
+
+  /** `mat2.determinant`. */
+  static determinant = mat2.determinant;
+
+  /** `mat2.add`. */
+  static add = mat2.add;
+
+  /** `mat2.subtract`. */
+  static subtract = mat2.subtract;
+
+  /** `mat2.sub`. */
+  static sub = mat2.sub;
+
+  /** `mat2.multiply`. */
+  static multiply = mat2.multiply;
+
+  /** `mat2.mul`. */
+  static mul = mat2.mul;
+
+  /** `mat2.rotate`. */
+  static rotate = mat2.rotate;
+
+  /** `mat2.scale`. */
+  static scale = mat2.scale;
+
+  /** `mat2.fromRotation`. */
+  static fromRotation = mat2.fromRotation;
+
+  /** `mat2.fromScaling`. */
+  static fromScaling = mat2.fromScaling;
+
+  /** `mat2.frob`. */
+  static frob = mat2.frob;
+
+  /** `mat2.multiplyScalar`. */
+  static multiplyScalar = mat2.multiplyScalar;
+
+  /** `mat2.multiplyScalarAndAdd`. */
+  static multiplyScalarAndAdd = mat2.multiplyScalarAndAdd;
+
+  /** `mat2.LDU`. */
+  static LDU = mat2.LDU;
+
+  /** `mat2.exactEquals`. */
+  static exactEquals = mat2.exactEquals;
+
+  /** `mat2.equals`. */
+  static equals = mat2.equals;
+}

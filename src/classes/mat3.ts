@@ -1,0 +1,215 @@
+import { cofactorColumns } from "../internal.js";
+import * as mat3 from "../mat3.js";
+import type { mat3 as Mat3Like, ReadonlyMat3, ReadonlyMat4, ReadonlyVec2 } from "../types.js";
+
+/** The identity, copied by the constructor with no arguments. */
+const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+/**
+ * A 3×3 matrix, column-major, as gl-matrix 4's `Mat3` class: a Float32Array of 9 with static methods
+ * (glmx's `mat3` functions) and instance methods that change `this` and return it.
+ * `subarray`, `slice`, `map` and `filter` give plain Float32Arrays (see docs/classes.md).
+ */
+export class Mat3 extends Float32Array {
+  /** Bytes in one Mat3: 9 elements of this class's array type. */
+  static readonly BYTE_LENGTH: number = 9 * Float32Array.BYTES_PER_ELEMENT;
+
+  /** Derived arrays (`subarray`, `slice`, `map`, `filter`) are plain Float32Arrays: they need not hold 9 elements. */
+  static get [Symbol.species](): Float32ArrayConstructor {
+    return Float32Array;
+  }
+
+  /**
+   * `new Mat3()` is the identity; 9 numbers are the values; one number fills every element;
+   * one array is copied (all of it), one ArrayBuffer viewed; `(buffer, byteOffset)` views 9 elements.
+   * Other argument counts give the default, as in gl-matrix 4.
+   * @param values the values, a fill value, an array to copy, or a buffer and byte offset
+   */
+  constructor(...values: [ReadonlyMat3 | ArrayBufferLike, number?] | number[]) {
+    switch (values.length) {
+      case 9:
+        super(values as number[]);
+        break;
+      case 2:
+        super(values[0] as ArrayBuffer, values[1] as number, 9);
+        break;
+      case 1: {
+        const v = values[0];
+        if (typeof v === "number") {
+          super(9);
+          this.fill(v);
+        } else super(v as ArrayBuffer, 0, 9);
+        break;
+      }
+      default:
+        super(IDENTITY);
+    }
+  }
+
+  /** `Mat3.str(this)`: `"Mat3(…)"`. */
+  get str(): string {
+    return Mat3.str(this);
+  }
+
+  /** Copies `a` into `this`: `mat3.copy(this, a)`. @param a the source @returns this */
+  copy(a: ReadonlyMat3): this {
+    return mat3.copy(this, a);
+  }
+
+  /** Sets `this` to the identity: `mat3.identity(this)`. @returns this */
+  identity(): this {
+    return mat3.identity(this);
+  }
+
+  /** `this = this · b`: `mat3.multiply(this, this, b)`. @param b the right operand @returns this */
+  multiply(b: ReadonlyMat3): this {
+    return mat3.multiply(this, this, b);
+  }
+
+  /** Alias for {@link Mat3#multiply | multiply}. @param b the right operand @returns this */
+  mul(b: ReadonlyMat3): this {
+    return mat3.multiply(this, this, b);
+  }
+
+  /** Transposes `this`: `mat3.transpose(this, this)`. @returns this */
+  transpose(): this {
+    return mat3.transpose(this, this);
+  }
+
+  /** Inverts `this`: `mat3.invert(this, this)`. @returns this, or null (and `this` unchanged) if it is singular at run time (declared `this`, as gl-matrix 4 declares it, so strict code written against it compiles) */
+  invert(): this {
+    return mat3.invert(this, this) as this;
+  }
+
+  /** `this = this · T(v)`: `mat3.translate(this, this, v)`. @param v the translation @returns this */
+  translate(v: ReadonlyVec2): this {
+    return mat3.translate(this, this, v);
+  }
+
+  /** `this = this · R(rad)`: `mat3.rotate(this, this, rad)`. @param rad the angle in radians @returns this */
+  rotate(rad: number): this {
+    return mat3.rotate(this, this, rad);
+  }
+
+  /** `this = this · S(v)`: `mat3.scale(this, this, v)`. @param v the scale per axis @returns this */
+  scale(v: ReadonlyVec2): this {
+    return mat3.scale(this, this, v);
+  }
+
+  /** A new Mat3, the identity. @returns a new Mat3 */
+  static create(): Mat3 {
+    return new Mat3();
+  }
+
+  /** A new Mat3 with the values of `a` (a copy of all of `a`, as the constructor). @param a the source @returns a new Mat3 */
+  static clone(a: ReadonlyMat3): Mat3 {
+    return new Mat3(a);
+  }
+
+  /** A new Mat3 from values, as the constructor. @returns a new Mat3 */
+  static fromValues(...values: number[]): Mat3 {
+    return new Mat3(...values);
+  }
+
+  /** `"Mat3(v0, v1, …)"`: the values joined by ", " (gl-matrix 4's format; `mat3.str` gives `"mat3(…)"`). @param a the mat3 @returns the string */
+  static str(a: ReadonlyMat3): string {
+    return `Mat3(${Array.prototype.join.call(a, ", ")})`;
+  }
+
+  /** `mat3.copy`. */
+  static copy = mat3.copy;
+
+  /** `mat3.set`. */
+  static set = mat3.set;
+
+  /** `mat3.identity`. */
+  static identity = mat3.identity;
+
+  /** `mat3.transpose`. */
+  static transpose = mat3.transpose;
+
+  /** `mat3.invert`. */
+  static invert = mat3.invert;
+
+  /** `mat3.adjoint`. */
+  static adjoint = mat3.adjoint;
+
+  /** `mat3.determinant`. */
+  static determinant = mat3.determinant;
+
+  /** `mat3.add`. */
+  static add = mat3.add;
+
+  /** `mat3.subtract`. */
+  static subtract = mat3.subtract;
+
+  /** `mat3.sub`. */
+  static sub = mat3.sub;
+
+  /** `mat3.multiply`. */
+  static multiply = mat3.multiply;
+
+  /** `mat3.mul`. */
+  static mul = mat3.mul;
+
+  /** `mat3.translate`. */
+  static translate = mat3.translate;
+
+  /** `mat3.rotate`. */
+  static rotate = mat3.rotate;
+
+  /** `mat3.scale`. */
+  static scale = mat3.scale;
+
+  /** `mat3.fromTranslation`. */
+  static fromTranslation = mat3.fromTranslation;
+
+  /** `mat3.fromRotation`. */
+  static fromRotation = mat3.fromRotation;
+
+  /** `mat3.fromScaling`. */
+  static fromScaling = mat3.fromScaling;
+
+  /** `mat3.fromMat2d`. */
+  static fromMat2d = mat3.fromMat2d;
+
+  /** `mat3.fromQuat`. */
+  static fromQuat = mat3.fromQuat;
+
+  /** `mat3.fromMat4`. */
+  static fromMat4 = mat3.fromMat4;
+
+  /** `mat3.normalFromMat4`. */
+  static normalFromMat4 = mat3.normalFromMat4;
+
+  /** `mat3.projection`. */
+  static projection = mat3.projection;
+
+  /** `mat3.frob`. */
+  static frob = mat3.frob;
+
+  /** `mat3.multiplyScalar`. */
+  static multiplyScalar = mat3.multiplyScalar;
+
+  /** `mat3.multiplyScalarAndAdd`. */
+  static multiplyScalarAndAdd = mat3.multiplyScalarAndAdd;
+
+  /** `mat3.exactEquals`. */
+  static exactEquals = mat3.exactEquals;
+
+  /**
+   * The normal matrix of `a`'s upper-left 3×3 up to scale, without a division: its cofactor
+   * matrix det · (A⁻¹)ᵀ (columns y × z, z × x, x × y). Normals it transforms need
+   * renormalizing. gl-matrix 4 beta.2's first row is wrong (docs/compat.md).
+   * @param out the receiving matrix
+   * @param a the 4×4 matrix
+   * @returns out
+   */
+  static normalFromMat4Fast<T extends Mat3Like>(out: T, a: ReadonlyMat4): T {
+    cofactorColumns(out, a, 4, 3);
+    return out;
+  }
+
+  /** `mat3.equals`. */
+  static equals = mat3.equals;
+}
