@@ -37,6 +37,7 @@ function filesEndingWith(dir, ext) {
   });
 }
 
+await (await import("./gen-f64.mjs")).generateF64({ check: true }); // src/f64 must match its float32 sources
 rmSync(dist, { recursive: true, force: true });
 const entryPoints = sources(src);
 const common = { entryPoints, outbase: src, bundle: false, target, platform: "neutral", logLevel: "warning" };

@@ -12,34 +12,20 @@ import * as classes from "../src/classes/index.js";
 import * as mat4 from "../src/mat4.js";
 import { type AnyFunction, asFunction, compareAll } from "./classes/differential.js";
 import {
+  argumentKinds,
   CLASS_NAMES,
   type ClassName,
   type ClassSurface,
-  kindsOf,
   type Method,
   SIZES,
   surfaceOf,
+  withFieldOfView,
 } from "./classes/surface.js";
 import type { Kind } from "./harness/kinds.js";
 
 type Namespace = Record<string, AnyFunction>;
 const ours = classes as unknown as Record<string, Namespace & { prototype: object }>;
 const theirs = beta as unknown as Record<string, Namespace & { prototype: object }>;
-
-/** The .d.ts types beta.2 gets wrong (docs/compat.md, "d.ts typos"): the kinds actually written or read. */
-const DECLARATION_FIXES: Record<string, Kind[]> = {
-  "Quat2.identity": ["out:quat2"],
-  "Vec2.cross": ["out:vec3", "vec2", "vec2"],
-  "Vec2.sqrLen": ["vec2"],
-  "Vec3.sqrLen": ["vec3"],
-};
-
-function argumentKinds(cls: ClassName, method: Method): Kind[] {
-  const fixed = DECLARATION_FIXES[`${cls}.${method.name}`];
-  if (fixed) return fixed;
-  if (method.name === "perspectiveFromFieldOfView") return ["out:mat4", "positive", "positive"];
-  return kindsOf(method, SIZES[cls], cls === "Quat" && method.name === "fromEuler");
-}
 
 const surfaces: ClassSurface[] = CLASS_NAMES.map((name) => surfaceOf(theirs, name));
 
@@ -163,7 +149,8 @@ describe("classes: static methods, bit for bit", () => {
         const o = (ours[s.name] as Namespace)[m.name] as AnyFunction;
         const t = (theirs[s.name] as Namespace)[m.name] as AnyFunction;
         const exception = EXCEPTIONS[`${s.name}.${m.name}`];
-        compareAll(o.bind(ours[s.name]), exception?.reference ?? t.bind(theirs[s.name]), kinds);
+        const adapt = m.name === "perspectiveFromFieldOfView" ? withFieldOfView : (f: AnyFunction) => f;
+        compareAll(adapt(o.bind(ours[s.name])), adapt(exception?.reference ?? t.bind(theirs[s.name])), kinds);
       });
     }
   }

@@ -33,7 +33,7 @@ const tsc = require.resolve("typescript/bin/tsc");
 /** The subpaths of the exports map besides "." and "./package.json". */
 const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4", "batch"];
 /** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
-const CLASS_SUBPATHS = ["classes"];
+const CLASS_SUBPATHS = ["classes", "f64", "f64/classes"];
 const ALL_SUBPATHS = [...SUBPATHS, ...CLASS_SUBPATHS];
 /** gl-matrix's namespaces, by their name on the root export. */
 const GL_NAMESPACES = ["glMatrix", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4"] as const;
@@ -262,6 +262,8 @@ console.log(JSON.stringify({ v: Array.from(v), x: v.x, m: Array.from(Mat4.create
   for (const [file, load] of [
     ["classes.mjs", `import { Mat4, Vec3 } from "glmx/classes";`],
     ["classes.cjs", `const { Mat4, Vec3 } = require("glmx/classes");`],
+    ["f64-classes.mjs", `import { Mat4, Vec3 } from "glmx/f64/classes";`],
+    ["f64-classes.cjs", `const { Mat4, Vec3 } = require("glmx/f64/classes");`],
   ]) {
     it(`loads glmx/classes (${file})`, () => {
       writeFileSync(join(consumer, file as string), script(load as string));

@@ -153,3 +153,28 @@ export function kindsOf(method: Method, size: number, eulerDegrees: boolean): Ki
   }
   return kinds;
 }
+
+/** The .d.ts types beta.2 gets wrong (docs/compat.md, "d.ts typos"): the kinds actually written or read. */
+export const DECLARATION_FIXES: Record<string, Kind[]> = {
+  "Quat2.identity": ["out:quat2"],
+  "Vec2.cross": ["out:vec3", "vec2", "vec2"],
+  "Vec2.sqrLen": ["vec2"],
+  "Vec3.sqrLen": ["vec3"],
+};
+
+/** perspectiveFromFieldOfView called with its four generated angles as the `fov` object. */
+// biome-ignore lint/suspicious/noExplicitAny: any function of the surface
+export function withFieldOfView(fn: (...args: any[]) => unknown): (...args: unknown[]) => unknown {
+  return (out, upDegrees, downDegrees, leftDegrees, rightDegrees, near, far) =>
+    fn(out, { upDegrees, downDegrees, leftDegrees, rightDegrees }, near, far);
+}
+
+/** The kinds of a method's arguments, from the .d.ts with beta.2's typos fixed. */
+export function argumentKinds(cls: ClassName, method: Method): Kind[] {
+  const fixed = DECLARATION_FIXES[`${cls}.${method.name}`];
+  if (fixed) return fixed;
+  // Its `fov` is an object: generated as four angles, see withFieldOfView.
+  if (method.name === "perspectiveFromFieldOfView")
+    return ["out:mat4", "degrees", "degrees", "degrees", "degrees", "positive", "positive"];
+  return kindsOf(method, SIZES[cls], cls === "Quat" && method.name === "fromEuler");
+}
