@@ -52,42 +52,50 @@ export class Mat2 extends Float32Array {
 
   /** Copies `a` into `this`: `mat2.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyMat2): this {
-    return mat2.copy(this, a);
+    mat2.copy(this, a);
+    return this;
   }
 
   /** Sets `this` to the identity: `mat2.identity(this)`. @returns this */
   identity(): this {
-    return mat2.identity(this);
+    mat2.identity(this);
+    return this;
   }
 
   /** `this = this · b`: `mat2.multiply(this, this, b)`. @param b the right operand @returns this */
   multiply(b: ReadonlyMat2): this {
-    return mat2.multiply(this, this, b);
+    mat2.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Mat2#multiply | multiply}. @param b the right operand @returns this */
   mul(b: ReadonlyMat2): this {
-    return mat2.multiply(this, this, b);
+    mat2.multiply(this, this, b);
+    return this;
   }
 
   /** Transposes `this`: `mat2.transpose(this, this)`. @returns this */
   transpose(): this {
-    return mat2.transpose(this, this);
+    mat2.transpose(this, this);
+    return this;
   }
 
   /** Inverts `this`: `mat2.invert(this, this)`. @returns this, or null (and `this` unchanged) if it is singular at run time (declared `this`, as gl-matrix 4 declares it, so strict code written against it compiles) */
   invert(): this {
-    return mat2.invert(this, this) as this;
+    // null (singular input) passes through; otherwise the result is this.
+    return (mat2.invert(this, this) === null ? null : this) as this;
   }
 
   /** `this = this · S(v)`: `mat2.scale(this, this, v)`. @param v the scale per axis @returns this */
   scale(v: ReadonlyVec2): this {
-    return mat2.scale(this, this, v);
+    mat2.scale(this, this, v);
+    return this;
   }
 
   /** `this = this · R(rad)`: `mat2.rotate(this, this, rad)`. @param rad the angle in radians @returns this */
   rotate(rad: number): this {
-    return mat2.rotate(this, this, rad);
+    mat2.rotate(this, this, rad);
+    return this;
   }
 
   /** A new Mat2, the identity. @returns a new Mat2 */

@@ -52,37 +52,44 @@ export class Mat2d extends Float32Array {
 
   /** Copies `a` into `this`: `mat2d.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyMat2d): this {
-    return mat2d.copy(this, a);
+    mat2d.copy(this, a);
+    return this;
   }
 
   /** Sets `this` to the identity: `mat2d.identity(this)`. @returns this */
   identity(): this {
-    return mat2d.identity(this);
+    mat2d.identity(this);
+    return this;
   }
 
   /** `this = this · b`: `mat2d.multiply(this, this, b)`. @param b the right operand @returns this */
   multiply(b: ReadonlyMat2d): this {
-    return mat2d.multiply(this, this, b);
+    mat2d.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Mat2d#multiply | multiply}. @param b the right operand @returns this */
   mul(b: ReadonlyMat2d): this {
-    return mat2d.multiply(this, this, b);
+    mat2d.multiply(this, this, b);
+    return this;
   }
 
   /** `this = this · T(v)`: `mat2d.translate(this, this, v)`. @param v the translation @returns this */
   translate(v: ReadonlyVec2): this {
-    return mat2d.translate(this, this, v);
+    mat2d.translate(this, this, v);
+    return this;
   }
 
   /** `this = this · R(rad)`: `mat2d.rotate(this, this, rad)`. @param rad the angle in radians @returns this */
   rotate(rad: number): this {
-    return mat2d.rotate(this, this, rad);
+    mat2d.rotate(this, this, rad);
+    return this;
   }
 
   /** `this = this · S(v)`: `mat2d.scale(this, this, v)`. @param v the scale per axis @returns this */
   scale(v: ReadonlyVec2): this {
-    return mat2d.scale(this, this, v);
+    mat2d.scale(this, this, v);
+    return this;
   }
 
   /** A new Mat2d, the identity. @returns a new Mat2d */

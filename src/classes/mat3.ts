@@ -1,6 +1,6 @@
 import { cofactorColumns } from "../internal.js";
 import * as mat3 from "../mat3.js";
-import type { mat3 as Mat3Like, ReadonlyMat3, ReadonlyMat4, ReadonlyVec2 } from "../types.js";
+import type { mat3 as Mat3Like, Out, ReadonlyMat3, ReadonlyMat4, ReadonlyVec2 } from "../types.js";
 
 /** The identity, copied by the constructor with no arguments. */
 const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -53,47 +53,56 @@ export class Mat3 extends Float32Array {
 
   /** Copies `a` into `this`: `mat3.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyMat3): this {
-    return mat3.copy(this, a);
+    mat3.copy(this, a);
+    return this;
   }
 
   /** Sets `this` to the identity: `mat3.identity(this)`. @returns this */
   identity(): this {
-    return mat3.identity(this);
+    mat3.identity(this);
+    return this;
   }
 
   /** `this = this · b`: `mat3.multiply(this, this, b)`. @param b the right operand @returns this */
   multiply(b: ReadonlyMat3): this {
-    return mat3.multiply(this, this, b);
+    mat3.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Mat3#multiply | multiply}. @param b the right operand @returns this */
   mul(b: ReadonlyMat3): this {
-    return mat3.multiply(this, this, b);
+    mat3.multiply(this, this, b);
+    return this;
   }
 
   /** Transposes `this`: `mat3.transpose(this, this)`. @returns this */
   transpose(): this {
-    return mat3.transpose(this, this);
+    mat3.transpose(this, this);
+    return this;
   }
 
   /** Inverts `this`: `mat3.invert(this, this)`. @returns this, or null (and `this` unchanged) if it is singular at run time (declared `this`, as gl-matrix 4 declares it, so strict code written against it compiles) */
   invert(): this {
-    return mat3.invert(this, this) as this;
+    // null (singular input) passes through; otherwise the result is this.
+    return (mat3.invert(this, this) === null ? null : this) as this;
   }
 
   /** `this = this · T(v)`: `mat3.translate(this, this, v)`. @param v the translation @returns this */
   translate(v: ReadonlyVec2): this {
-    return mat3.translate(this, this, v);
+    mat3.translate(this, this, v);
+    return this;
   }
 
   /** `this = this · R(rad)`: `mat3.rotate(this, this, rad)`. @param rad the angle in radians @returns this */
   rotate(rad: number): this {
-    return mat3.rotate(this, this, rad);
+    mat3.rotate(this, this, rad);
+    return this;
   }
 
   /** `this = this · S(v)`: `mat3.scale(this, this, v)`. @param v the scale per axis @returns this */
   scale(v: ReadonlyVec2): this {
-    return mat3.scale(this, this, v);
+    mat3.scale(this, this, v);
+    return this;
   }
 
   /** A new Mat3, the identity. @returns a new Mat3 */
@@ -205,7 +214,7 @@ export class Mat3 extends Float32Array {
    * @param a the 4×4 matrix
    * @returns out
    */
-  static normalFromMat4Fast<T extends Mat3Like>(out: T, a: ReadonlyMat4): T {
+  static normalFromMat4Fast<T extends Mat3Like>(out: T, a: ReadonlyMat4): Out<T, Mat3Like> {
     cofactorColumns(out, a, 4, 3);
     return out;
   }

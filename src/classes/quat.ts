@@ -96,47 +96,56 @@ export class Quat extends Float32Array {
 
   /** Copies `a` into `this`: `quat.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyQuat): this {
-    return quat.copy(this, a);
+    quat.copy(this, a);
+    return this;
   }
 
   /** Sets `this` to the identity: `quat.identity(this)`. @returns this */
   identity(): this {
-    return quat.identity(this);
+    quat.identity(this);
+    return this;
   }
 
   /** `this = this · b`: `quat.multiply(this, this, b)`. @param b the right operand @returns this */
   multiply(b: ReadonlyQuat): this {
-    return quat.multiply(this, this, b);
+    quat.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Quat#multiply | multiply}. @param b the right operand @returns this */
   mul(b: ReadonlyQuat): this {
-    return quat.multiply(this, this, b);
+    quat.multiply(this, this, b);
+    return this;
   }
 
   /** Rotates `this` about x: `quat.rotateX(this, this, rad)`. @param rad the angle in radians @returns this */
   rotateX(rad: number): this {
-    return quat.rotateX(this, this, rad);
+    quat.rotateX(this, this, rad);
+    return this;
   }
 
   /** Rotates `this` about y: `quat.rotateY(this, this, rad)`. @param rad the angle in radians @returns this */
   rotateY(rad: number): this {
-    return quat.rotateY(this, this, rad);
+    quat.rotateY(this, this, rad);
+    return this;
   }
 
   /** Rotates `this` about z: `quat.rotateZ(this, this, rad)`. @param rad the angle in radians @returns this */
   rotateZ(rad: number): this {
-    return quat.rotateZ(this, this, rad);
+    quat.rotateZ(this, this, rad);
+    return this;
   }
 
   /** Inverts `this`: `quat.invert(this, this)` (a zero quaternion gives zeros). @returns this */
   invert(): this {
-    return quat.invert(this, this);
+    quat.invert(this, this);
+    return this;
   }
 
   /** Multiplies each component by `b`: `quat.scale(this, this, b)`. @param b the factor @returns this */
   scale(b: number): this {
-    return quat.scale(this, this, b);
+    quat.scale(this, this, b);
+    return this;
   }
 
   /** The dot product with `b`: `quat.dot(this, b)`. @param b the other operand @returns this · b */

@@ -1,4 +1,4 @@
-import type { ReadonlyVec2, vec2 as Vec2Like } from "../types.js";
+import type { Out, ReadonlyVec2, vec2 as Vec2Like } from "../types.js";
 import * as vec2 from "../vec2.js";
 
 /**
@@ -104,52 +104,62 @@ export class Vec2 extends Float32Array {
 
   /** Copies `a` into `this`: `vec2.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyVec2): this {
-    return vec2.copy(this, a);
+    vec2.copy(this, a);
+    return this;
   }
 
   /** Adds `b`: `vec2.add(this, this, b)`. @param b the addend @returns this */
   add(b: ReadonlyVec2): this {
-    return vec2.add(this, this, b);
+    vec2.add(this, this, b);
+    return this;
   }
 
   /** Subtracts `b`: `vec2.subtract(this, this, b)`. @param b the subtrahend @returns this */
   subtract(b: ReadonlyVec2): this {
-    return vec2.subtract(this, this, b);
+    vec2.subtract(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec2#subtract | subtract}. @param b the subtrahend @returns this */
   sub(b: ReadonlyVec2): this {
-    return vec2.subtract(this, this, b);
+    vec2.subtract(this, this, b);
+    return this;
   }
 
   /** Multiplies componentwise by `b`: `vec2.multiply(this, this, b)`. @param b the factor @returns this */
   multiply(b: ReadonlyVec2): this {
-    return vec2.multiply(this, this, b);
+    vec2.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec2#multiply | multiply}. @param b the factor @returns this */
   mul(b: ReadonlyVec2): this {
-    return vec2.multiply(this, this, b);
+    vec2.multiply(this, this, b);
+    return this;
   }
 
   /** Divides componentwise by `b`: `vec2.divide(this, this, b)`. @param b the divisor @returns this */
   divide(b: ReadonlyVec2): this {
-    return vec2.divide(this, this, b);
+    vec2.divide(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec2#divide | divide}. @param b the divisor @returns this */
   div(b: ReadonlyVec2): this {
-    return vec2.divide(this, this, b);
+    vec2.divide(this, this, b);
+    return this;
   }
 
   /** Multiplies each component by `b`: `vec2.scale(this, this, b)`. @param b the factor @returns this */
   scale(b: number): this {
-    return vec2.scale(this, this, b);
+    vec2.scale(this, this, b);
+    return this;
   }
 
   /** Adds `b · scale`: `vec2.scaleAndAdd(this, this, b, scale)`. @param b the vector to add @param scale its factor @returns this */
   scaleAndAdd(b: ReadonlyVec2, scale: number): this {
-    return vec2.scaleAndAdd(this, this, b, scale);
+    vec2.scaleAndAdd(this, this, b, scale);
+    return this;
   }
 
   /** The distance to `b`: `vec2.distance(this, b)`. @param b the other point @returns the distance */
@@ -174,17 +184,20 @@ export class Vec2 extends Float32Array {
 
   /** Negates each component: `vec2.negate(this, this)`. @returns this */
   negate(): this {
-    return vec2.negate(this, this);
+    vec2.negate(this, this);
+    return this;
   }
 
   /** Sets each component to its reciprocal: `vec2.inverse(this, this)`. @returns this */
   invert(): this {
-    return vec2.inverse(this, this);
+    vec2.inverse(this, this);
+    return this;
   }
 
   /** Sets each component to its absolute value: `Vec2.abs(this, this)`. @returns this */
   abs(): this {
-    return Vec2.abs(this, this);
+    Vec2.abs(this, this);
+    return this;
   }
 
   /** The dot product with `b`: `vec2.dot(this, b)`. @param b the other operand @returns this · b */
@@ -194,7 +207,8 @@ export class Vec2 extends Float32Array {
 
   /** Scales `this` to unit length: `vec2.normalize(this, this)` (a zero vector stays zero). @returns this */
   normalize(): this {
-    return vec2.normalize(this, this);
+    vec2.normalize(this, this);
+    return this;
   }
 
   /** A new Vec2, zero. @returns a new Vec2 */
@@ -236,7 +250,7 @@ export class Vec2 extends Float32Array {
    * @param a the vector
    * @returns out
    */
-  static abs<T extends Vec2Like>(out: T, a: ReadonlyVec2): T {
+  static abs<T extends Vec2Like>(out: T, a: ReadonlyVec2): Out<T, Vec2Like> {
     out[0] = Math.abs(a[0] as number);
     out[1] = Math.abs(a[1] as number);
     return out;

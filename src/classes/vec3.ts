@@ -1,4 +1,4 @@
-import type { ReadonlyVec3, vec3 as Vec3Like } from "../types.js";
+import type { Out, ReadonlyVec3, vec3 as Vec3Like } from "../types.js";
 import * as vec3 from "../vec3.js";
 
 /**
@@ -123,52 +123,62 @@ export class Vec3 extends Float32Array {
 
   /** Copies `a` into `this`: `vec3.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyVec3): this {
-    return vec3.copy(this, a);
+    vec3.copy(this, a);
+    return this;
   }
 
   /** Adds `b`: `vec3.add(this, this, b)`. @param b the addend @returns this */
   add(b: ReadonlyVec3): this {
-    return vec3.add(this, this, b);
+    vec3.add(this, this, b);
+    return this;
   }
 
   /** Subtracts `b`: `vec3.subtract(this, this, b)`. @param b the subtrahend @returns this */
   subtract(b: ReadonlyVec3): this {
-    return vec3.subtract(this, this, b);
+    vec3.subtract(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec3#subtract | subtract}. @param b the subtrahend @returns this */
   sub(b: ReadonlyVec3): this {
-    return vec3.subtract(this, this, b);
+    vec3.subtract(this, this, b);
+    return this;
   }
 
   /** Multiplies componentwise by `b`: `vec3.multiply(this, this, b)`. @param b the factor @returns this */
   multiply(b: ReadonlyVec3): this {
-    return vec3.multiply(this, this, b);
+    vec3.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec3#multiply | multiply}. @param b the factor @returns this */
   mul(b: ReadonlyVec3): this {
-    return vec3.multiply(this, this, b);
+    vec3.multiply(this, this, b);
+    return this;
   }
 
   /** Divides componentwise by `b`: `vec3.divide(this, this, b)`. @param b the divisor @returns this */
   divide(b: ReadonlyVec3): this {
-    return vec3.divide(this, this, b);
+    vec3.divide(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec3#divide | divide}. @param b the divisor @returns this */
   div(b: ReadonlyVec3): this {
-    return vec3.divide(this, this, b);
+    vec3.divide(this, this, b);
+    return this;
   }
 
   /** Multiplies each component by `b`: `vec3.scale(this, this, b)`. @param b the factor @returns this */
   scale(b: number): this {
-    return vec3.scale(this, this, b);
+    vec3.scale(this, this, b);
+    return this;
   }
 
   /** Adds `b · scale`: `vec3.scaleAndAdd(this, this, b, scale)`. @param b the vector to add @param scale its factor @returns this */
   scaleAndAdd(b: ReadonlyVec3, scale: number): this {
-    return vec3.scaleAndAdd(this, this, b, scale);
+    vec3.scaleAndAdd(this, this, b, scale);
+    return this;
   }
 
   /** The distance to `b`: `vec3.distance(this, b)`. @param b the other point @returns the distance */
@@ -193,17 +203,20 @@ export class Vec3 extends Float32Array {
 
   /** Negates each component: `vec3.negate(this, this)`. @returns this */
   negate(): this {
-    return vec3.negate(this, this);
+    vec3.negate(this, this);
+    return this;
   }
 
   /** Sets each component to its reciprocal: `vec3.inverse(this, this)`. @returns this */
   invert(): this {
-    return vec3.inverse(this, this);
+    vec3.inverse(this, this);
+    return this;
   }
 
   /** Sets each component to its absolute value: `Vec3.abs(this, this)`. @returns this */
   abs(): this {
-    return Vec3.abs(this, this);
+    Vec3.abs(this, this);
+    return this;
   }
 
   /** The dot product with `b`: `vec3.dot(this, b)`. @param b the other operand @returns this · b */
@@ -213,7 +226,8 @@ export class Vec3 extends Float32Array {
 
   /** Scales `this` to unit length: `vec3.normalize(this, this)` (a zero vector stays zero). @returns this */
   normalize(): this {
-    return vec3.normalize(this, this);
+    vec3.normalize(this, this);
+    return this;
   }
 
   /** A new Vec3, zero. @returns a new Vec3 */
@@ -258,7 +272,7 @@ export class Vec3 extends Float32Array {
    * @param a the vector
    * @returns out
    */
-  static abs<T extends Vec3Like>(out: T, a: ReadonlyVec3): T {
+  static abs<T extends Vec3Like>(out: T, a: ReadonlyVec3): Out<T, Vec3Like> {
     out[0] = Math.abs(a[0] as number);
     out[1] = Math.abs(a[1] as number);
     out[2] = Math.abs(a[2] as number);

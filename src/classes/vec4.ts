@@ -1,4 +1,4 @@
-import type { ReadonlyVec4, vec4 as Vec4Like } from "../types.js";
+import type { Out, ReadonlyVec4, vec4 as Vec4Like } from "../types.js";
 import * as vec4 from "../vec4.js";
 
 /**
@@ -131,52 +131,62 @@ export class Vec4 extends Float32Array {
 
   /** Copies `a` into `this`: `vec4.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyVec4): this {
-    return vec4.copy(this, a);
+    vec4.copy(this, a);
+    return this;
   }
 
   /** Adds `b`: `vec4.add(this, this, b)`. @param b the addend @returns this */
   add(b: ReadonlyVec4): this {
-    return vec4.add(this, this, b);
+    vec4.add(this, this, b);
+    return this;
   }
 
   /** Subtracts `b`: `vec4.subtract(this, this, b)`. @param b the subtrahend @returns this */
   subtract(b: ReadonlyVec4): this {
-    return vec4.subtract(this, this, b);
+    vec4.subtract(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec4#subtract | subtract}. @param b the subtrahend @returns this */
   sub(b: ReadonlyVec4): this {
-    return vec4.subtract(this, this, b);
+    vec4.subtract(this, this, b);
+    return this;
   }
 
   /** Multiplies componentwise by `b`: `vec4.multiply(this, this, b)`. @param b the factor @returns this */
   multiply(b: ReadonlyVec4): this {
-    return vec4.multiply(this, this, b);
+    vec4.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec4#multiply | multiply}. @param b the factor @returns this */
   mul(b: ReadonlyVec4): this {
-    return vec4.multiply(this, this, b);
+    vec4.multiply(this, this, b);
+    return this;
   }
 
   /** Divides componentwise by `b`: `vec4.divide(this, this, b)`. @param b the divisor @returns this */
   divide(b: ReadonlyVec4): this {
-    return vec4.divide(this, this, b);
+    vec4.divide(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Vec4#divide | divide}. @param b the divisor @returns this */
   div(b: ReadonlyVec4): this {
-    return vec4.divide(this, this, b);
+    vec4.divide(this, this, b);
+    return this;
   }
 
   /** Multiplies each component by `b`: `vec4.scale(this, this, b)`. @param b the factor @returns this */
   scale(b: number): this {
-    return vec4.scale(this, this, b);
+    vec4.scale(this, this, b);
+    return this;
   }
 
   /** Adds `b · scale`: `vec4.scaleAndAdd(this, this, b, scale)`. @param b the vector to add @param scale its factor @returns this */
   scaleAndAdd(b: ReadonlyVec4, scale: number): this {
-    return vec4.scaleAndAdd(this, this, b, scale);
+    vec4.scaleAndAdd(this, this, b, scale);
+    return this;
   }
 
   /** The distance to `b`: `vec4.distance(this, b)`. @param b the other point @returns the distance */
@@ -201,17 +211,20 @@ export class Vec4 extends Float32Array {
 
   /** Negates each component: `vec4.negate(this, this)`. @returns this */
   negate(): this {
-    return vec4.negate(this, this);
+    vec4.negate(this, this);
+    return this;
   }
 
   /** Sets each component to its reciprocal: `vec4.inverse(this, this)`. @returns this */
   invert(): this {
-    return vec4.inverse(this, this);
+    vec4.inverse(this, this);
+    return this;
   }
 
   /** Sets each component to its absolute value: `Vec4.abs(this, this)`. @returns this */
   abs(): this {
-    return Vec4.abs(this, this);
+    Vec4.abs(this, this);
+    return this;
   }
 
   /** The dot product with `b`: `vec4.dot(this, b)`. @param b the other operand @returns this · b */
@@ -221,7 +234,8 @@ export class Vec4 extends Float32Array {
 
   /** Scales `this` to unit length: `vec4.normalize(this, this)` (a zero vector stays zero). @returns this */
   normalize(): this {
-    return vec4.normalize(this, this);
+    vec4.normalize(this, this);
+    return this;
   }
 
   /** A new Vec4, zero. @returns a new Vec4 */
@@ -263,7 +277,7 @@ export class Vec4 extends Float32Array {
    * @param a the vector
    * @returns out
    */
-  static abs<T extends Vec4Like>(out: T, a: ReadonlyVec4): T {
+  static abs<T extends Vec4Like>(out: T, a: ReadonlyVec4): Out<T, Vec4Like> {
     out[0] = Math.abs(a[0] as number);
     out[1] = Math.abs(a[1] as number);
     out[2] = Math.abs(a[2] as number);

@@ -19,7 +19,7 @@
  * @module f64/mat2
  */
 import { nearlyEqual } from "../internal.js";
-import type { mat2, ReadonlyMat2, ReadonlyVec2 } from "../types.js";
+import type { mat2, Out, ReadonlyMat2, ReadonlyVec2 } from "../types.js";
 
 /**
  * Creates a new identity mat2, of the array type set by `glMatrix.setMatrixArrayType`
@@ -54,7 +54,7 @@ export function clone(a: ReadonlyMat2): Float64Array {
  * @param a the source matrix
  * @returns out
  */
-export function copy<T extends mat2>(out: T, a: ReadonlyMat2): T {
+export function copy<T extends mat2>(out: T, a: ReadonlyMat2): Out<T, mat2> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -67,7 +67,7 @@ export function copy<T extends mat2>(out: T, a: ReadonlyMat2): T {
  * @param out the receiving matrix
  * @returns out
  */
-export function identity<T extends mat2>(out: T): T {
+export function identity<T extends mat2>(out: T): Out<T, mat2> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -102,7 +102,7 @@ export function fromValues(m00: number, m01: number, m10: number, m11: number): 
  * @param m11 column 1, row 1 (index 3)
  * @returns out
  */
-export function set<T extends mat2>(out: T, m00: number, m01: number, m10: number, m11: number): T {
+export function set<T extends mat2>(out: T, m00: number, m01: number, m10: number, m11: number): Out<T, mat2> {
   out[0] = m00;
   out[1] = m01;
   out[2] = m10;
@@ -116,7 +116,7 @@ export function set<T extends mat2>(out: T, m00: number, m01: number, m10: numbe
  * @param a the source matrix
  * @returns out
  */
-export function transpose<T extends mat2>(out: T, a: ReadonlyMat2): T {
+export function transpose<T extends mat2>(out: T, a: ReadonlyMat2): Out<T, mat2> {
   if (out === a) {
     const a1 = a[1];
     out[1] = a[2];
@@ -137,7 +137,7 @@ export function transpose<T extends mat2>(out: T, a: ReadonlyMat2): T {
  * @returns out, or null (out not written) if the determinant is 0 or NaN; a nearly
  * singular matrix gives huge or non-finite entries
  */
-export function invert<T extends mat2>(out: T, a: ReadonlyMat2): T | null {
+export function invert<T extends mat2>(out: T, a: ReadonlyMat2): Out<T, mat2> | null {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -159,7 +159,7 @@ export function invert<T extends mat2>(out: T, a: ReadonlyMat2): T | null {
  * @param a the source matrix
  * @returns out
  */
-export function adjoint<T extends mat2>(out: T, a: ReadonlyMat2): T {
+export function adjoint<T extends mat2>(out: T, a: ReadonlyMat2): Out<T, mat2> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -188,7 +188,7 @@ export function determinant(a: ReadonlyMat2): number {
  * @param b the right operand
  * @returns out
  */
-export function multiply<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): T {
+export function multiply<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): Out<T, mat2> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -212,7 +212,7 @@ export function multiply<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat
  * @param rad the angle in radians
  * @returns out
  */
-export function rotate<T extends mat2>(out: T, a: ReadonlyMat2, rad: number): T {
+export function rotate<T extends mat2>(out: T, a: ReadonlyMat2, rad: number): Out<T, mat2> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -234,7 +234,7 @@ export function rotate<T extends mat2>(out: T, a: ReadonlyMat2, rad: number): T 
  * @param v the scale factors (x, y)
  * @returns out
  */
-export function scale<T extends mat2>(out: T, a: ReadonlyMat2, v: ReadonlyVec2): T {
+export function scale<T extends mat2>(out: T, a: ReadonlyMat2, v: ReadonlyVec2): Out<T, mat2> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -255,7 +255,7 @@ export function scale<T extends mat2>(out: T, a: ReadonlyMat2, v: ReadonlyVec2):
  * @param rad the angle in radians
  * @returns out
  */
-export function fromRotation<T extends mat2>(out: T, rad: number): T {
+export function fromRotation<T extends mat2>(out: T, rad: number): Out<T, mat2> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   out[0] = c;
@@ -272,7 +272,7 @@ export function fromRotation<T extends mat2>(out: T, rad: number): T {
  * @param v the scale factors (x, y)
  * @returns out
  */
-export function fromScaling<T extends mat2>(out: T, v: ReadonlyVec2): T {
+export function fromScaling<T extends mat2>(out: T, v: ReadonlyVec2): Out<T, mat2> {
   out[0] = v[0];
   out[1] = 0;
   out[2] = 0;
@@ -317,7 +317,7 @@ export function LDU<TL extends mat2, TD extends ReadonlyMat2, TU extends mat2>(
   D: TD,
   U: TU,
   a: ReadonlyMat2,
-): [TL, TD, TU] {
+): [Out<TL, mat2>, Out<TD, ReadonlyMat2>, Out<TU, mat2>] {
   L[2] = a[2] / a[0];
   U[0] = a[0];
   U[1] = a[1];
@@ -332,7 +332,7 @@ export function LDU<TL extends mat2, TD extends ReadonlyMat2, TU extends mat2>(
  * @param b the second operand
  * @returns out
  */
-export function add<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): T {
+export function add<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): Out<T, mat2> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -347,7 +347,7 @@ export function add<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): T
  * @param b the matrix to subtract
  * @returns out
  */
-export function subtract<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): T {
+export function subtract<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2): Out<T, mat2> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -392,7 +392,7 @@ export function equals(a: ReadonlyMat2, b: ReadonlyMat2): boolean {
  * @param b the scalar
  * @returns out
  */
-export function multiplyScalar<T extends mat2>(out: T, a: ReadonlyMat2, b: number): T {
+export function multiplyScalar<T extends mat2>(out: T, a: ReadonlyMat2, b: number): Out<T, mat2> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -408,7 +408,12 @@ export function multiplyScalar<T extends mat2>(out: T, a: ReadonlyMat2, b: numbe
  * @param scale the factor for `b`'s elements
  * @returns out
  */
-export function multiplyScalarAndAdd<T extends mat2>(out: T, a: ReadonlyMat2, b: ReadonlyMat2, scale: number): T {
+export function multiplyScalarAndAdd<T extends mat2>(
+  out: T,
+  a: ReadonlyMat2,
+  b: ReadonlyMat2,
+  scale: number,
+): Out<T, mat2> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;

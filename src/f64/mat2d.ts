@@ -19,7 +19,7 @@
  * @module f64/mat2d
  */
 import { nearlyEqual } from "../internal.js";
-import type { mat2d, ReadonlyMat2d, ReadonlyVec2 } from "../types.js";
+import type { mat2d, Out, ReadonlyMat2d, ReadonlyVec2 } from "../types.js";
 
 /**
  * Creates a new identity mat2d, of the array type set by `glMatrix.setMatrixArrayType`
@@ -56,7 +56,7 @@ export function clone(a: ReadonlyMat2d): Float64Array {
  * @param a the source matrix
  * @returns out
  */
-export function copy<T extends mat2d>(out: T, a: ReadonlyMat2d): T {
+export function copy<T extends mat2d>(out: T, a: ReadonlyMat2d): Out<T, mat2d> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -71,7 +71,7 @@ export function copy<T extends mat2d>(out: T, a: ReadonlyMat2d): T {
  * @param out the receiving matrix
  * @returns out
  */
-export function identity<T extends mat2d>(out: T): T {
+export function identity<T extends mat2d>(out: T): Out<T, mat2d> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -114,7 +114,15 @@ export function fromValues(a: number, b: number, c: number, d: number, tx: numbe
  * @param ty translation y (index 5)
  * @returns out
  */
-export function set<T extends mat2d>(out: T, a: number, b: number, c: number, d: number, tx: number, ty: number): T {
+export function set<T extends mat2d>(
+  out: T,
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  tx: number,
+  ty: number,
+): Out<T, mat2d> {
   out[0] = a;
   out[1] = b;
   out[2] = c;
@@ -133,7 +141,7 @@ export function set<T extends mat2d>(out: T, a: number, b: number, c: number, d:
  * @returns out, or null (out not written) if the determinant `a·d − b·c` is 0 or
  * NaN; a nearly singular matrix gives huge or non-finite entries
  */
-export function invert<T extends mat2d>(out: T, a: ReadonlyMat2d): T | null {
+export function invert<T extends mat2d>(out: T, a: ReadonlyMat2d): Out<T, mat2d> | null {
   const aa = a[0];
   const ab = a[1];
   const ac = a[2];
@@ -169,7 +177,7 @@ export function determinant(a: ReadonlyMat2d): number {
  * @param b the right operand
  * @returns out
  */
-export function multiply<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d): T {
+export function multiply<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d): Out<T, mat2d> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -199,7 +207,7 @@ export function multiply<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyM
  * @param rad the angle in radians
  * @returns out
  */
-export function rotate<T extends mat2d>(out: T, a: ReadonlyMat2d, rad: number): T {
+export function rotate<T extends mat2d>(out: T, a: ReadonlyMat2d, rad: number): Out<T, mat2d> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -225,7 +233,7 @@ export function rotate<T extends mat2d>(out: T, a: ReadonlyMat2d, rad: number): 
  * @param v the scale factors (x, y)
  * @returns out
  */
-export function scale<T extends mat2d>(out: T, a: ReadonlyMat2d, v: ReadonlyVec2): T {
+export function scale<T extends mat2d>(out: T, a: ReadonlyMat2d, v: ReadonlyVec2): Out<T, mat2d> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -251,7 +259,7 @@ export function scale<T extends mat2d>(out: T, a: ReadonlyMat2d, v: ReadonlyVec2
  * @param v the translation (x, y)
  * @returns out
  */
-export function translate<T extends mat2d>(out: T, a: ReadonlyMat2d, v: ReadonlyVec2): T {
+export function translate<T extends mat2d>(out: T, a: ReadonlyMat2d, v: ReadonlyVec2): Out<T, mat2d> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -276,7 +284,7 @@ export function translate<T extends mat2d>(out: T, a: ReadonlyMat2d, v: Readonly
  * @param rad the angle in radians
  * @returns out
  */
-export function fromRotation<T extends mat2d>(out: T, rad: number): T {
+export function fromRotation<T extends mat2d>(out: T, rad: number): Out<T, mat2d> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   out[0] = c;
@@ -295,7 +303,7 @@ export function fromRotation<T extends mat2d>(out: T, rad: number): T {
  * @param v the scale factors (x, y)
  * @returns out
  */
-export function fromScaling<T extends mat2d>(out: T, v: ReadonlyVec2): T {
+export function fromScaling<T extends mat2d>(out: T, v: ReadonlyVec2): Out<T, mat2d> {
   out[0] = v[0];
   out[1] = 0;
   out[2] = 0;
@@ -312,7 +320,7 @@ export function fromScaling<T extends mat2d>(out: T, v: ReadonlyVec2): T {
  * @param v the translation (x, y)
  * @returns out
  */
-export function fromTranslation<T extends mat2d>(out: T, v: ReadonlyVec2): T {
+export function fromTranslation<T extends mat2d>(out: T, v: ReadonlyVec2): Out<T, mat2d> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -349,7 +357,7 @@ export function frob(a: ReadonlyMat2d): number {
  * @param b the second operand
  * @returns out
  */
-export function add<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d): T {
+export function add<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d): Out<T, mat2d> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -366,7 +374,7 @@ export function add<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d)
  * @param b the matrix to subtract
  * @returns out
  */
-export function subtract<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d): T {
+export function subtract<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d): Out<T, mat2d> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -384,7 +392,7 @@ export function subtract<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyM
  * @param b the scalar
  * @returns out
  */
-export function multiplyScalar<T extends mat2d>(out: T, a: ReadonlyMat2d, b: number): T {
+export function multiplyScalar<T extends mat2d>(out: T, a: ReadonlyMat2d, b: number): Out<T, mat2d> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -402,7 +410,12 @@ export function multiplyScalar<T extends mat2d>(out: T, a: ReadonlyMat2d, b: num
  * @param scale the factor for `b`'s elements
  * @returns out
  */
-export function multiplyScalarAndAdd<T extends mat2d>(out: T, a: ReadonlyMat2d, b: ReadonlyMat2d, scale: number): T {
+export function multiplyScalarAndAdd<T extends mat2d>(
+  out: T,
+  a: ReadonlyMat2d,
+  b: ReadonlyMat2d,
+  scale: number,
+): Out<T, mat2d> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;

@@ -20,7 +20,7 @@
  * @module f64/mat3
  */
 import { nearlyEqual } from "../internal.js";
-import type { mat3, ReadonlyMat2d, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec2 } from "../types.js";
+import type { mat3, Out, ReadonlyMat2d, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec2 } from "../types.js";
 
 /**
  * Creates a new identity mat3, of the array type set by `glMatrix.setMatrixArrayType`
@@ -43,7 +43,7 @@ export function create(): Float64Array {
  * @param a the source 4×4 matrix
  * @returns out
  */
-export function fromMat4<T extends mat3>(out: T, a: ReadonlyMat4): T {
+export function fromMat4<T extends mat3>(out: T, a: ReadonlyMat4): Out<T, mat3> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -82,7 +82,7 @@ export function clone(a: ReadonlyMat3): Float64Array {
  * @param a the source matrix
  * @returns out
  */
-export function copy<T extends mat3>(out: T, a: ReadonlyMat3): T {
+export function copy<T extends mat3>(out: T, a: ReadonlyMat3): Out<T, mat3> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -158,7 +158,7 @@ export function set<T extends mat3>(
   m20: number,
   m21: number,
   m22: number,
-): T {
+): Out<T, mat3> {
   out[0] = m00;
   out[1] = m01;
   out[2] = m02;
@@ -176,7 +176,7 @@ export function set<T extends mat3>(
  * @param out the receiving matrix
  * @returns out
  */
-export function identity<T extends mat3>(out: T): T {
+export function identity<T extends mat3>(out: T): Out<T, mat3> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -196,7 +196,7 @@ export function identity<T extends mat3>(out: T): T {
  * @param a the source matrix
  * @returns out
  */
-export function transpose<T extends mat3>(out: T, a: ReadonlyMat3): T {
+export function transpose<T extends mat3>(out: T, a: ReadonlyMat3): Out<T, mat3> {
   if (out === a) {
     const a01 = a[1];
     const a02 = a[2];
@@ -228,7 +228,7 @@ export function transpose<T extends mat3>(out: T, a: ReadonlyMat3): T {
  * @returns out, or null (out not written) if the determinant is 0 or NaN; a nearly
  * singular matrix gives huge or non-finite entries
  */
-export function invert<T extends mat3>(out: T, a: ReadonlyMat3): T | null {
+export function invert<T extends mat3>(out: T, a: ReadonlyMat3): Out<T, mat3> | null {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -263,7 +263,7 @@ export function invert<T extends mat3>(out: T, a: ReadonlyMat3): T | null {
  * @param a the source matrix
  * @returns out
  */
-export function adjoint<T extends mat3>(out: T, a: ReadonlyMat3): T {
+export function adjoint<T extends mat3>(out: T, a: ReadonlyMat3): Out<T, mat3> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -311,7 +311,7 @@ export function determinant(a: ReadonlyMat3): number {
  * @param b the right operand
  * @returns out
  */
-export function multiply<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): T {
+export function multiply<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): Out<T, mat3> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -350,7 +350,7 @@ export function multiply<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat
  * @param v the translation (x, y)
  * @returns out
  */
-export function translate<T extends mat3>(out: T, a: ReadonlyMat3, v: ReadonlyVec2): T {
+export function translate<T extends mat3>(out: T, a: ReadonlyMat3, v: ReadonlyVec2): Out<T, mat3> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -382,7 +382,7 @@ export function translate<T extends mat3>(out: T, a: ReadonlyMat3, v: ReadonlyVe
  * @param rad the angle in radians
  * @returns out
  */
-export function rotate<T extends mat3>(out: T, a: ReadonlyMat3, rad: number): T {
+export function rotate<T extends mat3>(out: T, a: ReadonlyMat3, rad: number): Out<T, mat3> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -414,7 +414,7 @@ export function rotate<T extends mat3>(out: T, a: ReadonlyMat3, rad: number): T 
  * @param v the scale factors (x, y)
  * @returns out
  */
-export function scale<T extends mat3>(out: T, a: ReadonlyMat3, v: ReadonlyVec2): T {
+export function scale<T extends mat3>(out: T, a: ReadonlyMat3, v: ReadonlyVec2): Out<T, mat3> {
   const x = v[0];
   const y = v[1];
   out[0] = x * a[0];
@@ -436,7 +436,7 @@ export function scale<T extends mat3>(out: T, a: ReadonlyMat3, v: ReadonlyVec2):
  * @param v the translation (x, y)
  * @returns out
  */
-export function fromTranslation<T extends mat3>(out: T, v: ReadonlyVec2): T {
+export function fromTranslation<T extends mat3>(out: T, v: ReadonlyVec2): Out<T, mat3> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -456,7 +456,7 @@ export function fromTranslation<T extends mat3>(out: T, v: ReadonlyVec2): T {
  * @param rad the angle in radians
  * @returns out
  */
-export function fromRotation<T extends mat3>(out: T, rad: number): T {
+export function fromRotation<T extends mat3>(out: T, rad: number): Out<T, mat3> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   out[0] = c;
@@ -478,7 +478,7 @@ export function fromRotation<T extends mat3>(out: T, rad: number): T {
  * @param v the scale factors (x, y)
  * @returns out
  */
-export function fromScaling<T extends mat3>(out: T, v: ReadonlyVec2): T {
+export function fromScaling<T extends mat3>(out: T, v: ReadonlyVec2): Out<T, mat3> {
   out[0] = v[0];
   out[1] = 0;
   out[2] = 0;
@@ -498,7 +498,7 @@ export function fromScaling<T extends mat3>(out: T, v: ReadonlyVec2): T {
  * @param a the 2×3 matrix
  * @returns out
  */
-export function fromMat2d<T extends mat3>(out: T, a: ReadonlyMat2d): T {
+export function fromMat2d<T extends mat3>(out: T, a: ReadonlyMat2d): Out<T, mat3> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = 0;
@@ -519,7 +519,7 @@ export function fromMat2d<T extends mat3>(out: T, a: ReadonlyMat2d): T {
  * @param q the quaternion, scalar part last
  * @returns out
  */
-export function fromQuat<T extends mat3>(out: T, q: ReadonlyQuat): T {
+export function fromQuat<T extends mat3>(out: T, q: ReadonlyQuat): Out<T, mat3> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -560,7 +560,7 @@ export function fromQuat<T extends mat3>(out: T, q: ReadonlyQuat): T {
  * is `T`, not `T | null`, because gl-matrix 3.4.4 declares it so and code typed
  * against gl-matrix must compile unchanged: check for null yourself.
  */
-export function normalFromMat4<T extends mat3>(out: T, a: ReadonlyMat4): T {
+export function normalFromMat4<T extends mat3>(out: T, a: ReadonlyMat4): Out<T, mat3> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -613,7 +613,7 @@ export function normalFromMat4<T extends mat3>(out: T, a: ReadonlyMat4): T {
  * @param height height of the drawing area
  * @returns out; a zero width or height gives ±Infinity in that entry
  */
-export function projection<T extends mat3>(out: T, width: number, height: number): T {
+export function projection<T extends mat3>(out: T, width: number, height: number): Out<T, mat3> {
   out[0] = 2 / width;
   out[1] = 0;
   out[2] = 0;
@@ -662,7 +662,7 @@ export function frob(a: ReadonlyMat3): number {
  * @param b the second operand
  * @returns out
  */
-export function add<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): T {
+export function add<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): Out<T, mat3> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -682,7 +682,7 @@ export function add<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): T
  * @param b the matrix to subtract
  * @returns out
  */
-export function subtract<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): T {
+export function subtract<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3): Out<T, mat3> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -702,7 +702,7 @@ export function subtract<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat
  * @param b the scalar
  * @returns out
  */
-export function multiplyScalar<T extends mat3>(out: T, a: ReadonlyMat3, b: number): T {
+export function multiplyScalar<T extends mat3>(out: T, a: ReadonlyMat3, b: number): Out<T, mat3> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -723,7 +723,12 @@ export function multiplyScalar<T extends mat3>(out: T, a: ReadonlyMat3, b: numbe
  * @param scale the factor for `b`'s elements
  * @returns out
  */
-export function multiplyScalarAndAdd<T extends mat3>(out: T, a: ReadonlyMat3, b: ReadonlyMat3, scale: number): T {
+export function multiplyScalarAndAdd<T extends mat3>(
+  out: T,
+  a: ReadonlyMat3,
+  b: ReadonlyMat3,
+  scale: number,
+): Out<T, mat3> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;

@@ -20,7 +20,7 @@
  */
 import { EPSILON } from "../common.js";
 import { nearlyEqual } from "../internal.js";
-import type { mat4, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec3, vec3 } from "../types.js";
+import type { mat4, Out, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec3, vec3 } from "../types.js";
 
 /** Field of view of `perspectiveFromFieldOfView`, each half-angle in degrees from the view axis. */
 export interface FieldOfView {
@@ -79,7 +79,7 @@ export function clone(a: ReadonlyMat4): Float64Array {
  * @param a the source matrix
  * @returns out
  */
-export function copy<T extends mat4>(out: T, a: ReadonlyMat4): T {
+export function copy<T extends mat4>(out: T, a: ReadonlyMat4): Out<T, mat4> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -197,7 +197,7 @@ export function set<T extends mat4>(
   m31: number,
   m32: number,
   m33: number,
-): T {
+): Out<T, mat4> {
   out[0] = m00;
   out[1] = m01;
   out[2] = m02;
@@ -222,7 +222,7 @@ export function set<T extends mat4>(
  * @param out the receiving matrix
  * @returns out
  */
-export function identity<T extends mat4>(out: T): T {
+export function identity<T extends mat4>(out: T): Out<T, mat4> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -248,7 +248,7 @@ export function identity<T extends mat4>(out: T): T {
  * @param a the source matrix
  * @returns out
  */
-export function transpose<T extends mat4>(out: T, a: ReadonlyMat4): T {
+export function transpose<T extends mat4>(out: T, a: ReadonlyMat4): Out<T, mat4> {
   // gl-matrix's two paths: copying element by element keeps nothing live (12 locals spill)
   if (out === a) {
     const a01 = a[1];
@@ -297,7 +297,7 @@ export function transpose<T extends mat4>(out: T, a: ReadonlyMat4): T {
  * @returns out, or null (out untouched) if the determinant is exactly 0 or NaN;
  *   a nearly singular matrix gives huge or non-finite entries
  */
-export function invert<T extends mat4>(out: T, a: ReadonlyMat4): T | null {
+export function invert<T extends mat4>(out: T, a: ReadonlyMat4): Out<T, mat4> | null {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -355,7 +355,7 @@ export function invert<T extends mat4>(out: T, a: ReadonlyMat4): T | null {
  * @param a the source matrix
  * @returns out
  */
-export function adjoint<T extends mat4>(out: T, a: ReadonlyMat4): T {
+export function adjoint<T extends mat4>(out: T, a: ReadonlyMat4): Out<T, mat4> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -446,7 +446,7 @@ export function determinant(a: ReadonlyMat4): number {
  * @param b the right operand
  * @returns out
  */
-export function multiply<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): T {
+export function multiply<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): Out<T, mat4> {
   const a00 = a[0];
   const a01 = a[1];
   const a02 = a[2];
@@ -507,7 +507,7 @@ export function multiply<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat
  * @param v the translation vector
  * @returns out
  */
-export function translate<T extends mat4>(out: T, a: ReadonlyMat4, v: ReadonlyVec3): T {
+export function translate<T extends mat4>(out: T, a: ReadonlyMat4, v: ReadonlyVec3): Out<T, mat4> {
   const x = v[0];
   const y = v[1];
   const z = v[2];
@@ -553,7 +553,7 @@ export function translate<T extends mat4>(out: T, a: ReadonlyMat4, v: ReadonlyVe
  * @param v the scale factors along x, y, z
  * @returns out
  */
-export function scale<T extends mat4>(out: T, a: ReadonlyMat4, v: ReadonlyVec3): T {
+export function scale<T extends mat4>(out: T, a: ReadonlyMat4, v: ReadonlyVec3): Out<T, mat4> {
   const x = v[0];
   const y = v[1];
   const z = v[2];
@@ -586,8 +586,8 @@ export function scale<T extends mat4>(out: T, a: ReadonlyMat4, v: ReadonlyVec3):
  * @returns out, or null (out untouched) if `|axis| < EPSILON` (1e-6); the declared
  *   type is gl-matrix's (`out`), so code typed against gl-matrix compiles unchanged
  */
-export function rotate<T extends mat4>(out: T, a: ReadonlyMat4, rad: number, axis: ReadonlyVec3): T;
-export function rotate<T extends mat4>(out: T, a: ReadonlyMat4, rad: number, axis: ReadonlyVec3): T | null {
+export function rotate<T extends mat4>(out: T, a: ReadonlyMat4, rad: number, axis: ReadonlyVec3): Out<T, mat4>;
+export function rotate<T extends mat4>(out: T, a: ReadonlyMat4, rad: number, axis: ReadonlyVec3): Out<T, mat4> | null {
   let x = axis[0];
   let y = axis[1];
   let z = axis[2];
@@ -649,7 +649,7 @@ export function rotate<T extends mat4>(out: T, a: ReadonlyMat4, rad: number, axi
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateX<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): T {
+export function rotateX<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): Out<T, mat4> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   const a10 = a[4];
@@ -688,7 +688,7 @@ export function rotateX<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): T
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateY<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): T {
+export function rotateY<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): Out<T, mat4> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   const a00 = a[0];
@@ -727,7 +727,7 @@ export function rotateY<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): T
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateZ<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): T {
+export function rotateZ<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): Out<T, mat4> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   const a00 = a[0];
@@ -766,7 +766,7 @@ export function rotateZ<T extends mat4>(out: T, a: ReadonlyMat4, rad: number): T
  * @param v the translation vector
  * @returns out
  */
-export function fromTranslation<T extends mat4>(out: T, v: ReadonlyVec3): T {
+export function fromTranslation<T extends mat4>(out: T, v: ReadonlyVec3): Out<T, mat4> {
   out[0] = 1;
   out[1] = 0;
   out[2] = 0;
@@ -792,7 +792,7 @@ export function fromTranslation<T extends mat4>(out: T, v: ReadonlyVec3): T {
  * @param v the scale factors along x, y, z
  * @returns out
  */
-export function fromScaling<T extends mat4>(out: T, v: ReadonlyVec3): T {
+export function fromScaling<T extends mat4>(out: T, v: ReadonlyVec3): Out<T, mat4> {
   out[0] = v[0];
   out[1] = 0;
   out[2] = 0;
@@ -821,8 +821,8 @@ export function fromScaling<T extends mat4>(out: T, v: ReadonlyVec3): T {
  * @returns out, or null (out untouched) if `|axis| < EPSILON` (1e-6); the declared
  *   type is gl-matrix's (`out`), so code typed against gl-matrix compiles unchanged
  */
-export function fromRotation<T extends mat4>(out: T, rad: number, axis: ReadonlyVec3): T;
-export function fromRotation<T extends mat4>(out: T, rad: number, axis: ReadonlyVec3): T | null {
+export function fromRotation<T extends mat4>(out: T, rad: number, axis: ReadonlyVec3): Out<T, mat4>;
+export function fromRotation<T extends mat4>(out: T, rad: number, axis: ReadonlyVec3): Out<T, mat4> | null {
   let x = axis[0];
   let y = axis[1];
   let z = axis[2];
@@ -860,7 +860,7 @@ export function fromRotation<T extends mat4>(out: T, rad: number, axis: Readonly
  * @param rad the angle in radians
  * @returns out
  */
-export function fromXRotation<T extends mat4>(out: T, rad: number): T {
+export function fromXRotation<T extends mat4>(out: T, rad: number): Out<T, mat4> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   out[0] = 1;
@@ -888,7 +888,7 @@ export function fromXRotation<T extends mat4>(out: T, rad: number): T {
  * @param rad the angle in radians
  * @returns out
  */
-export function fromYRotation<T extends mat4>(out: T, rad: number): T {
+export function fromYRotation<T extends mat4>(out: T, rad: number): Out<T, mat4> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   out[0] = c;
@@ -916,7 +916,7 @@ export function fromYRotation<T extends mat4>(out: T, rad: number): T {
  * @param rad the angle in radians
  * @returns out
  */
-export function fromZRotation<T extends mat4>(out: T, rad: number): T {
+export function fromZRotation<T extends mat4>(out: T, rad: number): Out<T, mat4> {
   const s = Math.sin(rad);
   const c = Math.cos(rad);
   out[0] = c;
@@ -947,7 +947,7 @@ export function fromZRotation<T extends mat4>(out: T, rad: number): T {
  * @param v the translation vector
  * @returns out
  */
-export function fromRotationTranslation<T extends mat4>(out: T, q: ReadonlyQuat, v: ReadonlyVec3): T {
+export function fromRotationTranslation<T extends mat4>(out: T, q: ReadonlyQuat, v: ReadonlyVec3): Out<T, mat4> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -994,7 +994,7 @@ export function fromRotationTranslation<T extends mat4>(out: T, q: ReadonlyQuat,
  * @param a the dual quaternion
  * @returns out
  */
-export function fromQuat2<T extends mat4>(out: T, a: ReadonlyQuat2): T {
+export function fromQuat2<T extends mat4>(out: T, a: ReadonlyQuat2): Out<T, mat4> {
   const bx = -a[0];
   const by = -a[1];
   const bz = -a[2];
@@ -1053,7 +1053,7 @@ export function fromQuat2<T extends mat4>(out: T, a: ReadonlyQuat2): T {
  * @param mat the matrix to read
  * @returns out
  */
-export function getTranslation<T extends vec3>(out: T, mat: ReadonlyMat4): T {
+export function getTranslation<T extends vec3>(out: T, mat: ReadonlyMat4): Out<T, vec3> {
   out[0] = mat[12];
   out[1] = mat[13];
   out[2] = mat[14];
@@ -1068,7 +1068,7 @@ export function getTranslation<T extends vec3>(out: T, mat: ReadonlyMat4): T {
  * @param mat the matrix to read
  * @returns out
  */
-export function getScaling<T extends vec3>(out: T, mat: ReadonlyMat4): T {
+export function getScaling<T extends vec3>(out: T, mat: ReadonlyMat4): Out<T, vec3> {
   const m11 = mat[0];
   const m12 = mat[1];
   const m13 = mat[2];
@@ -1100,7 +1100,7 @@ export function getScaling<T extends vec3>(out: T, mat: ReadonlyMat4): T {
  * @returns out; a zero column or a sheared/projective matrix gives NaN or a
  *   non-unit quaternion
  */
-export function getRotation<T extends quat>(out: T, mat: ReadonlyMat4): T {
+export function getRotation<T extends quat>(out: T, mat: ReadonlyMat4): Out<T, quat> {
   const m11 = mat[0];
   const m12 = mat[1];
   const m13 = mat[2];
@@ -1171,7 +1171,7 @@ export function getRotation<T extends quat>(out: T, mat: ReadonlyMat4): T {
  * @param mat the matrix to decompose
  * @returns out_r; a zero scale gives NaN in the rotation
  */
-export function decompose<T extends quat>(out_r: T, out_t: vec3, out_s: vec3, mat: ReadonlyMat4): T {
+export function decompose<T extends quat>(out_r: T, out_t: vec3, out_s: vec3, mat: ReadonlyMat4): Out<T, quat> {
   out_t[0] = mat[12];
   out_t[1] = mat[13];
   out_t[2] = mat[14];
@@ -1246,7 +1246,7 @@ export function fromRotationTranslationScale<T extends mat4>(
   q: ReadonlyQuat,
   v: ReadonlyVec3,
   s: ReadonlyVec3,
-): T {
+): Out<T, mat4> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -1302,7 +1302,7 @@ export function fromRotationTranslationScaleOrigin<T extends mat4>(
   v: ReadonlyVec3,
   s: ReadonlyVec3,
   o: ReadonlyVec3,
-): T {
+): Out<T, mat4> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -1360,7 +1360,7 @@ export function fromRotationTranslationScaleOrigin<T extends mat4>(
  * @param q the quaternion [x, y, z, w]
  * @returns out
  */
-export function fromQuat<T extends mat4>(out: T, q: ReadonlyQuat): T {
+export function fromQuat<T extends mat4>(out: T, q: ReadonlyQuat): Out<T, mat4> {
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -1420,7 +1420,7 @@ export function frustum<T extends mat4>(
   top: number,
   near: number,
   far: number,
-): T {
+): Out<T, mat4> {
   const rl = 1 / (right - left);
   const tb = 1 / (top - bottom);
   out[0] = near * 2 * rl;
@@ -1465,7 +1465,7 @@ export function perspectiveNO<T extends mat4>(
   aspect: number,
   near: number,
   far?: number | null,
-): T {
+): Out<T, mat4> {
   const f = 1.0 / Math.tan(fovy / 2);
   out[0] = f / aspect;
   out[1] = 0;
@@ -1512,7 +1512,7 @@ export function perspectiveZO<T extends mat4>(
   aspect: number,
   near: number,
   far?: number | null,
-): T {
+): Out<T, mat4> {
   const f = 1.0 / Math.tan(fovy / 2);
   out[0] = f / aspect;
   out[1] = 0;
@@ -1548,7 +1548,12 @@ export function perspectiveZO<T extends mat4>(
  * @param far distance to the far plane (finite: Infinity gives NaN, as in gl-matrix)
  * @returns out; opposite angles that cancel (`left = −right`) give ±Infinity or NaN entries
  */
-export function perspectiveFromFieldOfView<T extends mat4>(out: T, fov: FieldOfView, near: number, far: number): T {
+export function perspectiveFromFieldOfView<T extends mat4>(
+  out: T,
+  fov: FieldOfView,
+  near: number,
+  far: number,
+): Out<T, mat4> {
   const upTan = Math.tan((fov.upDegrees * Math.PI) / 180.0);
   const downTan = Math.tan((fov.downDegrees * Math.PI) / 180.0);
   const leftTan = Math.tan((fov.leftDegrees * Math.PI) / 180.0);
@@ -1599,7 +1604,7 @@ export function orthoNO<T extends mat4>(
   top: number,
   near: number,
   far: number,
-): T {
+): Out<T, mat4> {
   const lr = 1 / (left - right);
   const bt = 1 / (bottom - top);
   const nf = 1 / (near - far);
@@ -1646,7 +1651,7 @@ export function orthoZO<T extends mat4>(
   top: number,
   near: number,
   far: number,
-): T {
+): Out<T, mat4> {
   const lr = 1 / (left - right);
   const bt = 1 / (bottom - top);
   const nf = 1 / (near - far);
@@ -1679,7 +1684,12 @@ export function orthoZO<T extends mat4>(
  * @returns out; `eye` within EPSILON (1e-6) of `center` on every axis gives the
  *   identity; `up` parallel to the view direction gives zero x and y axes
  */
-export function lookAt<T extends mat4>(out: T, eye: ReadonlyVec3, center: ReadonlyVec3, up: ReadonlyVec3): T {
+export function lookAt<T extends mat4>(
+  out: T,
+  eye: ReadonlyVec3,
+  center: ReadonlyVec3,
+  up: ReadonlyVec3,
+): Out<T, mat4> {
   const eyex = eye[0];
   const eyey = eye[1];
   const eyez = eye[2];
@@ -1760,7 +1770,12 @@ export function lookAt<T extends mat4>(out: T, eye: ReadonlyVec3, center: Readon
  *   (no identity fallback, unlike `lookAt`), and `up` parallel to the view
  *   direction gives zero x and y axes
  */
-export function targetTo<T extends mat4>(out: T, eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3): T {
+export function targetTo<T extends mat4>(
+  out: T,
+  eye: ReadonlyVec3,
+  target: ReadonlyVec3,
+  up: ReadonlyVec3,
+): Out<T, mat4> {
   const eyex = eye[0];
   const eyey = eye[1];
   const eyez = eye[2];
@@ -1848,7 +1863,7 @@ export function frob(a: ReadonlyMat4): number {
  * @param b the second operand
  * @returns out
  */
-export function add<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): T {
+export function add<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): Out<T, mat4> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -1875,7 +1890,7 @@ export function add<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): T
  * @param b the operand to subtract
  * @returns out
  */
-export function subtract<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): T {
+export function subtract<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4): Out<T, mat4> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -1902,7 +1917,7 @@ export function subtract<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat
  * @param b the factor
  * @returns out
  */
-export function multiplyScalar<T extends mat4>(out: T, a: ReadonlyMat4, b: number): T {
+export function multiplyScalar<T extends mat4>(out: T, a: ReadonlyMat4, b: number): Out<T, mat4> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -1930,7 +1945,12 @@ export function multiplyScalar<T extends mat4>(out: T, a: ReadonlyMat4, b: numbe
  * @param scale the factor for `b`
  * @returns out
  */
-export function multiplyScalarAndAdd<T extends mat4>(out: T, a: ReadonlyMat4, b: ReadonlyMat4, scale: number): T {
+export function multiplyScalarAndAdd<T extends mat4>(
+  out: T,
+  a: ReadonlyMat4,
+  b: ReadonlyMat4,
+  scale: number,
+): Out<T, mat4> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;

@@ -16,7 +16,7 @@
  * @module f64/quat
  */
 import * as glMatrix from "../common.js";
-import type { quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { Out, quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import * as vec4 from "./vec4.js";
 
 /**
@@ -34,7 +34,7 @@ export function create(): Float64Array {
  * @param out the receiving quaternion
  * @returns out
  */
-export function identity<T extends quat>(out: T): T {
+export function identity<T extends quat>(out: T): Out<T, quat> {
   out[0] = 0;
   out[1] = 0;
   out[2] = 0;
@@ -50,7 +50,7 @@ export function identity<T extends quat>(out: T): T {
  * @param rad the angle in radians
  * @returns out
  */
-export function setAxisAngle<T extends quat>(out: T, axis: ReadonlyVec3, rad: number): T {
+export function setAxisAngle<T extends quat>(out: T, axis: ReadonlyVec3, rad: number): Out<T, quat> {
   rad = rad * 0.5;
   const s = Math.sin(rad);
   out[0] = s * axis[0];
@@ -115,7 +115,7 @@ export function getAngle(a: ReadonlyQuat, b: ReadonlyQuat): number {
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T {
+export function multiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -138,7 +138,7 @@ export function multiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQua
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateX<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T {
+export function rotateX<T extends quat>(out: T, a: ReadonlyQuat, rad: number): Out<T, quat> {
   rad *= 0.5;
   const ax = a[0];
   const ay = a[1];
@@ -160,7 +160,7 @@ export function rotateX<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateY<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T {
+export function rotateY<T extends quat>(out: T, a: ReadonlyQuat, rad: number): Out<T, quat> {
   rad *= 0.5;
   const ax = a[0];
   const ay = a[1];
@@ -182,7 +182,7 @@ export function rotateY<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateZ<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T {
+export function rotateZ<T extends quat>(out: T, a: ReadonlyQuat, rad: number): Out<T, quat> {
   rad *= 0.5;
   const ax = a[0];
   const ay = a[1];
@@ -204,7 +204,7 @@ export function rotateZ<T extends quat>(out: T, a: ReadonlyQuat, rad: number): T
  * @param a the quaternion whose x, y, z are used
  * @returns out
  */
-export function calculateW<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function calculateW<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -222,7 +222,7 @@ export function calculateW<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param a the quaternion to exponentiate
  * @returns out
  */
-export function exp<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function exp<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -244,7 +244,7 @@ export function exp<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param a the quaternion to take the logarithm of
  * @returns out
  */
-export function ln<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function ln<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -266,7 +266,7 @@ export function ln<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param b the exponent
  * @returns out
  */
-export function pow<T extends quat>(out: T, a: ReadonlyQuat, b: number): T {
+export function pow<T extends quat>(out: T, a: ReadonlyQuat, b: number): Out<T, quat> {
   ln(out, a);
   vec4.scale(out, out, b);
   exp(out, out);
@@ -283,7 +283,7 @@ export function pow<T extends quat>(out: T, a: ReadonlyQuat, b: number): T {
  * @param t interpolation amount, usually in [0, 1]
  * @returns out
  */
-export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
+export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -325,7 +325,7 @@ export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, 
  * @param out the receiving quaternion
  * @returns out
  */
-export function random<T extends quat>(out: T): T {
+export function random<T extends quat>(out: T): Out<T, quat> {
   const u1 = glMatrix.RANDOM();
   const u2 = glMatrix.RANDOM();
   const u3 = glMatrix.RANDOM();
@@ -344,7 +344,7 @@ export function random<T extends quat>(out: T): T {
  * @param a the quaternion to invert
  * @returns out
  */
-export function invert<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function invert<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -364,7 +364,7 @@ export function invert<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param a the quaternion to conjugate
  * @returns out
  */
-export function conjugate<T extends quat>(out: T, a: ReadonlyQuat): T {
+export function conjugate<T extends quat>(out: T, a: ReadonlyQuat): Out<T, quat> {
   out[0] = -a[0];
   out[1] = -a[1];
   out[2] = -a[2];
@@ -380,7 +380,7 @@ export function conjugate<T extends quat>(out: T, a: ReadonlyQuat): T {
  * @param m the rotation matrix, column-major
  * @returns out
  */
-export function fromMat3<T extends quat>(out: T, m: ReadonlyMat3): T {
+export function fromMat3<T extends quat>(out: T, m: ReadonlyMat3): Out<T, quat> {
   const fTrace = m[0] + m[4] + m[8];
   let fRoot: number;
   if (fTrace > 0.0) {
@@ -428,7 +428,7 @@ export function fromEuler<T extends quat>(
   y: number,
   z: number,
   order: "xyz" | "xzy" | "yxz" | "yzx" | "zxy" | "zyx" = glMatrix.ANGLE_ORDER,
-): T {
+): Out<T, quat> {
   const halfToRad = 0.008726646259971648; // Math.PI / 360, the same double
   x *= halfToRad;
   z *= halfToRad;
@@ -590,7 +590,7 @@ export function equals(a: ReadonlyQuat, b: ReadonlyQuat): boolean {
  * @param b the destination unit vector
  * @returns out
  */
-export function rotationTo<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function rotationTo<T extends quat>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, quat> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -670,7 +670,7 @@ export function sqlerp<T extends quat>(
   c: ReadonlyQuat,
   d: ReadonlyQuat,
   t: number,
-): T {
+): Out<T, quat> {
   // p = slerp(a, d, t), stored as float64
   const ax = a[0];
   const ay = a[1];
@@ -769,7 +769,12 @@ let axesMatrix: Float64Array | undefined;
  * @param up the local "up" direction
  * @returns out
  */
-export function setAxes<T extends quat>(out: T, view: ReadonlyVec3, right: ReadonlyVec3, up: ReadonlyVec3): T {
+export function setAxes<T extends quat>(
+  out: T,
+  view: ReadonlyVec3,
+  right: ReadonlyVec3,
+  up: ReadonlyVec3,
+): Out<T, quat> {
   let m = axesMatrix;
   if (m === undefined) {
     m = new Float64Array(9);

@@ -17,7 +17,16 @@
  */
 import * as glMatrix from "../common.js";
 import { nearlyEqual } from "../internal.js";
-import type { quat as Quat, quat2, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec3, vec3 } from "../types.js";
+import type {
+  Out,
+  quat as Quat,
+  quat2,
+  ReadonlyMat4,
+  ReadonlyQuat,
+  ReadonlyQuat2,
+  ReadonlyVec3,
+  vec3,
+} from "../types.js";
 import * as mat4 from "./mat4.js";
 import * as quat from "./quat.js";
 
@@ -127,7 +136,7 @@ export function fromRotationTranslationValues(
  * @param t the translation
  * @returns out
  */
-export function fromRotationTranslation<T extends quat2>(out: T, q: ReadonlyQuat, t: ReadonlyVec3): T {
+export function fromRotationTranslation<T extends quat2>(out: T, q: ReadonlyQuat, t: ReadonlyVec3): Out<T, quat2> {
   const ax = t[0] * 0.5;
   const ay = t[1] * 0.5;
   const az = t[2] * 0.5;
@@ -152,7 +161,7 @@ export function fromRotationTranslation<T extends quat2>(out: T, q: ReadonlyQuat
  * @param t the translation
  * @returns out
  */
-export function fromTranslation<T extends quat2>(out: T, t: ReadonlyVec3): T {
+export function fromTranslation<T extends quat2>(out: T, t: ReadonlyVec3): Out<T, quat2> {
   out[0] = 0;
   out[1] = 0;
   out[2] = 0;
@@ -170,7 +179,7 @@ export function fromTranslation<T extends quat2>(out: T, t: ReadonlyVec3): T {
  * @param q the rotation, expected unit length
  * @returns out
  */
-export function fromRotation<T extends quat2>(out: T, q: ReadonlyQuat): T {
+export function fromRotation<T extends quat2>(out: T, q: ReadonlyQuat): Out<T, quat2> {
   out[0] = q[0];
   out[1] = q[1];
   out[2] = q[2];
@@ -196,7 +205,7 @@ let rotation64: Float64Array | undefined;
  * @param a the matrix, column-major
  * @returns out
  */
-export function fromMat4<T extends quat2>(out: T, a: ReadonlyMat4): T {
+export function fromMat4<T extends quat2>(out: T, a: ReadonlyMat4): Out<T, quat2> {
   const tx = a[12];
   const ty = a[13];
   const tz = a[14];
@@ -227,7 +236,7 @@ export function fromMat4<T extends quat2>(out: T, a: ReadonlyMat4): T {
  * @param a the source dual quaternion
  * @returns out
  */
-export function copy<T extends quat2>(out: T, a: ReadonlyQuat2): T {
+export function copy<T extends quat2>(out: T, a: ReadonlyQuat2): Out<T, quat2> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -244,7 +253,7 @@ export function copy<T extends quat2>(out: T, a: ReadonlyQuat2): T {
  * @param out the receiving dual quaternion
  * @returns out
  */
-export function identity<T extends quat2>(out: T): T {
+export function identity<T extends quat2>(out: T): Out<T, quat2> {
   out[0] = 0;
   out[1] = 0;
   out[2] = 0;
@@ -279,7 +288,7 @@ export function set<T extends quat2>(
   y2: number,
   z2: number,
   w2: number,
-): T {
+): Out<T, quat2> {
   out[0] = x1;
   out[1] = y1;
   out[2] = z1;
@@ -300,7 +309,7 @@ export const getReal = quat.copy;
  * @param a the dual quaternion
  * @returns out
  */
-export function getDual<T extends Quat>(out: T, a: ReadonlyQuat2): T {
+export function getDual<T extends Quat>(out: T, a: ReadonlyQuat2): Out<T, Quat> {
   out[0] = a[4];
   out[1] = a[5];
   out[2] = a[6];
@@ -317,7 +326,7 @@ export const setReal = quat.copy;
  * @param q the new dual part
  * @returns out
  */
-export function setDual<T extends quat2>(out: T, q: ReadonlyQuat): T {
+export function setDual<T extends quat2>(out: T, q: ReadonlyQuat): Out<T, quat2> {
   out[4] = q[0];
   out[5] = q[1];
   out[6] = q[2];
@@ -332,7 +341,7 @@ export function setDual<T extends quat2>(out: T, q: ReadonlyQuat): T {
  * @param a the dual quaternion, expected normalized
  * @returns out
  */
-export function getTranslation<T extends vec3>(out: T, a: ReadonlyQuat2): T {
+export function getTranslation<T extends vec3>(out: T, a: ReadonlyQuat2): Out<T, vec3> {
   const ax = a[4];
   const ay = a[5];
   const az = a[6];
@@ -354,7 +363,7 @@ export function getTranslation<T extends vec3>(out: T, a: ReadonlyQuat2): T {
  * @param v the translation
  * @returns out
  */
-export function translate<T extends quat2>(out: T, a: ReadonlyQuat2, v: ReadonlyVec3): T {
+export function translate<T extends quat2>(out: T, a: ReadonlyQuat2, v: ReadonlyVec3): Out<T, quat2> {
   const ax1 = a[0];
   const ay1 = a[1];
   const az1 = a[2];
@@ -385,7 +394,7 @@ export function translate<T extends quat2>(out: T, a: ReadonlyQuat2, v: Readonly
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateX<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number): T {
+export function rotateX<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number): Out<T, quat2> {
   let bx = -a[0];
   let by = -a[1];
   let bz = -a[2];
@@ -418,7 +427,7 @@ export function rotateX<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number):
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateY<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number): T {
+export function rotateY<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number): Out<T, quat2> {
   let bx = -a[0];
   let by = -a[1];
   let bz = -a[2];
@@ -451,7 +460,7 @@ export function rotateY<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number):
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateZ<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number): T {
+export function rotateZ<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number): Out<T, quat2> {
   let bx = -a[0];
   let by = -a[1];
   let bz = -a[2];
@@ -484,7 +493,7 @@ export function rotateZ<T extends quat2>(out: T, a: ReadonlyQuat2, rad: number):
  * @param q the rotation, expected unit length
  * @returns out
  */
-export function rotateByQuatAppend<T extends quat2>(out: T, a: ReadonlyQuat2, q: ReadonlyQuat): T {
+export function rotateByQuatAppend<T extends quat2>(out: T, a: ReadonlyQuat2, q: ReadonlyQuat): Out<T, quat2> {
   const qx = q[0];
   const qy = q[1];
   const qz = q[2];
@@ -520,7 +529,7 @@ export function rotateByQuatAppend<T extends quat2>(out: T, a: ReadonlyQuat2, q:
  * @param a the dual quaternion to rotate
  * @returns out
  */
-export function rotateByQuatPrepend<T extends quat2>(out: T, q: ReadonlyQuat, a: ReadonlyQuat2): T {
+export function rotateByQuatPrepend<T extends quat2>(out: T, q: ReadonlyQuat, a: ReadonlyQuat2): Out<T, quat2> {
   const qx = q[0];
   const qy = q[1];
   const qz = q[2];
@@ -557,7 +566,12 @@ export function rotateByQuatPrepend<T extends quat2>(out: T, q: ReadonlyQuat, a:
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateAroundAxis<T extends quat2>(out: T, a: ReadonlyQuat2, axis: ReadonlyVec3, rad: number): T {
+export function rotateAroundAxis<T extends quat2>(
+  out: T,
+  a: ReadonlyQuat2,
+  axis: ReadonlyVec3,
+  rad: number,
+): Out<T, quat2> {
   if (Math.abs(rad) < glMatrix.EPSILON) {
     return copy(out, a);
   }
@@ -594,7 +608,7 @@ export function rotateAroundAxis<T extends quat2>(out: T, a: ReadonlyQuat2, axis
  * @param b the second operand
  * @returns out
  */
-export function add<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2): T {
+export function add<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2): Out<T, quat2> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -614,7 +628,7 @@ export function add<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2)
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2): T {
+export function multiply<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2): Out<T, quat2> {
   const ax0 = a[0];
   const ay0 = a[1];
   const az0 = a[2];
@@ -652,7 +666,7 @@ export const mul = multiply;
  * @param b the scale factor
  * @returns out
  */
-export function scale<T extends quat2>(out: T, a: ReadonlyQuat2, b: number): T {
+export function scale<T extends quat2>(out: T, a: ReadonlyQuat2, b: number): Out<T, quat2> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -676,7 +690,7 @@ export const dot = quat.dot;
  * @param t interpolation amount, usually in [0, 1]
  * @returns out
  */
-export function lerp<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2, t: number): T {
+export function lerp<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2, t: number): Out<T, quat2> {
   const mt = 1 - t;
   const a0 = a[0];
   const a1 = a[1];
@@ -713,7 +727,7 @@ export function lerp<T extends quat2>(out: T, a: ReadonlyQuat2, b: ReadonlyQuat2
  * @param a the dual quaternion to invert
  * @returns out
  */
-export function invert<T extends quat2>(out: T, a: ReadonlyQuat2): T {
+export function invert<T extends quat2>(out: T, a: ReadonlyQuat2): Out<T, quat2> {
   const a0 = a[0];
   const a1 = a[1];
   const a2 = a[2];
@@ -737,7 +751,7 @@ export function invert<T extends quat2>(out: T, a: ReadonlyQuat2): T {
  * @param a the dual quaternion to conjugate
  * @returns out
  */
-export function conjugate<T extends quat2>(out: T, a: ReadonlyQuat2): T {
+export function conjugate<T extends quat2>(out: T, a: ReadonlyQuat2): Out<T, quat2> {
   out[0] = -a[0];
   out[1] = -a[1];
   out[2] = -a[2];
@@ -768,7 +782,7 @@ export const sqrLen = squaredLength;
  * @param a the dual quaternion to normalize
  * @returns out
  */
-export function normalize<T extends quat2>(out: T, a: ReadonlyQuat2): T {
+export function normalize<T extends quat2>(out: T, a: ReadonlyQuat2): Out<T, quat2> {
   const x = a[0];
   const y = a[1];
   const z = a[2];

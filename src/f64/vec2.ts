@@ -14,6 +14,7 @@ import * as glMatrix from "../common.js";
 import { nearlyEqual } from "../internal.js";
 import type {
   IndexedCollection,
+  Out,
   ReadonlyMat2,
   ReadonlyMat2d,
   ReadonlyMat3,
@@ -63,7 +64,7 @@ export function fromValues(x: number, y: number): Float64Array {
  * @param a the source vector
  * @returns out
  */
-export function copy<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function copy<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   out[0] = a[0];
   out[1] = a[1];
   return out;
@@ -76,7 +77,7 @@ export function copy<T extends vec2>(out: T, a: ReadonlyVec2): T {
  * @param y Y component
  * @returns out
  */
-export function set<T extends vec2>(out: T, x: number, y: number): T {
+export function set<T extends vec2>(out: T, x: number, y: number): Out<T, vec2> {
   out[0] = x;
   out[1] = y;
   return out;
@@ -89,7 +90,7 @@ export function set<T extends vec2>(out: T, x: number, y: number): T {
  * @param b the second operand
  * @returns out
  */
-export function add<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function add<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec2> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   return out;
@@ -102,7 +103,7 @@ export function add<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T
  * @param b the second operand
  * @returns out
  */
-export function subtract<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function subtract<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec2> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   return out;
@@ -115,7 +116,7 @@ export function subtract<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function multiply<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec2> {
   out[0] = a[0] * b[0];
   out[1] = a[1] * b[1];
   return out;
@@ -128,7 +129,7 @@ export function multiply<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec
  * @param b the divisor
  * @returns out
  */
-export function divide<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function divide<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec2> {
   out[0] = a[0] / b[0];
   out[1] = a[1] / b[1];
   return out;
@@ -140,7 +141,7 @@ export function divide<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2)
  * @param a vector to ceil
  * @returns out
  */
-export function ceil<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function ceil<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   out[0] = Math.ceil(a[0]);
   out[1] = Math.ceil(a[1]);
   return out;
@@ -152,7 +153,7 @@ export function ceil<T extends vec2>(out: T, a: ReadonlyVec2): T {
  * @param a vector to floor
  * @returns out
  */
-export function floor<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function floor<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   out[0] = Math.floor(a[0]);
   out[1] = Math.floor(a[1]);
   return out;
@@ -165,7 +166,7 @@ export function floor<T extends vec2>(out: T, a: ReadonlyVec2): T {
  * @param b the second operand
  * @returns out
  */
-export function min<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function min<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec2> {
   out[0] = Math.min(a[0], b[0]);
   out[1] = Math.min(a[1], b[1]);
   return out;
@@ -178,7 +179,7 @@ export function min<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T
  * @param b the second operand
  * @returns out
  */
-export function max<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function max<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec2> {
   out[0] = Math.max(a[0], b[0]);
   out[1] = Math.max(a[1], b[1]);
   return out;
@@ -190,7 +191,7 @@ export function max<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T
  * @param a vector to round
  * @returns out
  */
-export function round<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function round<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   out[0] = glMatrix.round(a[0]);
   out[1] = glMatrix.round(a[1]);
   return out;
@@ -203,7 +204,7 @@ export function round<T extends vec2>(out: T, a: ReadonlyVec2): T {
  * @param b the factor
  * @returns out
  */
-export function scale<T extends vec2>(out: T, a: ReadonlyVec2, b: number): T {
+export function scale<T extends vec2>(out: T, a: ReadonlyVec2, b: number): Out<T, vec2> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   return out;
@@ -217,7 +218,7 @@ export function scale<T extends vec2>(out: T, a: ReadonlyVec2, b: number): T {
  * @param scale the factor applied to `b` before adding
  * @returns out
  */
-export function scaleAndAdd<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, scale: number): T {
+export function scaleAndAdd<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, scale: number): Out<T, vec2> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   return out;
@@ -275,7 +276,7 @@ export function squaredLength(a: ReadonlyVec2): number {
  * @param a vector to negate
  * @returns out
  */
-export function negate<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function negate<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   out[0] = -a[0];
   out[1] = -a[1];
   return out;
@@ -287,7 +288,7 @@ export function negate<T extends vec2>(out: T, a: ReadonlyVec2): T {
  * @param a vector to invert
  * @returns out
  */
-export function inverse<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function inverse<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   out[0] = 1.0 / a[0];
   out[1] = 1.0 / a[1];
   return out;
@@ -301,7 +302,7 @@ export function inverse<T extends vec2>(out: T, a: ReadonlyVec2): T {
  * @param a vector to normalize
  * @returns out
  */
-export function normalize<T extends vec2>(out: T, a: ReadonlyVec2): T {
+export function normalize<T extends vec2>(out: T, a: ReadonlyVec2): Out<T, vec2> {
   const x = a[0];
   const y = a[1];
   let len = x * x + y * y;
@@ -330,7 +331,7 @@ export function dot(a: ReadonlyVec2, b: ReadonlyVec2): number {
  * @param b the second operand
  * @returns out
  */
-export function cross<T extends vec3>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): T {
+export function cross<T extends vec3>(out: T, a: ReadonlyVec2, b: ReadonlyVec2): Out<T, vec3> {
   const z = a[0] * b[1] - a[1] * b[0];
   out[0] = out[1] = 0;
   out[2] = z;
@@ -345,7 +346,7 @@ export function cross<T extends vec3>(out: T, a: ReadonlyVec2, b: ReadonlyVec2):
  * @param t interpolation parameter
  * @returns out
  */
-export function lerp<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, t: number): T {
+export function lerp<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, t: number): Out<T, vec2> {
   const ax = a[0];
   const ay = a[1];
   out[0] = ax + t * (b[0] - ax);
@@ -360,7 +361,7 @@ export function lerp<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, t
  * @param scale the length of the result; 1 by default (a negative scale gives length |scale|)
  * @returns out
  */
-export function random<T extends vec2>(out: T, scale?: number): T {
+export function random<T extends vec2>(out: T, scale?: number): Out<T, vec2> {
   // not a default parameter: that would make random.length 1, gl-matrix's is 2
   if (scale === undefined) scale = 1.0;
   const r = glMatrix.RANDOM() * 2.0 * Math.PI;
@@ -376,7 +377,7 @@ export function random<T extends vec2>(out: T, scale?: number): T {
  * @param m the column-major 2×2 matrix
  * @returns out
  */
-export function transformMat2<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat2): T {
+export function transformMat2<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat2): Out<T, vec2> {
   const x = a[0];
   const y = a[1];
   out[0] = m[0] * x + m[2] * y;
@@ -391,7 +392,7 @@ export function transformMat2<T extends vec2>(out: T, a: ReadonlyVec2, m: Readon
  * @param m the 2D affine matrix
  * @returns out
  */
-export function transformMat2d<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat2d): T {
+export function transformMat2d<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat2d): Out<T, vec2> {
   const x = a[0];
   const y = a[1];
   out[0] = m[0] * x + m[2] * y + m[4];
@@ -407,7 +408,7 @@ export function transformMat2d<T extends vec2>(out: T, a: ReadonlyVec2, m: Reado
  * @param m the column-major 3×3 matrix
  * @returns out
  */
-export function transformMat3<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat3): T {
+export function transformMat3<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat3): Out<T, vec2> {
   const x = a[0];
   const y = a[1];
   out[0] = m[0] * x + m[3] * y + m[6];
@@ -423,7 +424,7 @@ export function transformMat3<T extends vec2>(out: T, a: ReadonlyVec2, m: Readon
  * @param m the column-major 4×4 matrix
  * @returns out
  */
-export function transformMat4<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat4): T {
+export function transformMat4<T extends vec2>(out: T, a: ReadonlyVec2, m: ReadonlyMat4): Out<T, vec2> {
   const x = a[0];
   const y = a[1];
   out[0] = m[0] * x + m[4] * y + m[12];
@@ -440,7 +441,7 @@ export function transformMat4<T extends vec2>(out: T, a: ReadonlyVec2, m: Readon
  * @param rad the angle in radians, counter-clockwise positive
  * @returns out
  */
-export function rotate<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, rad: number): T {
+export function rotate<T extends vec2>(out: T, a: ReadonlyVec2, b: ReadonlyVec2, rad: number): Out<T, vec2> {
   const b0 = b[0];
   const b1 = b[1];
   const p0 = a[0] - b0;
@@ -488,7 +489,7 @@ export function signedAngle(a: ReadonlyVec2, b: ReadonlyVec2): number {
  * @param out the receiving vector
  * @returns out
  */
-export function zero<T extends vec2>(out: T): T {
+export function zero<T extends vec2>(out: T): Out<T, vec2> {
   out[0] = 0.0;
   out[1] = 0.0;
   return out;
@@ -573,7 +574,7 @@ export function forEach<A extends IndexedCollection, U>(
   count: number,
   fn: (out: vec2, a: vec2, arg: U) => unknown,
   arg?: U,
-): A {
+): Out<A, IndexedCollection> {
   if (scratch === undefined) scratch = new Float64Array(2);
   const vec = scratch;
   if (!stride) stride = 2;

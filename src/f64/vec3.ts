@@ -12,7 +12,7 @@
  */
 import * as glMatrix from "../common.js";
 import { nearlyEqual } from "../internal.js";
-import type { IndexedCollection, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
+import type { IndexedCollection, Out, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 
 /**
  * Creates a new vector `[0, 0, 0]`, a Float64Array.
@@ -69,7 +69,7 @@ export function fromValues(x: number, y: number, z: number): Float64Array {
  * @param a the source vector
  * @returns out
  */
-export function copy<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function copy<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -84,7 +84,7 @@ export function copy<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param z Z component
  * @returns out
  */
-export function set<T extends vec3>(out: T, x: number, y: number, z: number): T {
+export function set<T extends vec3>(out: T, x: number, y: number, z: number): Out<T, vec3> {
   out[0] = x;
   out[1] = y;
   out[2] = z;
@@ -98,7 +98,7 @@ export function set<T extends vec3>(out: T, x: number, y: number, z: number): T 
  * @param b the second operand
  * @returns out
  */
-export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -112,7 +112,7 @@ export function add<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T
  * @param b the second operand
  * @returns out
  */
-export function subtract<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function subtract<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -126,7 +126,7 @@ export function subtract<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function multiply<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] * b[0];
   out[1] = a[1] * b[1];
   out[2] = a[2] * b[2];
@@ -140,7 +140,7 @@ export function multiply<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec
  * @param b the divisor
  * @returns out
  */
-export function divide<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function divide<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = a[0] / b[0];
   out[1] = a[1] / b[1];
   out[2] = a[2] / b[2];
@@ -153,7 +153,7 @@ export function divide<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3)
  * @param a vector to ceil
  * @returns out
  */
-export function ceil<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function ceil<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.ceil(a[0]);
   out[1] = Math.ceil(a[1]);
   out[2] = Math.ceil(a[2]);
@@ -166,7 +166,7 @@ export function ceil<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param a vector to floor
  * @returns out
  */
-export function floor<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function floor<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.floor(a[0]);
   out[1] = Math.floor(a[1]);
   out[2] = Math.floor(a[2]);
@@ -180,7 +180,7 @@ export function floor<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param b the second operand
  * @returns out
  */
-export function min<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function min<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.min(a[0], b[0]);
   out[1] = Math.min(a[1], b[1]);
   out[2] = Math.min(a[2], b[2]);
@@ -194,7 +194,7 @@ export function min<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T
  * @param b the second operand
  * @returns out
  */
-export function max<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function max<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   out[0] = Math.max(a[0], b[0]);
   out[1] = Math.max(a[1], b[1]);
   out[2] = Math.max(a[2], b[2]);
@@ -207,7 +207,7 @@ export function max<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T
  * @param a vector to round
  * @returns out
  */
-export function round<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function round<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = glMatrix.round(a[0]);
   out[1] = glMatrix.round(a[1]);
   out[2] = glMatrix.round(a[2]);
@@ -221,7 +221,7 @@ export function round<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param b the factor
  * @returns out
  */
-export function scale<T extends vec3>(out: T, a: ReadonlyVec3, b: number): T {
+export function scale<T extends vec3>(out: T, a: ReadonlyVec3, b: number): Out<T, vec3> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -236,7 +236,7 @@ export function scale<T extends vec3>(out: T, a: ReadonlyVec3, b: number): T {
  * @param scale the factor applied to `b` before adding
  * @returns out
  */
-export function scaleAndAdd<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, scale: number): T {
+export function scaleAndAdd<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, scale: number): Out<T, vec3> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;
@@ -287,7 +287,7 @@ export function squaredLength(a: ReadonlyVec3): number {
  * @param a vector to negate
  * @returns out
  */
-export function negate<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function negate<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = -a[0];
   out[1] = -a[1];
   out[2] = -a[2];
@@ -300,7 +300,7 @@ export function negate<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param a vector to invert
  * @returns out
  */
-export function inverse<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function inverse<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   out[0] = 1.0 / a[0];
   out[1] = 1.0 / a[1];
   out[2] = 1.0 / a[2];
@@ -315,7 +315,7 @@ export function inverse<T extends vec3>(out: T, a: ReadonlyVec3): T {
  * @param a vector to normalize
  * @returns out
  */
-export function normalize<T extends vec3>(out: T, a: ReadonlyVec3): T {
+export function normalize<T extends vec3>(out: T, a: ReadonlyVec3): Out<T, vec3> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -346,7 +346,7 @@ export function dot(a: ReadonlyVec3, b: ReadonlyVec3): number {
  * @param b the second operand
  * @returns out
  */
-export function cross<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): T {
+export function cross<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3): Out<T, vec3> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -367,7 +367,7 @@ export function cross<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3):
  * @param t interpolation parameter
  * @returns out
  */
-export function lerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): T {
+export function lerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): Out<T, vec3> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -389,7 +389,7 @@ export function lerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t
  * @param t interpolation parameter
  * @returns out
  */
-export function slerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): T {
+export function slerp<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, t: number): Out<T, vec3> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -424,7 +424,7 @@ export function hermite<T extends vec3>(
   c: ReadonlyVec3,
   d: ReadonlyVec3,
   t: number,
-): T {
+): Out<T, vec3> {
   const factorTimes2 = t * t;
   const factor1 = factorTimes2 * (2 * t - 3) + 1;
   const factor2 = factorTimes2 * (t - 2) + t;
@@ -466,7 +466,7 @@ export function bezier<T extends vec3>(
   c: ReadonlyVec3,
   d: ReadonlyVec3,
   t: number,
-): T {
+): Out<T, vec3> {
   const inverseFactor = 1 - t;
   const inverseFactorTimesTwo = inverseFactor * inverseFactor;
   const factorTimes2 = t * t;
@@ -499,7 +499,7 @@ export function bezier<T extends vec3>(
  * @param scale the length of the result; 1 by default (a negative scale gives length |scale|)
  * @returns out
  */
-export function random<T extends vec3>(out: T, scale?: number): T {
+export function random<T extends vec3>(out: T, scale?: number): Out<T, vec3> {
   // not a default parameter: that would make random.length 1, gl-matrix's is 2
   if (scale === undefined) scale = 1.0;
   const r = glMatrix.RANDOM() * 2.0 * Math.PI;
@@ -520,7 +520,7 @@ export function random<T extends vec3>(out: T, scale?: number): T {
  * @param m the column-major 4×4 matrix
  * @returns out
  */
-export function transformMat4<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat4): T {
+export function transformMat4<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat4): Out<T, vec3> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -539,7 +539,7 @@ export function transformMat4<T extends vec3>(out: T, a: ReadonlyVec3, m: Readon
  * @param m the column-major 3×3 matrix
  * @returns out
  */
-export function transformMat3<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat3): T {
+export function transformMat3<T extends vec3>(out: T, a: ReadonlyVec3, m: ReadonlyMat3): Out<T, vec3> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -559,7 +559,7 @@ export function transformMat3<T extends vec3>(out: T, a: ReadonlyVec3, m: Readon
  * @param q the unit quaternion `[x, y, z, w]`
  * @returns out
  */
-export function transformQuat<T extends vec3>(out: T, a: ReadonlyVec3, q: ReadonlyQuat): T {
+export function transformQuat<T extends vec3>(out: T, a: ReadonlyVec3, q: ReadonlyQuat): Out<T, vec3> {
   const qx = q[0];
   const qy = q[1];
   const qz = q[2];
@@ -590,7 +590,7 @@ export function transformQuat<T extends vec3>(out: T, a: ReadonlyVec3, q: Readon
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateX<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): T {
+export function rotateX<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): Out<T, vec3> {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
@@ -614,7 +614,7 @@ export function rotateX<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateY<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): T {
+export function rotateY<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): Out<T, vec3> {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
@@ -638,7 +638,7 @@ export function rotateY<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3
  * @param rad the angle in radians
  * @returns out
  */
-export function rotateZ<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): T {
+export function rotateZ<T extends vec3>(out: T, a: ReadonlyVec3, b: ReadonlyVec3, rad: number): Out<T, vec3> {
   const b0 = b[0];
   const b1 = b[1];
   const b2 = b[2];
@@ -677,7 +677,7 @@ export function angle(a: ReadonlyVec3, b: ReadonlyVec3): number {
  * @param out the receiving vector
  * @returns out
  */
-export function zero<T extends vec3>(out: T): T {
+export function zero<T extends vec3>(out: T): Out<T, vec3> {
   out[0] = 0.0;
   out[1] = 0.0;
   out[2] = 0.0;
@@ -765,7 +765,7 @@ export function forEach<A extends IndexedCollection, U>(
   count: number,
   fn: (out: vec3, a: vec3, arg: U) => unknown,
   arg?: U,
-): A {
+): Out<A, IndexedCollection> {
   if (scratch === undefined) scratch = new Float64Array(3);
   const vec = scratch;
   if (!stride) stride = 3;

@@ -12,7 +12,7 @@
  */
 import * as glMatrix from "../common.js";
 import { nearlyEqual } from "../internal.js";
-import type { IndexedCollection, ReadonlyMat4, ReadonlyQuat, ReadonlyVec4, vec4 } from "../types.js";
+import type { IndexedCollection, Out, ReadonlyMat4, ReadonlyQuat, ReadonlyVec4, vec4 } from "../types.js";
 
 /**
  * Creates a new vector `[0, 0, 0, 0]`, a Float64Array.
@@ -60,7 +60,7 @@ export function fromValues(x: number, y: number, z: number, w: number): Float64A
  * @param a the source vector
  * @returns out
  */
-export function copy<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function copy<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   out[0] = a[0];
   out[1] = a[1];
   out[2] = a[2];
@@ -77,7 +77,7 @@ export function copy<T extends vec4>(out: T, a: ReadonlyVec4): T {
  * @param w W component
  * @returns out
  */
-export function set<T extends vec4>(out: T, x: number, y: number, z: number, w: number): T {
+export function set<T extends vec4>(out: T, x: number, y: number, z: number, w: number): Out<T, vec4> {
   out[0] = x;
   out[1] = y;
   out[2] = z;
@@ -92,7 +92,7 @@ export function set<T extends vec4>(out: T, x: number, y: number, z: number, w: 
  * @param b the second operand
  * @returns out
  */
-export function add<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
+export function add<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): Out<T, vec4> {
   out[0] = a[0] + b[0];
   out[1] = a[1] + b[1];
   out[2] = a[2] + b[2];
@@ -107,7 +107,7 @@ export function add<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T
  * @param b the second operand
  * @returns out
  */
-export function subtract<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
+export function subtract<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): Out<T, vec4> {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];
   out[2] = a[2] - b[2];
@@ -122,7 +122,7 @@ export function subtract<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec
  * @param b the second operand
  * @returns out
  */
-export function multiply<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
+export function multiply<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): Out<T, vec4> {
   out[0] = a[0] * b[0];
   out[1] = a[1] * b[1];
   out[2] = a[2] * b[2];
@@ -137,7 +137,7 @@ export function multiply<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec
  * @param b the divisor
  * @returns out
  */
-export function divide<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
+export function divide<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): Out<T, vec4> {
   out[0] = a[0] / b[0];
   out[1] = a[1] / b[1];
   out[2] = a[2] / b[2];
@@ -151,7 +151,7 @@ export function divide<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4)
  * @param a vector to ceil
  * @returns out
  */
-export function ceil<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function ceil<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   out[0] = Math.ceil(a[0]);
   out[1] = Math.ceil(a[1]);
   out[2] = Math.ceil(a[2]);
@@ -165,7 +165,7 @@ export function ceil<T extends vec4>(out: T, a: ReadonlyVec4): T {
  * @param a vector to floor
  * @returns out
  */
-export function floor<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function floor<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   out[0] = Math.floor(a[0]);
   out[1] = Math.floor(a[1]);
   out[2] = Math.floor(a[2]);
@@ -180,7 +180,7 @@ export function floor<T extends vec4>(out: T, a: ReadonlyVec4): T {
  * @param b the second operand
  * @returns out
  */
-export function min<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
+export function min<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): Out<T, vec4> {
   out[0] = Math.min(a[0], b[0]);
   out[1] = Math.min(a[1], b[1]);
   out[2] = Math.min(a[2], b[2]);
@@ -195,7 +195,7 @@ export function min<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T
  * @param b the second operand
  * @returns out
  */
-export function max<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
+export function max<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): Out<T, vec4> {
   out[0] = Math.max(a[0], b[0]);
   out[1] = Math.max(a[1], b[1]);
   out[2] = Math.max(a[2], b[2]);
@@ -209,7 +209,7 @@ export function max<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T
  * @param a vector to round
  * @returns out
  */
-export function round<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function round<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   out[0] = glMatrix.round(a[0]);
   out[1] = glMatrix.round(a[1]);
   out[2] = glMatrix.round(a[2]);
@@ -224,7 +224,7 @@ export function round<T extends vec4>(out: T, a: ReadonlyVec4): T {
  * @param b the factor
  * @returns out
  */
-export function scale<T extends vec4>(out: T, a: ReadonlyVec4, b: number): T {
+export function scale<T extends vec4>(out: T, a: ReadonlyVec4, b: number): Out<T, vec4> {
   out[0] = a[0] * b;
   out[1] = a[1] * b;
   out[2] = a[2] * b;
@@ -240,7 +240,7 @@ export function scale<T extends vec4>(out: T, a: ReadonlyVec4, b: number): T {
  * @param scale the factor applied to `b` before adding
  * @returns out
  */
-export function scaleAndAdd<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4, scale: number): T {
+export function scaleAndAdd<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4, scale: number): Out<T, vec4> {
   out[0] = a[0] + b[0] * scale;
   out[1] = a[1] + b[1] * scale;
   out[2] = a[2] + b[2] * scale;
@@ -309,7 +309,7 @@ export function squaredLength(a: ReadonlyVec4): number {
  * @param a vector to negate
  * @returns out
  */
-export function negate<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function negate<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   out[0] = -a[0];
   out[1] = -a[1];
   out[2] = -a[2];
@@ -323,7 +323,7 @@ export function negate<T extends vec4>(out: T, a: ReadonlyVec4): T {
  * @param a vector to invert
  * @returns out
  */
-export function inverse<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function inverse<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   out[0] = 1.0 / a[0];
   out[1] = 1.0 / a[1];
   out[2] = 1.0 / a[2];
@@ -340,7 +340,7 @@ export function inverse<T extends vec4>(out: T, a: ReadonlyVec4): T {
  * @param a vector to normalize
  * @returns out
  */
-export function normalize<T extends vec4>(out: T, a: ReadonlyVec4): T {
+export function normalize<T extends vec4>(out: T, a: ReadonlyVec4): Out<T, vec4> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -376,7 +376,7 @@ export function dot(a: ReadonlyVec4, b: ReadonlyVec4): number {
  * @param w the third vector
  * @returns out
  */
-export function cross<T extends vec4>(out: T, u: ReadonlyVec4, v: ReadonlyVec4, w: ReadonlyVec4): T {
+export function cross<T extends vec4>(out: T, u: ReadonlyVec4, v: ReadonlyVec4, w: ReadonlyVec4): Out<T, vec4> {
   const v0 = v[0];
   const v1 = v[1];
   const v2 = v[2];
@@ -411,7 +411,7 @@ export function cross<T extends vec4>(out: T, u: ReadonlyVec4, v: ReadonlyVec4, 
  * @param t interpolation parameter
  * @returns out
  */
-export function lerp<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4, t: number): T {
+export function lerp<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4, t: number): Out<T, vec4> {
   const ax = a[0];
   const ay = a[1];
   const az = a[2];
@@ -433,7 +433,7 @@ export function lerp<T extends vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4, t
  * @param scale the length of the result; 1 by default (a negative scale gives length |scale|)
  * @returns out
  */
-export function random<T extends vec4>(out: T, scale?: number): T {
+export function random<T extends vec4>(out: T, scale?: number): Out<T, vec4> {
   // not a default parameter: that would make random.length 1, gl-matrix's is 2
   if (scale === undefined) scale = 1.0;
   let rand = glMatrix.RANDOM();
@@ -459,7 +459,7 @@ export function random<T extends vec4>(out: T, scale?: number): T {
  * @param m the column-major 4×4 matrix
  * @returns out
  */
-export function transformMat4<T extends vec4>(out: T, a: ReadonlyVec4, m: ReadonlyMat4): T {
+export function transformMat4<T extends vec4>(out: T, a: ReadonlyVec4, m: ReadonlyMat4): Out<T, vec4> {
   const x = a[0];
   const y = a[1];
   const z = a[2];
@@ -480,7 +480,7 @@ export function transformMat4<T extends vec4>(out: T, a: ReadonlyVec4, m: Readon
  * @param q the unit quaternion `[x, y, z, w]`
  * @returns out
  */
-export function transformQuat<T extends vec4>(out: T, a: ReadonlyVec4, q: ReadonlyQuat): T {
+export function transformQuat<T extends vec4>(out: T, a: ReadonlyVec4, q: ReadonlyQuat): Out<T, vec4> {
   const qx = q[0];
   const qy = q[1];
   const qz = q[2];
@@ -509,7 +509,7 @@ export function transformQuat<T extends vec4>(out: T, a: ReadonlyVec4, q: Readon
  * @param out the receiving vector
  * @returns out
  */
-export function zero<T extends vec4>(out: T): T {
+export function zero<T extends vec4>(out: T): Out<T, vec4> {
   out[0] = 0.0;
   out[1] = 0.0;
   out[2] = 0.0;
@@ -600,7 +600,7 @@ export function forEach<A extends IndexedCollection, U>(
   count: number,
   fn: (out: vec4, a: vec4, arg: U) => unknown,
   arg?: U,
-): A {
+): Out<A, IndexedCollection> {
   if (scratch === undefined) scratch = new Float64Array(4);
   const vec = scratch;
   if (!stride) stride = 4;

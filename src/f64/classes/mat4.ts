@@ -2,7 +2,7 @@
 import { cofactorColumns } from "../../internal.js";
 import * as mat3 from "../../mat3.js";
 import * as mat4 from "../../mat4.js";
-import type { mat4 as Mat4Like, ReadonlyMat4, ReadonlyVec3 } from "../../types.js";
+import type { mat4 as Mat4Like, Out, ReadonlyMat4, ReadonlyVec3 } from "../../types.js";
 
 /** normalFromMat4's float64 3×3, created on first use: one rounding, at the store into `out`. */
 let normal3: Float64Array | undefined;
@@ -73,82 +73,98 @@ export class Mat4 extends Float64Array {
 
   /** Copies `a` into `this`: `mat4.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyMat4): this {
-    return mat4.copy(this, a);
+    mat4.copy(this, a);
+    return this;
   }
 
   /** Sets `this` to the identity: `mat4.identity(this)`. @returns this */
   identity(): this {
-    return mat4.identity(this);
+    mat4.identity(this);
+    return this;
   }
 
   /** `this = this · b`: `mat4.multiply(this, this, b)`. @param b the right operand @returns this */
   multiply(b: ReadonlyMat4): this {
-    return mat4.multiply(this, this, b);
+    mat4.multiply(this, this, b);
+    return this;
   }
 
   /** Alias for {@link Mat4#multiply | multiply}. @param b the right operand @returns this */
   mul(b: ReadonlyMat4): this {
-    return mat4.multiply(this, this, b);
+    mat4.multiply(this, this, b);
+    return this;
   }
 
   /** Transposes `this`: `mat4.transpose(this, this)`. @returns this */
   transpose(): this {
-    return mat4.transpose(this, this);
+    mat4.transpose(this, this);
+    return this;
   }
 
   /** Inverts `this`: `mat4.invert(this, this)`. @returns this, or null (and `this` unchanged) if it is singular at run time (declared `this`, as gl-matrix 4 declares it, so strict code written against it compiles) */
   invert(): this {
-    return mat4.invert(this, this) as this;
+    // null (singular input) passes through; otherwise the result is this.
+    return (mat4.invert(this, this) === null ? null : this) as this;
   }
 
   /** `this = this · T(v)`: `mat4.translate(this, this, v)`. @param v the translation @returns this */
   translate(v: ReadonlyVec3): this {
-    return mat4.translate(this, this, v);
+    mat4.translate(this, this, v);
+    return this;
   }
 
   /** `this = this · R(rad, axis)`: `mat4.rotate(this, this, rad, axis)`. @param rad the angle in radians @param axis the axis @returns this, or null (and `this` unchanged) if the axis is shorter than EPSILON at run time (declared `this`, as gl-matrix 4 declares it, so strict code written against it compiles) */
   rotate(rad: number, axis: ReadonlyVec3): this {
-    return mat4.rotate(this, this, rad, axis) as this;
+    // null (singular input) passes through; otherwise the result is this.
+    return (mat4.rotate(this, this, rad, axis) === null ? null : this) as this;
   }
 
   /** `this = this · S(v)`: `mat4.scale(this, this, v)`. @param v the scale per axis @returns this */
   scale(v: ReadonlyVec3): this {
-    return mat4.scale(this, this, v);
+    mat4.scale(this, this, v);
+    return this;
   }
 
   /** Rotates `this` about x: `mat4.rotateX(this, this, rad)`. @param rad the angle in radians @returns this */
   rotateX(rad: number): this {
-    return mat4.rotateX(this, this, rad);
+    mat4.rotateX(this, this, rad);
+    return this;
   }
 
   /** Rotates `this` about y: `mat4.rotateY(this, this, rad)`. @param rad the angle in radians @returns this */
   rotateY(rad: number): this {
-    return mat4.rotateY(this, this, rad);
+    mat4.rotateY(this, this, rad);
+    return this;
   }
 
   /** Rotates `this` about z: `mat4.rotateZ(this, this, rad)`. @param rad the angle in radians @returns this */
   rotateZ(rad: number): this {
-    return mat4.rotateZ(this, this, rad);
+    mat4.rotateZ(this, this, rad);
+    return this;
   }
 
   /** Sets `this` to `mat4.perspectiveNO(this, …)` (far null, undefined or Infinity: the infinite projection). @param fovy vertical field of view in radians @param aspect width / height @param near near plane distance @param far far plane distance @returns this */
   perspectiveNO(fovy: number, aspect: number, near: number, far?: number): this {
-    return mat4.perspectiveNO(this, fovy, aspect, near, far as number);
+    mat4.perspectiveNO(this, fovy, aspect, near, far as number);
+    return this;
   }
 
   /** Sets `this` to `mat4.perspectiveZO(this, …)` (far null, undefined or Infinity: the infinite projection). @param fovy vertical field of view in radians @param aspect width / height @param near near plane distance @param far far plane distance @returns this */
   perspectiveZO(fovy: number, aspect: number, near: number, far?: number): this {
-    return mat4.perspectiveZO(this, fovy, aspect, near, far as number);
+    mat4.perspectiveZO(this, fovy, aspect, near, far as number);
+    return this;
   }
 
   /** Sets `this` to `mat4.orthoNO(this, …)`. @param left left plane @param right right plane @param bottom bottom plane @param top top plane @param near near plane @param far far plane @returns this */
   orthoNO(left: number, right: number, bottom: number, top: number, near: number, far: number): this {
-    return mat4.orthoNO(this, left, right, bottom, top, near, far);
+    mat4.orthoNO(this, left, right, bottom, top, near, far);
+    return this;
   }
 
   /** Sets `this` to `mat4.orthoZO(this, …)`. @param left left plane @param right right plane @param bottom bottom plane @param top top plane @param near near plane @param far far plane @returns this */
   orthoZO(left: number, right: number, bottom: number, top: number, near: number, far: number): this {
-    return mat4.orthoZO(this, left, right, bottom, top, near, far);
+    mat4.orthoZO(this, left, right, bottom, top, near, far);
+    return this;
   }
 
   /** A new Mat4, the identity. @returns a new Mat4 */
@@ -247,7 +263,7 @@ export class Mat4 extends Float64Array {
    * @param a the matrix
    * @returns out, or null (and `out` unchanged) if `a` is singular
    */
-  static normalFromMat4<T extends Mat4Like>(out: T, a: ReadonlyMat4): T | null {
+  static normalFromMat4<T extends Mat4Like>(out: T, a: ReadonlyMat4): Out<T, Mat4Like> | null {
     if (normal3 === undefined) normal3 = new Float64Array(9);
     return mat3.normalFromMat4(normal3, a) === null ? null : setUpper3(out, normal3);
   }
@@ -259,7 +275,7 @@ export class Mat4 extends Float64Array {
    * @param a the matrix
    * @returns out
    */
-  static normalFromMat4Fast<T extends Mat4Like>(out: T, a: ReadonlyMat4): T {
+  static normalFromMat4Fast<T extends Mat4Like>(out: T, a: ReadonlyMat4): Out<T, Mat4Like> {
     cofactorColumns(out, a, 4, 4);
     out[3] = 0;
     out[7] = 0;
@@ -319,7 +335,7 @@ export class Mat4 extends Float64Array {
     top: number,
     near: number,
     far: number = Number.POSITIVE_INFINITY,
-  ): T {
+  ): Out<T, Mat4Like> {
     mat4.frustum(out, left, right, bottom, top, near, Number.POSITIVE_INFINITY);
     // Only the depth row differs from the NO frustum.
     if (far != null && far !== Number.POSITIVE_INFINITY) {

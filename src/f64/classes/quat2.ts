@@ -51,7 +51,8 @@ export class Quat2 extends Float64Array {
 
   /** Copies `a` into `this`: `quat2.copy(this, a)`. @param a the source @returns this */
   copy(a: ReadonlyQuat2): this {
-    return quat2.copy(this, a);
+    quat2.copy(this, a);
+    return this;
   }
 
   /** A new Quat2, the identity. @returns a new Quat2 */
