@@ -1,5 +1,5 @@
 import * as mat2 from "../mat2.js";
-import type { ReadonlyMat2, ReadonlyVec2 } from "../types.js";
+import type { mat2 as Mat2Like, Out, ReadonlyMat2, ReadonlyVec2 } from "../types.js";
 
 /** The identity, copied by the constructor with no arguments. */
 const IDENTITY = [1, 0, 0, 1];
@@ -121,8 +121,15 @@ export class Mat2 extends Float32Array {
   /** `mat2.copy`. */
   static copy = mat2.copy;
 
-  /** `mat2.set`. */
-  static set = mat2.set;
+  /**
+   * `mat2.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
+   * @param out the receiving matrix
+   * @param values the 4 values, column-major
+   * @returns out
+   */
+  static set<T extends Mat2Like>(out: T, ...values: number[]): Out<T, Mat2Like> {
+    return (mat2.set as (out: T, ...v: number[]) => Out<T, Mat2Like>)(out, ...values);
+  }
 
   /** `mat2.identity`. */
   static identity = mat2.identity;

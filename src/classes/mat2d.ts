@@ -1,5 +1,5 @@
 import * as mat2d from "../mat2d.js";
-import type { ReadonlyMat2d, ReadonlyVec2 } from "../types.js";
+import type { mat2d as Mat2dLike, Out, ReadonlyMat2d, ReadonlyVec2 } from "../types.js";
 
 /** The identity, copied by the constructor with no arguments. */
 const IDENTITY = [1, 0, 0, 1, 0, 0];
@@ -115,8 +115,15 @@ export class Mat2d extends Float32Array {
   /** `mat2d.copy`. */
   static copy = mat2d.copy;
 
-  /** `mat2d.set`. */
-  static set = mat2d.set;
+  /**
+   * `mat2d.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
+   * @param out the receiving matrix
+   * @param values the 6 values, column-major
+   * @returns out
+   */
+  static set<T extends Mat2dLike>(out: T, ...values: number[]): Out<T, Mat2dLike> {
+    return (mat2d.set as (out: T, ...v: number[]) => Out<T, Mat2dLike>)(out, ...values);
+  }
 
   /** `mat2d.identity`. */
   static identity = mat2d.identity;

@@ -1,5 +1,5 @@
 import * as quat from "../quat.js";
-import type { ReadonlyQuat } from "../types.js";
+import type { Out, quat as QuatLike, ReadonlyQuat } from "../types.js";
 
 /**
  * A quaternion `[x, y, z, w]`, as gl-matrix 4's `Quat` class: a Float32Array of 4 with static methods
@@ -234,8 +234,12 @@ export class Quat extends Float32Array {
   /** `quat.fromMat3`. */
   static fromMat3 = quat.fromMat3;
 
-  /** `quat.fromEuler`. */
-  static fromEuler = quat.fromEuler;
+  /**
+   * `quat.fromEuler`, with `order` typed `string` as gl-matrix 4 declares it (an unknown
+   * order throws, as in gl-matrix).
+   */
+  static fromEuler: <T extends QuatLike>(out: T, x: number, y: number, z: number, order?: string) => Out<T, QuatLike> =
+    quat.fromEuler as <T extends QuatLike>(out: T, x: number, y: number, z: number, order?: string) => Out<T, QuatLike>;
 
   /** `quat.copy`. */
   static copy = quat.copy;

@@ -129,8 +129,15 @@ export class Mat3 extends Float64Array {
   /** `mat3.copy`. */
   static copy = mat3.copy;
 
-  /** `mat3.set`. */
-  static set = mat3.set;
+  /**
+   * `mat3.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
+   * @param out the receiving matrix
+   * @param values the 9 values, column-major
+   * @returns out
+   */
+  static set<T extends Mat3Like>(out: T, ...values: number[]): Out<T, Mat3Like> {
+    return (mat3.set as (out: T, ...v: number[]) => Out<T, Mat3Like>)(out, ...values);
+  }
 
   /** `mat3.identity`. */
   static identity = mat3.identity;

@@ -190,8 +190,15 @@ export class Mat4 extends Float64Array {
   /** `mat4.copy`. */
   static copy = mat4.copy;
 
-  /** `mat4.set`. */
-  static set = mat4.set;
+  /**
+   * `mat4.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
+   * @param out the receiving matrix
+   * @param values the 16 values, column-major
+   * @returns out
+   */
+  static set<T extends Mat4Like>(out: T, ...values: number[]): Out<T, Mat4Like> {
+    return (mat4.set as (out: T, ...v: number[]) => Out<T, Mat4Like>)(out, ...values);
+  }
 
   /** `mat4.identity`. */
   static identity = mat4.identity;
