@@ -24,6 +24,8 @@ const batchOnly = process.argv.includes("--batch-only");
 /** --only=<regex>: only the per-call functions whose name matches, printed, nothing written (for tuning). */
 const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7);
 const onlyRe = only === undefined ? null : new RegExp(only);
+/** --classes: only the class API's rows (bench/classes.mjs), printed, nothing written. */
+if (process.argv.includes("--classes")) await (await import("./classes.mjs")).runClassesBench({ quick, exit: true });
 const ROUNDS = quick ? 2 : 9;
 /** Minimum measuring time per (function, library, round), ns. */
 const CPU_TIME = quick ? 6e6 : 20e6;
