@@ -30,6 +30,9 @@ type vec2 = T.vec2;
 type vec3 = T.vec3;
 type vec4 = T.vec4;
 
+// gl-matrix 4's classes, by their capitalized names only: the lowercase ones here are 3.x's
+// namespaces (glmx/classes has the lowercase aliases). Unused, they bundle to nothing.
+export { EnableSwizzles, Mat2, Mat2d, Mat3, Mat4, Quat, Quat2, Vec2, Vec3, Vec4 } from "./classes/index.js";
 export type {
   IndexedCollection,
   Out,

@@ -9,6 +9,7 @@ import * as gl from "gl-matrix";
 import * as beta from "gl-matrix-4";
 import { describe, expect, it } from "vitest";
 import * as classes from "../src/classes/index.js";
+import * as root from "../src/index.js";
 import * as mat4 from "../src/mat4.js";
 import { type AnyFunction, asFunction, compareAll } from "./classes/differential.js";
 import {
@@ -123,6 +124,12 @@ describe("classes: the surface of gl-matrix 4 beta.2", () => {
   it("exports every class and function beta.2 exports", () => {
     const names = Object.keys(beta).sort();
     expect(names.filter((n) => !(n in classes))).toEqual([]);
+  });
+  it("the root exports the same classes by their capitalized names (its lowercase names are 3.x's)", () => {
+    for (const name of [...CLASS_NAMES, "EnableSwizzles"]) {
+      expect((root as Record<string, unknown>)[name], name).toBe((classes as Record<string, unknown>)[name]);
+    }
+    expect(root.mat4).not.toBe(classes.mat4);
   });
   for (const s of surfaces) {
     it(`${s.name} has every static, instance method and accessor`, () => {

@@ -35,6 +35,8 @@ const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "v
 /** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
 const CLASS_SUBPATHS = ["classes", "f64", "f64/classes"];
 const ALL_SUBPATHS = [...SUBPATHS, ...CLASS_SUBPATHS];
+/** The root's exports beyond gl-matrix 3's: gl-matrix 4's classes by their capitalized names. */
+const ROOT_CLASSES = ["EnableSwizzles", "Mat2", "Mat2d", "Mat3", "Mat4", "Quat", "Quat2", "Vec2", "Vec3", "Vec4"];
 /** gl-matrix's namespaces, by their name on the root export. */
 const GL_NAMESPACES = ["glMatrix", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4"] as const;
 /** gl-matrix's root export, looked up by namespace name. */
@@ -279,7 +281,7 @@ console.log(JSON.stringify({ v: Array.from(v), x: v.x, m: Array.from(Mat4.create
 
 /** What the ESM and the CJS child report must show. */
 function checkNode(out: Record<string, unknown>, mat4File: string): void {
-  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch"].sort());
+  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch", ...ROOT_CLASSES].sort());
   const keys = out.keys as Record<string, string[]>;
   for (const s of SUBPATHS) {
     if (s === "batch") continue;

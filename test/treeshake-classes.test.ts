@@ -2,7 +2,8 @@
  * What the class API costs in a bundle, measured on dist/ through the exports map, next to
  * gl-matrix 4 beta.2's classes for the same app (the figures are printed; docs/classes.md has them). A class is one unit: using Mat4 at all brings
  * in every static and instance method, so the whole mat4 module. The functional API is not
- * affected: the root does not export the classes (test/treeshake.test.ts keeps its sizes).
+ * affected: the root re-exports the classes, and an app that does not use them bundles as
+ * before (test/treeshake.test.ts keeps its sizes).
  */
 import { execFileSync } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, rmSync, symlinkSync, writeFileSync } from "node:fs";
@@ -99,6 +100,18 @@ describe("the class API's bundle cost (min+gz bytes)", () => {
       }
     });
   }
+  it("from the root (`import { Mat4 } from 'glmx'`), within 32 bytes of glmx/classes (minified names differ)", async () => {
+    for (const [bundler, run] of [
+      ["esbuild", withEsbuild],
+      ["rollup", withRollup],
+    ] as const) {
+      const root = gzipped(await run(entry(`${bundler}-root-classes`, staticApp("glmx"))));
+      const sub = gzipped(await run(entry(`${bundler}-sub-classes`, staticApp("glmx/classes"))));
+      sizes[`${bundler} root Mat4.create + Mat4.multiply`] = root;
+      sizes[`${bundler} glmx/classes Mat4.create + Mat4.multiply`] = sub;
+      expect(Math.abs(root - sub), bundler).toBeLessThanOrEqual(32);
+    }
+  });
   it("a Vec3-only app does not bring in Mat4 (one class, one module)", async () => {
     const code = await withEsbuild(entry("vec3-only", vec3App("glmx/classes")));
     expect(code).not.toMatch(/perspective|lookAt/);
