@@ -272,6 +272,13 @@ describe("classes: each difference from beta.2, run on beta.2", () => {
     expect([ours4[10], ours4[14]]).toEqual([Number.NaN, Number.NaN]);
     expect(classes.Mat4.frustum.length).toBe(gl.mat4.frustum.length);
   });
+  it("beta.2's Vec3.transformQuat (the older uv/uuv form) agrees in Float32Array containers, differs in Float64Array and number[]", () => {
+    const o = exceptionCase("Vec3.transformQuat", ours);
+    const t = exceptionCase("Vec3.transformQuat", theirs);
+    compareAll(o.fn, t.fn, o.kinds, 300, ["Float32Array"]);
+    expect(() => compareAll(o.fn, t.fn, o.kinds, 300, ["Float64Array"])).toThrow();
+    expect(() => compareAll(o.fn, t.fn, o.kinds, 300, ["Array"])).toThrow();
+  });
   const searched = Object.entries(EXCEPTIONS)
     .filter(([, e]) => e.kind !== "beta.2 bug")
     .map(([k]) => k);

@@ -126,13 +126,19 @@ export function compareCase(
 }
 
 /** The property: every mode, container and aliasing; throws on the first difference. */
-export function compareAll(ours: AnyFunction, theirs: AnyFunction, kinds: readonly Kind[], runs = RUNS): number {
+export function compareAll(
+  ours: AnyFunction,
+  theirs: AnyFunction,
+  kinds: readonly Kind[],
+  runs = RUNS,
+  containers: readonly Container[] = CONTAINERS,
+): number {
   let cases = 0;
   const aliases: Array<[number, number] | undefined> = [undefined, ...aliasPairs(kinds)];
   for (const mode of MODES) {
     fc.assert(
       fc.property(argumentsFor(kinds, mode), (values) => {
-        for (const container of CONTAINERS) {
+        for (const container of containers) {
           for (const alias of aliases) {
             compareCase(ours, theirs, kinds, values, container, alias);
             cases++;
