@@ -10,7 +10,15 @@ import * as beta from "gl-matrix-4";
 import { describe, expect, it } from "vitest";
 import * as classes from "../src/classes/index.js";
 import * as root from "../src/index.js";
+import * as mat2ns from "../src/mat2.js";
+import * as mat2dns from "../src/mat2d.js";
+import * as mat3ns from "../src/mat3.js";
 import * as mat4 from "../src/mat4.js";
+import * as quatns from "../src/quat.js";
+import * as quat2ns from "../src/quat2.js";
+import * as vec2ns from "../src/vec2.js";
+import * as vec3ns from "../src/vec3.js";
+import * as vec4ns from "../src/vec4.js";
 import { type AnyFunction, asFunction, compareAll } from "./classes/differential.js";
 import {
   argumentKinds,
@@ -130,6 +138,29 @@ describe("classes: the surface of gl-matrix 4 beta.2", () => {
       expect((root as Record<string, unknown>)[name], name).toBe((classes as Record<string, unknown>)[name]);
     }
     expect(root.mat4).not.toBe(classes.mat4);
+  });
+  it("has every gl-matrix 3.4.4 function as a static, glmx's function itself except where the class makes its own", () => {
+    // Statics written in the class: they return class instances, format as beta.2, or take beta.2's parameter types.
+    const own = ["create", "clone", "fromValues", "fromRotationTranslationValues", "str", "length", "set", "fromEuler"];
+    const namespaces = {
+      mat2: mat2ns,
+      mat2d: mat2dns,
+      mat3: mat3ns,
+      mat4,
+      quat: quatns,
+      quat2: quat2ns,
+      vec2: vec2ns,
+      vec3: vec3ns,
+      vec4: vec4ns,
+    };
+    for (const name of CLASS_NAMES) {
+      const ns = name.toLowerCase() as keyof typeof namespaces;
+      const cls = ours[name] as Namespace;
+      for (const fn of Object.keys(g3[ns] as Namespace)) {
+        expect(typeof cls[fn], `${name}.${fn}`).toBe("function");
+        if (!own.includes(fn)) expect(cls[fn], `${name}.${fn}`).toBe((namespaces[ns] as unknown as Namespace)[fn]);
+      }
+    }
   });
   for (const s of surfaces) {
     it(`${s.name} has every static, instance method and accessor`, () => {
