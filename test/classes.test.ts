@@ -120,6 +120,12 @@ const EXCEPTIONS: Record<string, Exception> = {
   // glmx's frustum: 3.4.4's formula, with its documented finite limit at far = Infinity.
   "Mat4.frustum": { kind: "3.4.4 formula kept", reference: mat4.frustum as AnyFunction },
   "Mat4.frustumNO": { kind: "3.4.4 formula kept", reference: mat4.frustum as AnyFunction },
+  // glmx's mat4.frustumZO (far ?? Infinity): a non-finite near with far = Infinity gives NaN, as glmx's frustum.
+  "Mat4.frustumZO": {
+    kind: "glmx deviation kept",
+    reference: ((out: number[], l: number, r: number, b: number, t: number, n: number, f?: number) =>
+      mat4.frustumZO(out, l, r, b, t, n, f ?? Number.POSITIVE_INFINITY)) as AnyFunction,
+  },
   // glmx's documented fixes of 3.4.4 (docs/compat.md), tested against 3.4.4 in test/mat4.test.ts and test/quat.test.ts.
   "Mat4.getRotation": { kind: "glmx deviation kept", reference: classes.Mat4.getRotation as AnyFunction },
   "Mat4.decompose": { kind: "glmx deviation kept", reference: classes.Mat4.decompose as AnyFunction },

@@ -322,9 +322,9 @@ export class Mat4 extends Float64Array {
   static frustumNO = mat4.frustum;
 
   /**
-   * A perspective frustum for WebGPU/Vulkan/Metal/DirectX (NDC z ∈ [0, 1]); `far` null,
-   * undefined or Infinity gives the infinite projection (`out[10] = −1`, `out[14] = −near`),
-   * as gl-matrix 4's `frustumZO`.
+   * `mat4.frustumZO` (NDC z ∈ [0, 1], for WebGPU/Vulkan/Metal/DirectX) with gl-matrix 4's
+   * default: `far` null or undefined means Infinity, the infinite projection
+   * (`out[10] = −1`, `out[14] = −near`, for a finite near).
    * @param out the receiving matrix
    * @param left left plane at the near distance
    * @param right right plane at the near distance
@@ -343,17 +343,7 @@ export class Mat4 extends Float64Array {
     near: number,
     far: number = Number.POSITIVE_INFINITY,
   ): Out<T, Mat4Like> {
-    mat4.frustum(out, left, right, bottom, top, near, Number.POSITIVE_INFINITY);
-    // Only the depth row differs from the NO frustum.
-    if (far != null && far !== Number.POSITIVE_INFINITY) {
-      const nf = 1 / (near - far);
-      out[10] = far * nf;
-      out[14] = far * near * nf;
-    } else {
-      out[10] = -1;
-      out[14] = -near;
-    }
-    return out;
+    return mat4.frustumZO(out, left, right, bottom, top, near, far ?? Number.POSITIVE_INFINITY);
   }
 
   /** `mat4.perspectiveNO`. */
