@@ -309,10 +309,15 @@ describe("classes: each difference from beta.2, run on beta.2", () => {
     expect([ours4[10], ours4[14]]).toEqual([Number.NaN, Number.NaN]);
     expect(classes.Mat4.frustum.length).toBe(gl.mat4.frustum.length);
   });
-  it("beta.2's Vec3.transformQuat (the older uv/uuv form) agrees in Float32Array containers, differs in Float64Array and number[]", () => {
+  it("beta.2's Vec3.transformQuat (the older uv/uuv form) agrees in Float32Array containers on random and structured inputs, differs in Float64Array and number[]", () => {
     const o = exceptionCase("Vec3.transformQuat", ours);
     const t = exceptionCase("Vec3.transformQuat", theirs);
-    compareAll(o.fn, t.fn, o.kinds, 300, ["Float32Array"]);
+    compareAll(o.fn, t.fn, o.kinds, 300, ["Float32Array"], ["random", "structured"]);
+    // Special values can differ in every container: here overflow to ±Infinity, and a signed zero.
+    const a = new Float32Array([0, -1e30, -1e-40]);
+    const q = new Float32Array([1e30, 1e-40, 1e-40, 1e30]);
+    expect(Array.from(classes.Vec3.transformQuat(new Float32Array(3), a, q))).toEqual([-0, Infinity, -Infinity]);
+    expect(Array.from(B.Vec3.transformQuat(new Float32Array(3), a, q) as number[])).toEqual([0, Infinity, -Infinity]);
     expect(() => compareAll(o.fn, t.fn, o.kinds, 300, ["Float64Array"])).toThrow();
     expect(() => compareAll(o.fn, t.fn, o.kinds, 300, ["Array"])).toThrow();
   });

@@ -6,7 +6,16 @@
  */
 import fc from "fast-check";
 import { show } from "../harness/bits.js";
-import { ARRAY_SIZES, argumentsFor, arrayKindOf, isOut, type Kind, MODES, type Value } from "../harness/kinds.js";
+import {
+  ARRAY_SIZES,
+  argumentsFor,
+  arrayKindOf,
+  isOut,
+  type Kind,
+  MODES,
+  type Mode,
+  type Value,
+} from "../harness/kinds.js";
 
 // biome-ignore lint/suspicious/noExplicitAny: methods are called generically
 export type AnyFunction = (...args: any[]) => unknown;
@@ -132,10 +141,11 @@ export function compareAll(
   kinds: readonly Kind[],
   runs = RUNS,
   containers: readonly Container[] = CONTAINERS,
+  modes: readonly Mode[] = MODES,
 ): number {
   let cases = 0;
   const aliases: Array<[number, number] | undefined> = [undefined, ...aliasPairs(kinds)];
-  for (const mode of MODES) {
+  for (const mode of modes) {
     fc.assert(
       fc.property(argumentsFor(kinds, mode), (values) => {
         for (const container of containers) {
