@@ -34,6 +34,7 @@ type vec4 = T.vec4;
 // namespaces (glmx/classes has the lowercase aliases). Unused, they bundle to nothing.
 export { EnableSwizzles, Mat2, Mat2d, Mat3, Mat4, Quat, Quat2, Vec2, Vec3, Vec4 } from "./classes/index.js";
 export type {
+  EulerSequence,
   IndexedCollection,
   Out,
   ReadonlyMat2,

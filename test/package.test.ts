@@ -354,9 +354,10 @@ describe("the script-tag files", () => {
     expect(() => scriptTag(batch)).toThrow(/load glmx\.min\.js before it/);
   });
 
-  // 16.5 KB before the WebGPU extensions (issue 13: frustumZO, reverse-Z, WGSL's padded mat3),
-  // which took the file from 16 328 to 16 833 bytes.
-  it("the main one stays ≤ 17 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
+  // 16.3 KB before issues 12 and 13. Issue 13's WebGPU extensions (frustumZO, reverse-Z, WGSL's
+  // padded mat3) added 0.5 KB; issue 12's Euler angles in 24 sequences 1.4 KB, decomposeWithMirror
+  // and the look-at fallback 0.85 KB, the accuracy fixes 0.6 KB: 19.7 KB.
+  it("the main one stays ≤ 20 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
     const { main, batch } = scriptFiles();
     const sizes = {
       main: gzipped(main),
@@ -364,7 +365,7 @@ describe("the script-tag files", () => {
       glMatrixMin: gzipped(join(repo, "node_modules/gl-matrix/gl-matrix-min.js")),
     };
     console.log(`script-tag files, gzip -9: ${JSON.stringify(sizes)}`);
-    expect(sizes.main).toBeLessThanOrEqual(17_000);
+    expect(sizes.main).toBeLessThanOrEqual(20_000);
   });
 });
 
