@@ -33,12 +33,17 @@ const tsc = require.resolve("typescript/bin/tsc");
 
 /** The subpaths of the exports map besides "." and "./package.json". */
 const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4", "batch"];
+/** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
+const CLASS_SUBPATHS = ["classes", "f64", "f64/classes"];
+const ALL_SUBPATHS = [...SUBPATHS, ...CLASS_SUBPATHS];
+/** The root's exports beyond gl-matrix 3's: gl-matrix 4's classes by their capitalized names. */
+const ROOT_CLASSES = ["EnableSwizzles", "Mat2", "Mat2d", "Mat3", "Mat4", "Quat", "Quat2", "Vec2", "Vec3", "Vec4"];
 /** The exports map's keys: the root, the subpaths, their development builds, package.json. */
 const EXPORT_KEYS = [
   ".",
   "./package.json",
   "./development",
-  ...SUBPATHS.flatMap((s) => [`./${s}`, `./development/${s}`]),
+  ...ALL_SUBPATHS.flatMap((s) => [`./${s}`, `./development/${s}`]),
 ].sort();
 /** gl-matrix's namespaces, by their name on the root export. */
 const GL_NAMESPACES = ["glMatrix", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4"] as const;
@@ -124,7 +129,7 @@ describe("the tarball", () => {
       "README.md",
       "LICENSE",
       "development/package.json",
-      ...SUBPATHS.flatMap((s) => [`${s}/package.json`, `development/${s}/package.json`]),
+      ...ALL_SUBPATHS.flatMap((s) => [`${s}/package.json`, `development/${s}/package.json`]),
     ]);
     const stray = packed.map((f) => f.path).filter((p) => !p.startsWith("dist/") && !allowed.has(p));
     expect(stray).toEqual([]);
@@ -262,9 +267,32 @@ console.log(JSON.stringify({
   });
 });
 
+describe("in Node: the class subpaths", () => {
+  const script = (load: string) => `${load}
+const v = new Vec3(1, 2, 3).scale(2);
+console.log(JSON.stringify({ v: Array.from(v), x: v.x, m: Array.from(Mat4.create().translate([1, 2, 3])), str: v.str }));
+`;
+  for (const [file, load] of [
+    ["classes.mjs", `import { Mat4, Vec3 } from "glmx/classes";`],
+    ["classes.cjs", `const { Mat4, Vec3 } = require("glmx/classes");`],
+    ["f64-classes.mjs", `import { Mat4, Vec3 } from "glmx/f64/classes";`],
+    ["f64-classes.cjs", `const { Mat4, Vec3 } = require("glmx/f64/classes");`],
+  ]) {
+    it(`loads glmx/classes (${file})`, () => {
+      writeFileSync(join(consumer, file as string), script(load as string));
+      expect(node(file as string)).toEqual({
+        v: [2, 4, 6],
+        x: 2,
+        m: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1],
+        str: "Vec3(2, 4, 6)",
+      });
+    });
+  }
+});
+
 /** What the ESM and the CJS child report must show. */
 function checkNode(out: Record<string, unknown>, mat4File: string): void {
-  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch"].sort());
+  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch", ...ROOT_CLASSES].sort());
   const keys = out.keys as Record<string, string[]>;
   for (const s of SUBPATHS) {
     if (s === "batch") continue;
