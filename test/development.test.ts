@@ -183,6 +183,8 @@ describe("development build: exports and signature table", () => {
     const byProd = new Map<unknown, unknown>();
     let shared = 0;
     for (const [ns, mod] of Object.entries(prodRoot)) {
+      // The namespaces of functions; the classes (Mat4, …) pass through unchecked (docs/debugging.md).
+      if (/^[A-Z]/.test(ns)) continue;
       for (const [name, fn] of Object.entries(mod)) {
         if (typeof fn !== "function") continue;
         const dev = devRoot[ns]![name];
