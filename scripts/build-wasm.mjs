@@ -1,5 +1,7 @@
-// Compiles src/wasm/batch.wat (hand-written WebAssembly SIMD) with wabt into
-// src/wasm/batch-wasm.generated.ts, which embeds the bytes as base64.
+// Joins the hand-written WebAssembly SIMD kernels of src/batch/ (*.wat, module fields
+// only, in the order of SOURCES) into one module whose memory is imported (env.memory),
+// compiles it with wabt and writes src/batch/wasm.generated.ts, which embeds the bytes
+// as base64.
 //   node scripts/build-wasm.mjs          write the generated module
 //   node scripts/build-wasm.mjs --check  exit 1 if it is out of date (drift check)
 import { readFileSync, writeFileSync } from "node:fs";
@@ -8,8 +10,15 @@ import { fileURLToPath } from "node:url";
 import wabt from "wabt";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
-const watPath = join(root, "src/wasm/batch.wat");
-const outPath = join(root, "src/wasm/batch-wasm.generated.ts");
+const dir = join(root, "src/batch");
+/** The kernel sources, by kind. */
+const SOURCES = ["vectors.wat"];
+const outPath = join(dir, "wasm.generated.ts");
+
+/** The module text: the memory import, then every source's fields. */
+export function moduleText(sources) {
+  return `(module\n  (import "env" "memory" (memory 1))\n${sources.join("\n")})\n`;
+}
 
 /** Compiles the .wat text to wasm bytes. */
 export async function compileWat(text) {
@@ -26,7 +35,7 @@ export async function compileWat(text) {
 /** The generated TypeScript module for the given wasm bytes. */
 export function render(bytes) {
   const b64 = Buffer.from(bytes).toString("base64");
-  return `// Generated from batch.wat by scripts/build-wasm.mjs — edit the .wat, then run \`node scripts/build-wasm.mjs\`.
+  return `// Generated from src/batch/{${SOURCES.join(",")}} by scripts/build-wasm.mjs — edit the .wat, then run \`node scripts/build-wasm.mjs\`.
 
 /** The batch kernels (WebAssembly with SIMD, ${bytes.length} bytes), base64-encoded. */
 export const BATCH_WASM_BASE64 =
@@ -35,19 +44,20 @@ export const BATCH_WASM_BASE64 =
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  const text = render(await compileWat(readFileSync(watPath, "utf8")));
+  const text = moduleText(SOURCES.map((s) => readFileSync(join(dir, s), "utf8")));
+  const out = render(await compileWat(text));
   if (process.argv.includes("--check")) {
     let current = "";
     try {
       current = readFileSync(outPath, "utf8");
     } catch {}
-    if (current !== text) {
-      console.error("src/wasm/batch-wasm.generated.ts is out of date: run node scripts/build-wasm.mjs");
+    if (current !== out) {
+      console.error("src/batch/wasm.generated.ts is out of date: run node scripts/build-wasm.mjs");
       process.exit(1);
     }
-    console.log("src/wasm/batch-wasm.generated.ts is up to date");
+    console.log("src/batch/wasm.generated.ts is up to date");
   } else {
-    writeFileSync(outPath, text);
+    writeFileSync(outPath, out);
     console.log(`wrote ${outPath}`);
   }
 }

@@ -1,4 +1,4 @@
-// Generated from batch.wat by scripts/build-wasm.mjs — edit the .wat, then run `node scripts/build-wasm.mjs`.
+// Generated from src/batch/{vectors.wat} by scripts/build-wasm.mjs — edit the .wat, then run `node scripts/build-wasm.mjs`.
 
 /** The batch kernels (WebAssembly with SIMD, 3334 bytes), base64-encoded. */
 export const BATCH_WASM_BASE64 =

@@ -1,11 +1,13 @@
 ;; glmx batch kernels: WebAssembly SIMD (f32x4) transforms of flat vertex arrays.
 ;;
-;; The source of truth for src/wasm/batch-wasm.generated.ts: edit this file, then run
-;; `node scripts/build-wasm.mjs` (test/batch.test.ts fails until the two agree).
+;; Module fields only: scripts/build-wasm.mjs joins the .wat files of src/batch/ into
+;; one module (after the memory import) and embeds it in src/batch/wasm.generated.ts;
+;; edit this file, then run `node scripts/build-wasm.mjs` (test/batch.test.ts fails
+;; until the two agree).
 ;;
 ;; Memory (bytes): 0..63 hold four f32x4 columns c0 c1 c2 c3, a mat4's 16 floats in
 ;; column-major order (for normals: the normal matrix's columns, lane 3 ignored).
-;; src/batch.ts owns everything from byte 64 on.
+;; src/batch/backend.ts owns everything from byte 64 on.
 ;;
 ;; A kernel takes byte addresses and byte strides. Each vector is read whole before
 ;; anything of it is written, and only its own 12 (vec3) or 16 (vec4) bytes are
@@ -19,11 +21,6 @@
 ;; operation, in the order of gl-matrix's expression (which gl-matrix evaluates in
 ;; float64 and rounds once on store); points by a projective matrix are then multiplied
 ;; by 1 / w, where gl-matrix divides by w.
-(module
-  ;; The memory comes from src/batch.ts: one for copying through, and one per buffer made
-  ;; by batch.allocate, each created at its final size (it never grows: growing detaches
-  ;; an ArrayBuffer, which in V8 slows typed-array access in the whole process).
-  (import "env" "memory" (memory 1))
 
   ;; Points by an affine matrix (last row 0 0 0 1): w is 1, nothing to divide.
   (func $pointsAffine (export "pointsAffine") (param $src i32) (param $dst i32) (param $n i32) (param $stride i32)
@@ -431,4 +428,3 @@
           (local.set $src (i32.add (local.get $src) (local.get $stride)))
           (local.set $dst (i32.add (local.get $dst) (local.get $stride)))
           (br_if $next (local.tee $n (i32.sub (local.get $n) (i32.const 1))))))))
-)

@@ -1,0 +1,232 @@
+/**
+ * The wasm backend of glmx/batch in one place: the kernel module (compiled from the
+ * .wat sources beside this file, embedded by scripts/build-wasm.mjs), its lazy
+ * instantiation, the backend choice, the copying memory and its chunking, and the
+ * buffers made by {@link allocate}. See src/batch.ts for the design.
+ * @module
+ */
+import { BATCH_WASM_BASE64 } from "./wasm.generated.js";
+
+/** A backend choice for {@link setBackend}. */
+export type Backend = "auto" | "js" | "wasm";
+
+/** The exports of the kernel module (src/batch/*.wat, one module). */
+export interface Kernels {
+  // vectors.wat
+  pointsAffine(src: number, dst: number, n: number, stride: number): void;
+  pointsAffinePacked(p: number, n: number): void;
+  pointsProjective(src: number, dst: number, n: number, stride: number): void;
+  pointsProjectivePacked(p: number, n: number): void;
+  vectors(src: number, dst: number, n: number, stride: number): void;
+  vectorsPacked(p: number, n: number): void;
+  normals(src: number, dst: number, n: number, stride: number): void;
+  vec4s(src: number, dst: number, n: number, stride: number): void;
+}
+
+/** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
+export const BASE = 16;
+/**
+ * Floats per data region (128 KiB): a call runs in chunks of at most this many floats,
+ * so that the copy in, the kernel and the copy out stay in the core's L2 cache.
+ */
+export const CHUNK = 1 << 15;
+/** Pages (64 KiB) of the memory for copying through: the matrix and two data regions. */
+const PAGES = Math.ceil(((BASE + 2 * CHUNK) * 4) / 65536);
+
+let requested: Backend = "auto";
+let simd: boolean | undefined;
+let bytes: Uint8Array<ArrayBuffer> | null = null;
+let wasmModule: WebAssembly.Module | null = null;
+let kernels: Kernels | null = null;
+/** The float32 view of the copying memory (created at its final size: it never grows). */
+let heap: Float32Array | null = null;
+
+/** The kernel instance and matrix slot of a buffer made by {@link allocate}. */
+export interface Owner {
+  k: Kernels;
+  h: Float32Array;
+}
+/** Buffers made by {@link allocate}, by the array returned. */
+let owners: WeakMap<Float32Array, Owner> | null = null;
+
+/** An instance of the kernel on a new memory of `pages` pages; returns its exports and the memory. */
+function instantiate(pages: number): [Kernels, ArrayBuffer] {
+  const memory = new WebAssembly.Memory({ initial: pages });
+  const inst = new WebAssembly.Instance(wasmModule!, { env: { memory } });
+  return [inst.exports as unknown as Kernels, memory.buffer];
+}
+
+function wasmBytes(): Uint8Array<ArrayBuffer> {
+  if (bytes === null) {
+    const s = atob(BATCH_WASM_BASE64);
+    const b = new Uint8Array(s.length);
+    for (let i = 0; i < s.length; i++) b[i] = s.charCodeAt(i);
+    bytes = b;
+  }
+  return bytes;
+}
+
+/**
+ * Whether this runtime runs the WebAssembly SIMD kernel: `WebAssembly.validate` accepts
+ * it and it compiles (a Content Security Policy without `'wasm-unsafe-eval'` forbids
+ * that). Checked once, on first call, which also compiles and instantiates the kernel.
+ * @returns true where the wasm backend is available
+ */
+export function hasWasmSimd(): boolean {
+  if (simd === undefined) {
+    try {
+      simd = typeof WebAssembly === "object" && WebAssembly.validate(wasmBytes());
+      if (simd) {
+        wasmModule = new WebAssembly.Module(wasmBytes());
+        const [k, buffer] = instantiate(PAGES);
+        kernels = k;
+        heap = new Float32Array(buffer);
+      }
+    } catch {
+      simd = false;
+    }
+  }
+  return simd;
+}
+
+/**
+ * Chooses the backend for all later calls: `"wasm"`, `"js"`, or `"auto"` (the default:
+ * wasm where WebAssembly SIMD is available, else js). The js backend is bit-identical
+ * to gl-matrix; the wasm one is faster and within {@link WASM_MAX_ULPS}.
+ * @param backend the backend to use
+ * @throws Error if `"wasm"` is asked for where WebAssembly SIMD is not available
+ */
+export function setBackend(backend: Backend): void {
+  if (backend === "wasm" && !hasWasmSimd()) {
+    throw new Error("glmx/batch: WebAssembly SIMD is not available in this runtime");
+  }
+  requested = backend;
+}
+
+/**
+ * The backend that calls use now (`"auto"` resolved).
+ * @returns `"wasm"` or `"js"`
+ */
+export function getBackend(): "js" | "wasm" {
+  if (requested === "auto") return hasWasmSimd() ? "wasm" : "js";
+  return requested;
+}
+
+/**
+ * Below this many vectors, `"auto"` takes the js backend: a wasm call costs ~0.2 µs
+ * (copies, matrix, call), more than js needs for a few dozen points (measured crossover,
+ * points in place: ~60 for an affine matrix, ~32 for a projective one).
+ */
+const AUTO_MIN = 32;
+
+/** Whether a call on `n` items takes the wasm backend. */
+export function useWasm(n: number): boolean {
+  return requested === "wasm" || (requested === "auto" && n >= AUTO_MIN && hasWasmSimd());
+}
+
+/** The kernels on the copying memory (after {@link hasWasmSimd} returned true). */
+export function copyingKernels(): Kernels {
+  return kernels!;
+}
+
+/** The float32 view of the copying memory (after {@link hasWasmSimd} returned true). */
+export function copyingHeap(): Float32Array {
+  return heap!;
+}
+
+/** The kernel instance of a buffer made by {@link allocate}, if `a` is one. */
+export function ownerOf(a: Float32Array): Owner | undefined {
+  return owners === null ? undefined : owners.get(a);
+}
+
+interface Chunks {
+  length: number;
+  offset: number;
+  stride: number;
+  count: number;
+  per: number;
+  width: number;
+  views: Float32Array[];
+}
+let chunkCache: WeakMap<Float32Array, Chunks> | null = null;
+
+/**
+ * Subarray views of `a` covering chunks of `per` vectors (the last one shorter), made
+ * once per array and layout: repeated calls on the same array allocate nothing.
+ */
+export function chunkViews(
+  a: Float32Array,
+  width: number,
+  stride: number,
+  offset: number,
+  count: number,
+  per: number,
+): Float32Array[] {
+  if (chunkCache === null) chunkCache = new WeakMap();
+  const c = chunkCache.get(a);
+  if (
+    c !== undefined &&
+    c.length === a.length &&
+    c.offset === offset &&
+    c.stride === stride &&
+    c.count === count &&
+    c.per === per &&
+    c.width === width
+  ) {
+    return c.views;
+  }
+  const views: Float32Array[] = [];
+  for (let done = 0; done < count; done += per) {
+    const n = Math.min(count - done, per);
+    const begin = offset + done * stride;
+    const end = begin + (n - 1) * stride + width;
+    views.push(begin === 0 && end === a.length ? a : a.subarray(begin, end));
+  }
+  chunkCache.set(a, { length: a.length, offset, stride, count, per, width, views });
+  return views;
+}
+
+/** A cached subarray view of the copying memory. */
+interface Slot {
+  b: number;
+  e: number;
+  v: Float32Array | null;
+}
+/** Views of the copying memory to copy results out of: region A or B, a full chunk or the last one. */
+const slots: Slot[] = [];
+
+/** A subarray view `[b, e)` of the copying memory `h`, kept in slot `i` while its bounds stay the same. */
+export function memView(h: Float32Array, i: number, b: number, e: number): Float32Array {
+  while (slots.length <= i) slots.push({ b: 0, e: 0, v: null });
+  const s = slots[i]!;
+  if (s.v === null || s.b !== b || s.e !== e) {
+    s.b = b;
+    s.e = e;
+    s.v = h.subarray(b, e);
+  }
+  return s.v;
+}
+
+// --- buffers in wasm memory: transforms on them need no copies ---
+
+/**
+ * Allocates a zeroed Float32Array of `length` floats in a WebAssembly memory of its own,
+ * so that transforms on it in place (`out` and the input both this very array, not a
+ * subarray; strides and offsets as usual) copy nothing: 1.3–1.8× faster than copying
+ * in bench/ for 100k points and more. The memory is made at its final size and never
+ * grows, so the array is never detached; it is freed with the array (by the garbage
+ * collector). Where WebAssembly SIMD is missing it is an ordinary Float32Array.
+ * @param length number of floats (negative or NaN: 0)
+ * @returns the array
+ * @throws RangeError if the memory cannot be had (more than 4 GiB)
+ */
+export function allocate(length: number): Float32Array {
+  const n = length > 0 ? Math.floor(length) : 0;
+  if (!hasWasmSimd()) return new Float32Array(n);
+  // bytes 0..63 hold the matrix; the array starts at byte 64
+  const [k, buffer] = instantiate(Math.max(1, Math.ceil((64 + n * 4) / 65536)));
+  const view = new Float32Array(buffer, 64, n);
+  if (owners === null) owners = new WeakMap();
+  owners.set(view, { k, h: new Float32Array(buffer, 0, 16) });
+  return view;
+}
