@@ -47,11 +47,23 @@
 
 export {
   allocate,
+  allocateGroup,
   type Backend,
+  type GroupArrays,
+  type GroupArrayType,
+  type GroupLayout,
   getBackend,
   hasWasmSimd,
   setBackend,
 } from "./batch/backend.js";
+export {
+  composeMatrices,
+  composeMatricesSharedScale,
+  MATRIX_WASM_MAX_ULPS,
+  multiplyMatrices,
+  multiplyMatricesLeft,
+  multiplyMatricesRight,
+} from "./batch/matrices.js";
 export {
   transformNormals,
   transformNormalsStrided,

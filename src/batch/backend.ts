@@ -21,6 +21,10 @@ export interface Kernels {
   vectorsPacked(p: number, n: number): void;
   normals(src: number, dst: number, n: number, stride: number): void;
   vec4s(src: number, dst: number, n: number, stride: number): void;
+  // matrices.wat
+  multiply(a: number, aStride: number, b: number, bStride: number, out: number, n: number): void;
+  compose(q: number, t: number, s: number, sStride: number, out: number, n: number): void;
+  world(local: number, parents: number, world: number, n: number): void;
 }
 
 /** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
@@ -46,8 +50,10 @@ export interface Owner {
   k: Kernels;
   h: Float32Array;
 }
-/** Buffers made by {@link allocate}, by the array returned. */
+/** Buffers made by {@link allocate} and {@link allocateGroup}, by the array returned. */
 let owners: WeakMap<Float32Array, Owner> | null = null;
+/** The same owners by the memory's ArrayBuffer (for views of any type and subarrays). */
+let memories: WeakMap<ArrayBufferLike, Owner> | null = null;
 
 /** An instance of the kernel on a new memory of `pages` pages; returns its exports and the memory. */
 function instantiate(pages: number): [Kernels, ArrayBuffer] {
@@ -139,6 +145,27 @@ export function ownerOf(a: Float32Array): Owner | undefined {
   return owners === null ? undefined : owners.get(a);
 }
 
+/** The kernel instance whose memory holds `a` (any view of a buffer made by {@link allocate} or {@link allocateGroup}). */
+export function memoryOf(a: ArrayBufferView): Owner | undefined {
+  return memories === null ? undefined : memories.get(a.buffer);
+}
+
+/** Bytes left free after each array in wasm memory, for kernels that read a little past their input's end. */
+const SLACK = 64;
+
+function register(view: Float32Array, o: Owner): void {
+  if (owners === null) owners = new WeakMap();
+  owners.set(view, o);
+}
+
+function newOwner(bytes: number): [Owner, ArrayBuffer] {
+  const [k, buffer] = instantiate(Math.max(1, Math.ceil(bytes / 65536)));
+  const o: Owner = { k, h: new Float32Array(buffer, 0, 16) };
+  if (memories === null) memories = new WeakMap();
+  memories.set(buffer, o);
+  return [o, buffer];
+}
+
 interface Chunks {
   length: number;
   offset: number;
@@ -224,9 +251,68 @@ export function allocate(length: number): Float32Array {
   const n = length > 0 ? Math.floor(length) : 0;
   if (!hasWasmSimd()) return new Float32Array(n);
   // bytes 0..63 hold the matrix; the array starts at byte 64
-  const [k, buffer] = instantiate(Math.max(1, Math.ceil((64 + n * 4) / 65536)));
+  const [o, buffer] = newOwner(64 + n * 4 + SLACK);
   const view = new Float32Array(buffer, 64, n);
-  if (owners === null) owners = new WeakMap();
-  owners.set(view, { k, h: new Float32Array(buffer, 0, 16) });
+  register(view, o);
   return view;
+}
+
+/** The element types {@link allocateGroup} makes besides Float32Array. */
+export type GroupArrayType = "int32" | "uint16" | "uint8";
+
+/** A layout for {@link allocateGroup}: per name, a Float32Array length, or an element type and length. */
+export type GroupLayout = Record<string, number | readonly [GroupArrayType, number]>;
+
+/** The arrays {@link allocateGroup} returns for a layout. */
+export type GroupArrays<L extends GroupLayout> = {
+  [K in keyof L]: L[K] extends readonly ["int32", number]
+    ? Int32Array<ArrayBuffer>
+    : L[K] extends readonly ["uint16", number]
+      ? Uint16Array<ArrayBuffer>
+      : L[K] extends readonly ["uint8", number]
+        ? Uint8Array<ArrayBuffer>
+        : Float32Array<ArrayBuffer>;
+};
+
+const ELEMENT = { int32: Int32Array, uint16: Uint16Array, uint8: Uint8Array } as const;
+
+/**
+ * Allocates several zeroed arrays in one WebAssembly memory of their own, so that the
+ * matrix functions (whose inputs and output are several arrays) run the kernel on them
+ * directly, with no copies, when every array of a call is in that memory (views of
+ * them, such as subarrays, count too). Each entry is a Float32Array length, or
+ * `["int32" | "uint16" | "uint8", length]` (scene-graph parents, skinning joints).
+ * Like {@link allocate}: the memory never grows, is freed with the arrays, and where
+ * WebAssembly SIMD is missing the arrays are ordinary typed arrays.
+ * @param layout the arrays by name, e.g. `{ world: 16 * n, parents: ["int32", n] }`
+ * @returns the arrays by the same names
+ * @throws RangeError if the memory cannot be had (more than 4 GiB)
+ */
+export function allocateGroup<const L extends GroupLayout>(layout: L): GroupArrays<L> {
+  const entries = Object.entries(layout).map(([name, spec]): [string, GroupArrayType | null, number] => {
+    const [type, length] = typeof spec === "number" ? [null, spec] : spec;
+    return [name, type, length > 0 ? Math.floor(length) : 0];
+  });
+  const make = (type: GroupArrayType | null, buffer: ArrayBuffer, at: number, n: number) =>
+    type === null ? new Float32Array(buffer, at, n) : new ELEMENT[type](buffer, at, n);
+  const result: Record<string, ArrayBufferView> = {};
+  if (!hasWasmSimd()) {
+    for (const [name, type, n] of entries)
+      result[name] = make(type, new ArrayBuffer(n * (type === null ? 4 : ELEMENT[type].BYTES_PER_ELEMENT)), 0, n);
+    return result as GroupArrays<L>;
+  }
+  // bytes 0..63 hold a matrix; each array starts 16-byte aligned, SLACK bytes after the last one
+  let end = 64;
+  const at: number[] = [];
+  for (const [, type, n] of entries) {
+    at.push(end);
+    end += Math.ceil((n * (type === null ? 4 : ELEMENT[type].BYTES_PER_ELEMENT)) / 16) * 16 + SLACK;
+  }
+  const [o, buffer] = newOwner(end);
+  entries.forEach(([name, type, n], i) => {
+    const view = make(type, buffer, at[i]!, n);
+    if (view instanceof Float32Array) register(view, o);
+    result[name] = view;
+  });
+  return result as GroupArrays<L>;
 }
