@@ -147,8 +147,39 @@ export function markdown(results) {
       );
     }
   }
+  if (results.matrices) L.push("", ...matricesSection(results.matrices));
   L.push("");
   return L.join("\n");
+}
+
+/** The batch matrices section (bench/matrices.mjs), from its own run. */
+function matricesSection(m) {
+  const L = [];
+  L.push("## Batch matrices (ns per item)");
+  L.push("");
+  L.push(
+    `Measured ${m.date.slice(0, 16).replace("T", " ")} UTC on ${m.cpu}, Node ${m.node}, with \`${m.command}\` (${m.rounds} rounds; each figure the median over rounds of the median ns per item within a round).`,
+  );
+  L.push("");
+  L.push(
+    '`composeMatrices` (instance matrices from rotation, translation and scale), `multiplyMatricesLeft` (view-projection × each model matrix) and `multiplyMatrices` (pairwise) on flat Float32Arrays; "glmx wasm, allocated": every array made by `batch.allocateGroup` (no copies); "glmx wasm": the caller\'s arrays, copied into the module\'s memory and back; "glmx js": the js backend. Peers, each writing into a flat instance buffer: gl-matrix 3.4.4 through scratch arrays and `set`, gl-matrix on subarray views made once and reused (one Float32Array object per item, kept alive), and three.js (`Matrix4.compose` + `InstancedMesh.setMatrixAt`; `multiplyMatrices` + `toArray` on Matrix4 objects made once). "best peer" is the fastest of them in each row. "copies only" copies the same arrays into a WebAssembly memory and the output back, in the same chunks, with no kernel: the floor under "glmx wasm".',
+  );
+  L.push("");
+  for (const op of [...new Set(m.rows.map((r) => r.op))]) {
+    const rows = m.rows.filter((r) => r.op === op);
+    const vs = Object.keys(rows[0].ns);
+    L.push(`### ${op}`, "");
+    L.push(`| items | ${vs.join(" | ")} | best peer / allocated | best peer / wasm | best gl-matrix / js |`);
+    L.push(`| ---: | ${vs.map(() => "---:").join(" | ")} | ---: | ---: | ---: |`);
+    for (const r of rows) {
+      const s = r.speedup;
+      L.push(
+        `| ${r.items.toLocaleString("en-US")} | ${vs.map((v) => fmt(r.ns[v], 2)).join(" | ")} | ${fmt(s["allocated / best peer"], 1)}× | ${fmt(s["wasm / best peer"], 1)}× | ${fmt(s["js / best gl-matrix"], 1)}× |`,
+      );
+    }
+    L.push("");
+  }
+  return L;
 }
 
 /** Writes docs/performance.md and docs/performance.svg. */

@@ -15,6 +15,7 @@ import { fileURLToPath, pathToFileURL } from "node:url";
 import { build } from "esbuild";
 import { measure } from "mitata";
 import { renderDocs } from "./chart.mjs";
+import { runMatrices } from "./matrices.mjs";
 import { INNER, LIBS, suiteSource } from "./suite.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
@@ -196,6 +197,9 @@ if (suite.batch && onlyRe === null) {
   }
 }
 
+// --- batch matrices (bench/matrices.mjs) ---
+const matrices = onlyRe === null ? await runMatrices({ quick }) : null;
+
 const results = {
   date: new Date().toISOString(),
   command: `node bench/run.mjs${quick ? " --quick" : ""}`,
@@ -218,6 +222,7 @@ const results = {
         .map((f) => f.name)
     : [],
   batch,
+  matrices,
   sink: suite.sink() !== 0,
 };
 
