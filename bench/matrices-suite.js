@@ -74,6 +74,12 @@ function copiesOnly(inputs, out, perItem, n) {
   };
 }
 
+/** A random tree: node 0 the root, every other node's parent an earlier node. */
+function tree(n, seed) {
+  const r = seeded(seed);
+  return Int32Array.from({ length: n }, (_, i) => (i === 0 ? -1 : Math.floor(r() * i)));
+}
+
 export const cases = {
   /** out[i] = fromRotationTranslationScale(q[i], t[i], s[i]) into an instance buffer */
   compose(n) {
@@ -145,6 +151,80 @@ export const cases = {
           26,
           n,
         ),
+      ],
+    };
+  },
+
+  /** local[i] = compose(q[i], t[i], s[i]); world[i] = world[parent[i]] · local[i] on a random tree */
+  sceneGraph(n) {
+    const { q, t, s } = trs(n, 5);
+    for (let i = 0; i < s.length; i++) s[i] = 0.9 + 0.2 * (s[i] - 0.5); // scales near 1: bounded down deep paths
+    const parents = tree(n, 6);
+    const local = new Float32Array(16 * n);
+    const world = new Float32Array(16 * n);
+    const g = B.allocateGroup({ q: 4 * n, t: 3 * n, s: 3 * n, parents: ["int32", n], local: 16 * n, world: 16 * n });
+    g.q.set(q);
+    g.t.set(t);
+    g.s.set(s);
+    g.parents.set(parents);
+    const qv = views(q, 4, n);
+    const tv = views(t, 3, n);
+    const sv = views(s, 3, n);
+    const lv = views(local, 16, n);
+    const wv = views(world, 16, n);
+    const nodes = Array.from({ length: n }, (_, i) => {
+      const o = new T.Object3D();
+      o.position.set(t[3 * i], t[3 * i + 1], t[3 * i + 2]);
+      o.quaternion.set(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+      o.scale.set(s[3 * i], s[3 * i + 1], s[3 * i + 2]);
+      return o;
+    });
+    for (let i = 1; i < n; i++) nodes[parents[i]].add(nodes[i]);
+    const copyIn = [q, t, s, parents];
+    // the arrays whole in one WebAssembly memory, as the wasm backend copies them
+    const mem = new WebAssembly.Memory({ initial: Math.ceil((172 * n + 1024) / 65536) }).buffer;
+    let at = 64;
+    const place = (C, len) => {
+      const v = new C(mem, at, len);
+      at += Math.ceil(v.byteLength / 16) * 16 + 64;
+      return v;
+    };
+    const copies = [
+      ...copyIn.map((a) => place(a.constructor, a.length)),
+      place(Float32Array, 16 * n),
+      place(Float32Array, 16 * n),
+    ];
+    return {
+      "glmx wasm, allocated": [
+        () => B.worldMatricesFromTRS(g.world, g.local, g.parents, g.q, g.t, g.s)[n * 16 - 4],
+        "wasm",
+      ],
+      "glmx wasm": [() => B.worldMatricesFromTRS(world, local, parents, q, t, s)[n * 16 - 4], "wasm"],
+      "glmx js": [() => B.worldMatricesFromTRS(world, local, parents, q, t, s)[n * 16 - 4], "js"],
+      "gl-matrix, views": [
+        () => {
+          for (let i = 0; i < n; i++) {
+            GL.mat4.fromRotationTranslationScale(lv[i], qv[i], tv[i], sv[i]);
+            const p = parents[i];
+            if (p < 0) GL.mat4.copy(wv[i], lv[i]);
+            else GL.mat4.multiply(wv[i], wv[p], lv[i]);
+          }
+          return world[n * 16 - 4];
+        },
+      ],
+      "three updateMatrixWorld": [
+        () => {
+          nodes[0].updateMatrixWorld(true);
+          return nodes[n - 1].matrixWorld.elements[12];
+        },
+      ],
+      "copies only": [
+        () => {
+          for (let j = 0; j < 4; j++) copies[j].set(copyIn[j]);
+          local.set(copies[4]);
+          world.set(copies[5]);
+          return world[0];
+        },
       ],
     };
   },

@@ -63,6 +63,8 @@ export {
   multiplyMatrices,
   multiplyMatricesLeft,
   multiplyMatricesRight,
+  worldMatrices,
+  worldMatricesFromTRS,
 } from "./batch/matrices.js";
 export {
   transformNormals,

@@ -238,7 +238,7 @@ const ALIASES: Record<Op, number[]> = {
 afterEach(() => batch.setBackend("auto"));
 afterAll(() => {
   console.log(
-    `batch matrices wasm vs gl-matrix, worst seen (float32 ulps of scale; bound ${BOUND}): ${OPS.map((o) => `${o} ${(worst[o] ?? 0).toFixed(2)}`).join(", ")}`,
+    `batch matrices wasm vs gl-matrix, worst seen (float32 ulps of scale; bound ${BOUND}): ${[...OPS, "world"].map((o) => `${o} ${(worst[o] ?? 0).toFixed(2)}`).join(", ")}`,
   );
 });
 
@@ -403,4 +403,157 @@ describe("batch matrices: API", () => {
     batch.setBackend("js");
     expect(Array.from(small)).toEqual(Array.from(batch.composeMatrices(new Float32Array(16 * 31), q, t, s)));
   });
+});
+
+// --- scene graph ---
+
+interface Tree {
+  n: number;
+  parents: Int32Array;
+  local: Float32Array;
+  q: Float32Array;
+  t: Float32Array;
+  s: Float32Array;
+}
+
+/** Random trees: each parent an earlier node, or −1, or (bad input) a later node or one past the end. */
+const treeArb = (values: fc.Arbitrary<number>): fc.Arbitrary<Tree> =>
+  fc.integer({ min: 0, max: 40 }).chain((n) =>
+    fc.record({
+      n: fc.constant(n),
+      parents: fc
+        .array(
+          fc.oneof(
+            { weight: 6, arbitrary: fc.double({ min: 0, max: 1, noNaN: true, maxExcluded: true }) },
+            { weight: 1, arbitrary: fc.constantFrom(-1, -7, 2, 1e9) },
+          ),
+          { minLength: n, maxLength: n },
+        )
+        .map((ps) => Int32Array.from(ps, (p, i) => (p >= 0 && p < 1 ? Math.floor(p * i) - (i === 0 ? 1 : 0) : p))),
+      local: fc.array(values, { minLength: 16 * n, maxLength: 16 * n }).map((a) => new Float32Array(a)),
+      q: fc.array(unitQuat, { minLength: n, maxLength: n }).map((qs) => new Float32Array(qs.flat())),
+      t: fc.array(values, { minLength: 3 * n, maxLength: 3 * n }).map((a) => new Float32Array(a)),
+      s: fc.array(values, { minLength: 3 * n, maxLength: 3 * n }).map((a) => new Float32Array(a)),
+    }),
+  );
+
+/** The gl-matrix loop that worldMatrices replaces, on subarray views. */
+function glWorld(world: Float32Array, local: Float32Array, parents: Int32Array, n: number): void {
+  for (let i = 0; i < n; i++) {
+    const p = parents[i]!;
+    if (p >= 0 && p < i) gl.mat4.multiply(item(world, i, 16), item(world, p, 16), item(local, i, 16));
+    else gl.mat4.copy(item(world, i, 16), item(local, i, 16));
+  }
+}
+
+/** Checks each node of a wasm result against gl-matrix's step from the same parent (the error compounds down the tree). */
+function checkWorldSteps(world: Float32Array, local: Float32Array, parents: Int32Array, n: number): void {
+  for (let i = 0; i < n; i++) {
+    const p = parents[i]!;
+    const want = new Float32Array(16);
+    const root = !(p >= 0 && p < i);
+    if (root) gl.mat4.copy(want, item(local, i, 16));
+    else gl.mat4.multiply(want, item(world, p, 16), item(local, i, 16));
+    const terms = root ? Array(16).fill(0) : productScale(item(world, p, 16), item(local, i, 16));
+    for (let k = 0; k < 16; k++) {
+      const have = world[16 * i + k]!;
+      const w = want[k]!;
+      if (have === w || (Number.isNaN(have) && Number.isNaN(w))) continue;
+      if (!(terms[k]! <= F32_MAX)) continue;
+      const d = Number.isFinite(have) && Number.isFinite(w) ? Math.abs(have - w) / ulp32(terms[k]!) : Infinity;
+      if (d > (worst.world ?? 0)) worst.world = d;
+      if (!(d <= BOUND)) throw new Error(`world node ${i} [${k}]: wasm ${have}, gl-matrix step ${w}, ${d} ulps`);
+    }
+  }
+}
+
+describe("batch matrices: scene graph", () => {
+  it("js worldMatrices is bit-identical to the gl-matrix loop (multiply by the parent, copy for a root)", () => {
+    batch.setBackend("js");
+    fc.assert(
+      fc.property(treeArb(fc.oneof(moderate, wild)), (tr) => {
+        const want = new Float32Array(16 * tr.n);
+        glWorld(want, tr.local, tr.parents, tr.n);
+        const got = batch.worldMatrices(new Float32Array(16 * tr.n), tr.local, tr.parents);
+        if (!got.every((v, i) => Object.is(v, want[i]))) throw new Error("differs from gl-matrix");
+      }),
+      { numRuns: RUNS },
+    );
+  });
+
+  it("js worldMatricesFromTRS is bit-identical to fromRotationTranslationScale then the world loop", () => {
+    batch.setBackend("js");
+    fc.assert(
+      fc.property(treeArb(fc.oneof(moderate, wild)), (tr) => {
+        const wantLocal = new Float32Array(16 * tr.n);
+        for (let i = 0; i < tr.n; i++) {
+          gl.mat4.fromRotationTranslationScale(
+            item(wantLocal, i, 16),
+            item(tr.q, i, 4),
+            item(tr.t, i, 3),
+            item(tr.s, i, 3),
+          );
+        }
+        const want = new Float32Array(16 * tr.n);
+        glWorld(want, wantLocal, tr.parents, tr.n);
+        const local = new Float32Array(16 * tr.n);
+        const got = batch.worldMatricesFromTRS(new Float32Array(16 * tr.n), local, tr.parents, tr.q, tr.t, tr.s);
+        if (!got.every((v, i) => Object.is(v, want[i]))) throw new Error("world differs from gl-matrix");
+        if (!local.every((v, i) => Object.is(v, wantLocal[i]))) throw new Error("local differs from gl-matrix");
+      }),
+      { numRuns: RUNS },
+    );
+  });
+
+  it.skipIf(!batch.hasWasmSimd())(
+    `wasm: each node within ${BOUND} ulps of gl-matrix's multiply of its parent's result and its local matrix`,
+    () => {
+      batch.setBackend("wasm");
+      fc.assert(
+        fc.property(treeArb(fc.oneof({ weight: 4, arbitrary: moderate }, { weight: 1, arbitrary: wild })), (tr) => {
+          const world = batch.worldMatrices(new Float32Array(16 * tr.n), tr.local, tr.parents);
+          checkWorldSteps(world, tr.local, tr.parents, tr.n);
+          const local = new Float32Array(16 * tr.n);
+          const w2 = batch.worldMatricesFromTRS(new Float32Array(16 * tr.n), local, tr.parents, tr.q, tr.t, tr.s);
+          // local as composeMatrices' wasm kernel gives it, then the same steps
+          const composed = batch.composeMatrices(new Float32Array(16 * tr.n), tr.q, tr.t, tr.s);
+          if (!local.every((v, i) => Object.is(v, composed[i]))) throw new Error("local differs from composeMatrices");
+          checkWorldSteps(w2, local, tr.parents, tr.n);
+        }),
+        { numRuns: RUNS },
+      );
+    },
+  );
+
+  it.skipIf(!batch.hasWasmSimd())(
+    "wasm: allocated group (zero copy) and copies give the same bits, 5000-node tree",
+    () => {
+      batch.setBackend("wasm");
+      const n = 5000;
+      const [q, t, s] = bigInputs("compose", n) as [Float32Array, Float32Array, Float32Array];
+      const parents = Int32Array.from({ length: n }, (_, i) => (i % 97 === 0 ? -1 : (i * 7919) % i));
+      const g = batch.allocateGroup({
+        world: 16 * n,
+        local: 16 * n,
+        parents: ["int32", n],
+        q: 4 * n,
+        t: 3 * n,
+        s: 3 * n,
+      });
+      g.parents.set(parents);
+      g.q.set(q);
+      g.t.set(t);
+      g.s.set(s);
+      const local = new Float32Array(16 * n);
+      const want = batch.worldMatricesFromTRS(new Float32Array(16 * n), local, parents, q, t, s);
+      batch.worldMatricesFromTRS(g.world, g.local, g.parents, g.q, g.t, g.s);
+      expect(Array.from(g.world)).toEqual(Array.from(want));
+      expect(Array.from(g.local)).toEqual(Array.from(local));
+      const w2 = batch.worldMatrices(new Float32Array(16 * n), local, parents);
+      expect(Array.from(w2)).toEqual(Array.from(want));
+      g.world.fill(0);
+      batch.worldMatrices(g.world, g.local, g.parents);
+      expect(Array.from(g.world)).toEqual(Array.from(want));
+    },
+  );
 });

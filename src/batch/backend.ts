@@ -24,7 +24,8 @@ export interface Kernels {
   // matrices.wat
   multiply(a: number, aStride: number, b: number, bStride: number, out: number, n: number): void;
   compose(q: number, t: number, s: number, sStride: number, out: number, n: number): void;
-  world(local: number, parents: number, world: number, n: number): void;
+  world(local: number, parents: number, world: number, first: number, n: number): void;
+  worldTRS(q: number, t: number, s: number, local: number, parents: number, world: number, n: number): void;
 }
 
 /** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
@@ -148,6 +149,18 @@ export function ownerOf(a: Float32Array): Owner | undefined {
 /** The kernel instance whose memory holds `a` (any view of a buffer made by {@link allocate} or {@link allocateGroup}). */
 export function memoryOf(a: ArrayBufferView): Owner | undefined {
   return memories === null ? undefined : memories.get(a.buffer);
+}
+
+let scratch: [Kernels, ArrayBuffer] | null = null;
+
+/**
+ * A kernel instance on a memory of at least `bytes` bytes, for the calls that cannot run
+ * in chunks (scene graphs: a node reads its parent's result): kept for later calls, and
+ * replaced by a new one (not grown, which would detach it) when a call needs more.
+ */
+export function scratchMemory(bytes: number): [Kernels, ArrayBuffer] {
+  if (scratch === null || scratch[1].byteLength < bytes) scratch = instantiate(Math.max(1, Math.ceil(bytes / 65536)));
+  return scratch;
 }
 
 /** Bytes left free after each array in wasm memory, for kernels that read a little past their input's end. */

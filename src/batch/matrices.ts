@@ -23,6 +23,7 @@ import {
   memoryOf,
   memView,
   type Owner,
+  scratchMemory,
   useWasm,
 } from "./backend.js";
 
@@ -501,5 +502,166 @@ function jsComposeSharedScale(out: Float32Array, q: Float32Array, t: Float32Arra
     out[o + 13] = t[v + 1]!;
     out[o + 14] = t[v + 2]!;
     out[o + 15] = 1;
+  }
+}
+
+// --- scene graph ---
+
+/**
+ * World matrices of a scene graph: `world[i] = world[parents[i]] · local[i]`, each as
+ * `mat4.multiply(world_i, world_p, local_i)`, and `mat4.copy(world_i, local_i)` for a
+ * root. Nodes come in an order where every parent is before its children; a parent
+ * index that is not in [0, i) (−1, or one that does not come before its child) makes
+ * node i a root, so nothing is read that the call has not written. `world` must not
+ * overlap `local` or `parents`. The wasm backend runs in place when all three arrays are
+ * in one memory made by {@link allocateGroup}; otherwise it copies them whole into a
+ * memory of its own, kept for later calls (made anew, larger, when a larger tree comes).
+ * @param world the receiving mat4s
+ * @param local the nodes' matrices relative to their parents
+ * @param parents each node's parent index, −1 for a root
+ * @param count how many nodes (default and maximum: as many as fit in all three)
+ * @returns world
+ */
+export function worldMatrices<T extends Float32Array>(
+  world: T,
+  local: Float32Array,
+  parents: Int32Array,
+  count?: number,
+): T {
+  const n = clampCount(Math.min(items(world, 16), items(local, 16), parents.length), count);
+  if (n === 0) return world;
+  if (useWasm(n)) {
+    const o = memoryOf(world);
+    if (o !== undefined && memoryOf(local) === o && memoryOf(parents) === o) {
+      o.k.world(local.byteOffset, parents.byteOffset, world.byteOffset, 0, n);
+    } else {
+      const [k, buffer] = scratchMemory(64 + 132 * n + 256);
+      const l = new Float32Array(buffer, 64, 16 * n);
+      const p = new Int32Array(buffer, 64 + 64 * n + 64, n);
+      const w = new Float32Array(buffer, Math.ceil((p.byteOffset + 4 * n) / 16) * 16 + 64, 16 * n);
+      l.set(local.subarray(0, 16 * n));
+      p.set(parents.subarray(0, n));
+      k.world(l.byteOffset, p.byteOffset, w.byteOffset, 0, n);
+      world.set(w);
+    }
+  } else jsWorld(world, local, parents, n);
+  return world;
+}
+
+/**
+ * {@link worldMatrices} with each local matrix composed in the same pass:
+ * `local[i] = mat4.fromRotationTranslationScale(local_i, q_i, t_i, s_i)`, then
+ * `world[i]` from it as in {@link worldMatrices} (both written). `world` and `local`
+ * must not overlap each other or the inputs.
+ * @param world the receiving world matrices
+ * @param local the receiving local matrices
+ * @param parents each node's parent index, −1 for a root
+ * @param rotations quaternions `[x0, y0, z0, w0, x1, …]`
+ * @param translations vec3s
+ * @param scales vec3s
+ * @param count how many nodes (default and maximum: as many as fit in all six)
+ * @returns world
+ */
+export function worldMatricesFromTRS<T extends Float32Array>(
+  world: T,
+  local: Float32Array,
+  parents: Int32Array,
+  rotations: Float32Array,
+  translations: Float32Array,
+  scales: Float32Array,
+  count?: number,
+): T {
+  const n = clampCount(
+    Math.min(
+      items(world, 16),
+      items(local, 16),
+      parents.length,
+      items(rotations, 4),
+      items(translations, 3),
+      items(scales, 3),
+    ),
+    count,
+  );
+  if (n === 0) return world;
+  if (useWasm(n)) {
+    const o = memoryOf(world);
+    if (
+      o !== undefined &&
+      memoryOf(local) === o &&
+      memoryOf(parents) === o &&
+      memoryOf(rotations) === o &&
+      memoryOf(translations) === o &&
+      memoryOf(scales) === o
+    ) {
+      o.k.worldTRS(
+        rotations.byteOffset,
+        translations.byteOffset,
+        scales.byteOffset,
+        local.byteOffset,
+        parents.byteOffset,
+        world.byteOffset,
+        n,
+      );
+    } else {
+      // layout: q, t, s, parents, local, world, each followed by 64 free bytes
+      const sizes = [16 * n, 12 * n, 12 * n, 4 * n, 64 * n, 64 * n];
+      const at: number[] = [];
+      let end = 64;
+      for (const b of sizes) {
+        at.push(end);
+        end += Math.ceil(b / 16) * 16 + 64;
+      }
+      const [k, buffer] = scratchMemory(end);
+      new Float32Array(buffer, at[0], 4 * n).set(rotations.subarray(0, 4 * n));
+      new Float32Array(buffer, at[1], 3 * n).set(translations.subarray(0, 3 * n));
+      new Float32Array(buffer, at[2], 3 * n).set(scales.subarray(0, 3 * n));
+      new Int32Array(buffer, at[3], n).set(parents.subarray(0, n));
+      k.worldTRS(at[0]!, at[1]!, at[2]!, at[4]!, at[3]!, at[5]!, n);
+      local.set(new Float32Array(buffer, at[4], 16 * n));
+      world.set(new Float32Array(buffer, at[5], 16 * n));
+    }
+  } else {
+    jsCompose(local, rotations, translations, scales, n);
+    jsWorld(world, local, parents, n);
+  }
+  return world;
+}
+
+// gl-matrix's mat4.copy for a root and mat4.multiply(world_i, world_p, local_i) otherwise
+function jsWorld(world: Float32Array, local: Float32Array, parents: Int32Array, n: number): void {
+  for (let i = 0; i < n; i++) {
+    const p = parents[i]!;
+    const o = 16 * i;
+    if (!(p >= 0 && p < i)) {
+      for (let k = o; k < o + 16; k++) world[k] = local[k]!;
+      continue;
+    }
+    const q = 16 * p;
+    const a00 = world[q]!,
+      a01 = world[q + 1]!,
+      a02 = world[q + 2]!,
+      a03 = world[q + 3]!;
+    const a10 = world[q + 4]!,
+      a11 = world[q + 5]!,
+      a12 = world[q + 6]!,
+      a13 = world[q + 7]!;
+    const a20 = world[q + 8]!,
+      a21 = world[q + 9]!,
+      a22 = world[q + 10]!,
+      a23 = world[q + 11]!;
+    const a30 = world[q + 12]!,
+      a31 = world[q + 13]!,
+      a32 = world[q + 14]!,
+      a33 = world[q + 15]!;
+    for (let j = o; j < o + 16; j += 4) {
+      const b0 = local[j]!,
+        b1 = local[j + 1]!,
+        b2 = local[j + 2]!,
+        b3 = local[j + 3]!;
+      world[j] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+      world[j + 1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+      world[j + 2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+      world[j + 3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    }
   }
 }

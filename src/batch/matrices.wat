@@ -151,28 +151,83 @@
         (local.set $n (i32.sub (local.get $n) (i32.const 4)))
         (br $next))))
 
-  ;; world[i] = world[parents[i]] · local[i] (mat4.multiply), or local[i] (mat4.copy)
+;; world[i] = world[parents[i]] · local[i] (mat4.multiply), or local[i] (mat4.copy)
   ;; where parents[i] (an i32) is not in [0, i): a root, and any parent index that does
   ;; not come before its child, so nothing is read that this call has not written.
-  ;; world must not overlap local.
-  (func $world (export "world") (param $local i32) (param $parents i32) (param $world i32) (param $n i32)
-    (local $i i32) (local $p i32)
+  ;; Nodes $i to $n - 1; the addresses are those of node 0. world must not overlap local.
+  (func $world (export "world") (param $local i32) (param $parents i32) (param $world i32) (param $i i32) (param $n i32)
+    (local $p i32) (local $l i32) (local $w i32) (local $pw i32)
+    (local $c0 v128) (local $c1 v128) (local $c2 v128) (local $c3 v128)
     (block $done
       (loop $next
         (br_if $done (i32.ge_u (local.get $i) (local.get $n)))
         (local.set $p (i32.load (i32.add (local.get $parents) (i32.shl (local.get $i) (i32.const 2)))))
+        (local.set $l (i32.add (local.get $local) (i32.shl (local.get $i) (i32.const 6))))
+        (local.set $w (i32.add (local.get $world) (i32.shl (local.get $i) (i32.const 6))))
         (if (i32.lt_u (local.get $p) (local.get $i))
           (then
-            (call $multiply
-              (i32.add (local.get $world) (i32.shl (local.get $p) (i32.const 6))) (i32.const 0)
-              (local.get $local) (i32.const 0)
-              (local.get $world) (i32.const 1)))
+            ;; $multiply's arithmetic, inline (a call per node measured slower)
+            (local.set $pw (i32.add (local.get $world) (i32.shl (local.get $p) (i32.const 6))))
+            (local.set $c0 (v128.load offset=0 (local.get $pw)))
+            (local.set $c1 (v128.load offset=16 (local.get $pw)))
+            (local.set $c2 (v128.load offset=32 (local.get $pw)))
+            (local.set $c3 (v128.load offset=48 (local.get $pw)))
+            (v128.store offset=0 (local.get $w)
+              (f32x4.add
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.mul (local.get $c0) (v128.load32_splat offset=0 (local.get $l)))
+                    (f32x4.mul (local.get $c1) (v128.load32_splat offset=4 (local.get $l))))
+                  (f32x4.mul (local.get $c2) (v128.load32_splat offset=8 (local.get $l))))
+                (f32x4.mul (local.get $c3) (v128.load32_splat offset=12 (local.get $l)))))
+            (v128.store offset=16 (local.get $w)
+              (f32x4.add
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.mul (local.get $c0) (v128.load32_splat offset=16 (local.get $l)))
+                    (f32x4.mul (local.get $c1) (v128.load32_splat offset=20 (local.get $l))))
+                  (f32x4.mul (local.get $c2) (v128.load32_splat offset=24 (local.get $l))))
+                (f32x4.mul (local.get $c3) (v128.load32_splat offset=28 (local.get $l)))))
+            (v128.store offset=32 (local.get $w)
+              (f32x4.add
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.mul (local.get $c0) (v128.load32_splat offset=32 (local.get $l)))
+                    (f32x4.mul (local.get $c1) (v128.load32_splat offset=36 (local.get $l))))
+                  (f32x4.mul (local.get $c2) (v128.load32_splat offset=40 (local.get $l))))
+                (f32x4.mul (local.get $c3) (v128.load32_splat offset=44 (local.get $l)))))
+            (v128.store offset=48 (local.get $w)
+              (f32x4.add
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.mul (local.get $c0) (v128.load32_splat offset=48 (local.get $l)))
+                    (f32x4.mul (local.get $c1) (v128.load32_splat offset=52 (local.get $l))))
+                  (f32x4.mul (local.get $c2) (v128.load32_splat offset=56 (local.get $l))))
+                (f32x4.mul (local.get $c3) (v128.load32_splat offset=60 (local.get $l))))))
           (else
-            (v128.store offset=0 (local.get $world) (v128.load offset=0 (local.get $local)))
-            (v128.store offset=16 (local.get $world) (v128.load offset=16 (local.get $local)))
-            (v128.store offset=32 (local.get $world) (v128.load offset=32 (local.get $local)))
-            (v128.store offset=48 (local.get $world) (v128.load offset=48 (local.get $local)))))
-        (local.set $local (i32.add (local.get $local) (i32.const 64)))
-        (local.set $world (i32.add (local.get $world) (i32.const 64)))
+            (v128.store offset=0 (local.get $w) (v128.load offset=0 (local.get $l)))
+            (v128.store offset=16 (local.get $w) (v128.load offset=16 (local.get $l)))
+            (v128.store offset=32 (local.get $w) (v128.load offset=32 (local.get $l)))
+            (v128.store offset=48 (local.get $w) (v128.load offset=48 (local.get $l)))))
         (local.set $i (i32.add (local.get $i) (i32.const 1)))
+        (br $next))))
+
+  ;; local[i] = compose(q[i], t[i], s[i]), then world[i] as $world, 64 nodes at a time
+  ;; (so each block's local matrices are still in cache for the second step).
+  (func (export "worldTRS") (param $q i32) (param $t i32) (param $s i32) (param $local i32) (param $parents i32) (param $world i32) (param $n i32)
+    (local $i i32) (local $m i32)
+    (block $done
+      (loop $next
+        (br_if $done (i32.ge_u (local.get $i) (local.get $n)))
+        (local.set $m (i32.sub (local.get $n) (local.get $i)))
+        (if (i32.gt_u (local.get $m) (i32.const 64)) (then (local.set $m (i32.const 64))))
+        (call $compose
+          (i32.add (local.get $q) (i32.shl (local.get $i) (i32.const 4)))
+          (i32.add (local.get $t) (i32.mul (local.get $i) (i32.const 12)))
+          (i32.add (local.get $s) (i32.mul (local.get $i) (i32.const 12))) (i32.const 12)
+          (i32.add (local.get $local) (i32.shl (local.get $i) (i32.const 6)))
+          (local.get $m))
+        (call $world (local.get $local) (local.get $parents) (local.get $world) (local.get $i)
+          (i32.add (local.get $i) (local.get $m)))
+        (local.set $i (i32.add (local.get $i) (local.get $m)))
         (br $next))))
