@@ -229,6 +229,133 @@ export const cases = {
     };
   },
 
+  /** skinned positions: 4 influences per vertex (Uint16Array joints), 64 joints */
+  skinning(n) {
+    const r = seeded(7);
+    const nj = 64;
+    const src = Float32Array.from({ length: 3 * n }, () => 2 * r() - 1);
+    const joints = Uint16Array.from({ length: 4 * n }, () => Math.floor(r() * nj));
+    const weights = new Float32Array(4 * n);
+    for (let i = 0; i < n; i++) {
+      const w = [r(), r(), r(), r()];
+      const sum = w[0] + w[1] + w[2] + w[3];
+      for (let k = 0; k < 4; k++) weights[4 * i + k] = w[k] / sum;
+    }
+    // three.js: a skeleton of nj bones under one root, bound with an identity bind matrix, then posed
+    const root = new T.Bone();
+    const bones = Array.from({ length: nj }, (_, j) => {
+      const b = new T.Bone();
+      b.position.set(r() - 0.5, r() - 0.5, r() - 0.5);
+      root.add(b);
+      return b;
+    });
+    root.updateMatrixWorld(true);
+    const skeleton = new T.Skeleton(bones);
+    const geometry = new T.BufferGeometry();
+    geometry.setAttribute("position", new T.BufferAttribute(src, 3));
+    geometry.setAttribute("skinIndex", new T.Uint16BufferAttribute(joints, 4));
+    geometry.setAttribute("skinWeight", new T.Float32BufferAttribute(weights, 4));
+    const mesh = new T.SkinnedMesh(geometry, new T.MeshBasicMaterial());
+    mesh.add(root);
+    mesh.bind(skeleton, new T.Matrix4());
+    for (const b of bones) b.quaternion.setFromEuler(new T.Euler(r(), r(), r()));
+    root.updateMatrixWorld(true);
+    const v = new T.Vector3();
+    const tout = new Float32Array(3 * n);
+    // glmx and gl-matrix: the same joint matrices (bone world × bone inverse), computed in each call
+    const boneWorld = new Float32Array(16 * nj);
+    const boneInverse = new Float32Array(16 * nj);
+    bones.forEach((b, j) => {
+      boneWorld.set(b.matrixWorld.elements, 16 * j);
+      boneInverse.set(skeleton.boneInverses[j].elements, 16 * j);
+    });
+    const out = new Float32Array(3 * n);
+    const jm = new Float32Array(16 * nj);
+    const g = B.allocateGroup({
+      src: 3 * n,
+      out: 3 * n,
+      jm: 16 * nj,
+      bw: 16 * nj,
+      bi: 16 * nj,
+      joints: ["uint16", 4 * n],
+      weights: 4 * n,
+    });
+    g.src.set(src);
+    g.joints.set(joints);
+    g.weights.set(weights);
+    g.bw.set(boneWorld);
+    g.bi.set(boneInverse);
+    const jv = views(jm, 16, nj);
+    const bwv = views(boneWorld, 16, nj);
+    const biv = views(boneInverse, 16, nj);
+    const p = new Float32Array(3);
+    const tmp = new Float32Array(3);
+    const sum = new Float32Array(3);
+    return {
+      "glmx wasm, allocated": [
+        () => {
+          B.multiplyMatrices(g.jm, g.bw, g.bi);
+          return B.skinPoints(g.out, g.src, g.jm, g.joints, g.weights)[7];
+        },
+        "wasm",
+      ],
+      "glmx wasm": [
+        () => {
+          B.multiplyMatrices(jm, boneWorld, boneInverse);
+          return B.skinPoints(out, src, jm, joints, weights)[7];
+        },
+        "wasm",
+      ],
+      "glmx js": [
+        () => {
+          B.multiplyMatrices(jm, boneWorld, boneInverse);
+          return B.skinPoints(out, src, jm, joints, weights)[7];
+        },
+        "js",
+      ],
+      "gl-matrix, scratch + set": [
+        () => {
+          for (let j = 0; j < nj; j++) GL.mat4.multiply(jv[j], bwv[j], biv[j]);
+          for (let i = 0; i < n; i++) {
+            p[0] = src[3 * i];
+            p[1] = src[3 * i + 1];
+            p[2] = src[3 * i + 2];
+            sum[0] = 0;
+            sum[1] = 0;
+            sum[2] = 0;
+            for (let k = 4 * i; k < 4 * i + 4; k++) {
+              GL.vec3.transformMat4(tmp, p, jv[joints[k]]);
+              GL.vec3.scaleAndAdd(sum, sum, tmp, weights[k]);
+            }
+            out.set(sum, 3 * i);
+          }
+          return out[7];
+        },
+      ],
+      "three applyBoneTransform": [
+        () => {
+          for (let i = 0; i < n; i++) {
+            v.fromArray(src, 3 * i);
+            mesh.applyBoneTransform(i, v);
+            v.toArray(tout, 3 * i);
+          }
+          return tout[7];
+        },
+      ],
+      "copies only": [
+        copiesOnly(
+          [
+            [src, 3],
+            [weights, 4],
+          ],
+          [out, 3],
+          10,
+          n,
+        ),
+      ],
+    };
+  },
+
   /** out[i] = viewProjection · model[i] */
   multiplyLeft(n) {
     const b = matrices(n, 2);

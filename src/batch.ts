@@ -41,7 +41,8 @@
  *
  * Layout: the public entry (this module) re-exports src/batch/: backend.ts (wasm
  * loading, backend choice, copying memory and chunking, {@link allocate}), the
- * kernels by kind (vectors.ts) and their WebAssembly text beside them (*.wat).
+ * kernels by kind (vectors.ts, matrices.ts, skinning.ts) and their WebAssembly text
+ * beside them (*.wat).
  * @module batch
  */
 
@@ -66,6 +67,7 @@ export {
   worldMatrices,
   worldMatricesFromTRS,
 } from "./batch/matrices.js";
+export { type JointIndices, SKINNING_WASM_MAX_ULPS, skinNormals, skinPoints } from "./batch/skinning.js";
 export {
   transformNormals,
   transformNormalsStrided,

@@ -26,6 +26,29 @@ export interface Kernels {
   compose(q: number, t: number, s: number, sStride: number, out: number, n: number): void;
   world(local: number, parents: number, world: number, first: number, n: number): void;
   worldTRS(q: number, t: number, s: number, local: number, parents: number, world: number, n: number): void;
+  // skinning.wat
+  skinPoints(
+    src: number,
+    joints: number,
+    jointBytes: number,
+    weights: number,
+    influences: number,
+    mats: number,
+    jointCount: number,
+    out: number,
+    n: number,
+  ): void;
+  skinNormals(
+    src: number,
+    joints: number,
+    jointBytes: number,
+    weights: number,
+    influences: number,
+    mats: number,
+    jointCount: number,
+    out: number,
+    n: number,
+  ): void;
 }
 
 /** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
