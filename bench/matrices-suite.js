@@ -243,7 +243,7 @@ export const cases = {
     }
     // three.js: a skeleton of nj bones under one root, bound with an identity bind matrix, then posed
     const root = new T.Bone();
-    const bones = Array.from({ length: nj }, (_, j) => {
+    const bones = Array.from({ length: nj }, () => {
       const b = new T.Bone();
       b.position.set(r() - 0.5, r() - 0.5, r() - 0.5);
       root.add(b);

@@ -28,7 +28,7 @@ export type JointIndices = Uint8Array | Uint16Array;
  */
 export const SKINNING_WASM_MAX_ULPS = 4;
 
-function fit(
+function vertexCount(
   out: Float32Array,
   src: Float32Array,
   joints: JointIndices,
@@ -122,7 +122,7 @@ export function skinPoints<T extends Float32Array>(
   count?: number,
 ): T {
   const inf = influencesOf(influences);
-  const n = fit(out, positions, joints, weights, inf, count);
+  const n = vertexCount(out, positions, joints, weights, inf, count);
   if (n === 0) return out;
   if (useWasm(n)) runSkin(false, out, positions, jointMatrices, joints, weights, inf, n);
   else jsSkinPoints(out, positions, jointMatrices, joints, weights, inf, n);
@@ -155,7 +155,7 @@ export function skinNormals<T extends Float32Array>(
   count?: number,
 ): T {
   const inf = influencesOf(influences);
-  const n = fit(out, normals, joints, weights, inf, count);
+  const n = vertexCount(out, normals, joints, weights, inf, count);
   if (n === 0) return out;
   if (useWasm(n)) runSkin(true, out, normals, jointMatrices, joints, weights, inf, n);
   else jsSkinNormals(out, normals, jointMatrices, joints, weights, inf, n);
