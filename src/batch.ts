@@ -41,7 +41,7 @@
  *
  * Layout: the public entry (this module) re-exports src/batch/: backend.ts (wasm
  * loading, backend choice, copying memory and chunking, {@link allocate}), the
- * kernels by kind (vectors.ts, matrices.ts, skinning.ts) and their WebAssembly text
+ * kernels by kind (vectors.ts, matrices.ts, inverse.ts, skinning.ts) and their WebAssembly text
  * beside them (*.wat).
  * @module batch
  */
@@ -57,6 +57,7 @@ export {
   hasWasmSimd,
   setBackend,
 } from "./batch/backend.js";
+export { INVERSE_WASM_MAX_ULPS, invertMatrices, normalFromMat4s, normalFromMat4sPadded } from "./batch/inverse.js";
 export {
   composeMatrices,
   composeMatricesSharedScale,

@@ -26,6 +26,10 @@ export interface Kernels {
   compose(q: number, t: number, s: number, sStride: number, out: number, n: number): void;
   world(local: number, parents: number, world: number, first: number, n: number): void;
   worldTRS(q: number, t: number, s: number, local: number, parents: number, world: number, n: number): void;
+  // inverse.wat
+  invert(a: number, out: number, flags: number, hasFlags: number, n: number): number;
+  normalFromMat4(a: number, out: number, flags: number, hasFlags: number, n: number): number;
+  normalFromMat4Padded(a: number, out: number, flags: number, hasFlags: number, n: number): number;
   // skinning.wat
   skinPoints(
     src: number,
