@@ -243,16 +243,39 @@ function jsMultiplyPairs(out: Float32Array, a: Float32Array, b: Float32Array, n:
       a31 = a[i + 13]!,
       a32 = a[i + 14]!,
       a33 = a[i + 15]!;
-    for (let j = i; j < i + 16; j += 4) {
-      const b0 = b[j]!,
-        b1 = b[j + 1]!,
-        b2 = b[j + 2]!,
-        b3 = b[j + 3]!;
-      out[j] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
-      out[j + 1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
-      out[j + 2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
-      out[j + 3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
-    }
+    // the 4 columns unrolled: with a loop over them this took 1.3× gl-matrix's time on views, unrolled 1.05×
+    let b0 = b[i]!,
+      b1 = b[i + 1]!,
+      b2 = b[i + 2]!,
+      b3 = b[i + 3]!;
+    out[i] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    out[i + 1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    out[i + 2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    out[i + 3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    b0 = b[i + 4]!;
+    b1 = b[i + 5]!;
+    b2 = b[i + 6]!;
+    b3 = b[i + 7]!;
+    out[i + 4] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    out[i + 5] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    out[i + 6] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    out[i + 7] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    b0 = b[i + 8]!;
+    b1 = b[i + 9]!;
+    b2 = b[i + 10]!;
+    b3 = b[i + 11]!;
+    out[i + 8] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    out[i + 9] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    out[i + 10] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    out[i + 11] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    b0 = b[i + 12]!;
+    b1 = b[i + 13]!;
+    b2 = b[i + 14]!;
+    b3 = b[i + 15]!;
+    out[i + 12] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    out[i + 13] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    out[i + 14] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    out[i + 15] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
   }
 }
 
@@ -653,15 +676,38 @@ function jsWorld(world: Float32Array, local: Float32Array, parents: Int32Array, 
       a31 = world[q + 13]!,
       a32 = world[q + 14]!,
       a33 = world[q + 15]!;
-    for (let j = o; j < o + 16; j += 4) {
-      const b0 = local[j]!,
-        b1 = local[j + 1]!,
-        b2 = local[j + 2]!,
-        b3 = local[j + 3]!;
-      world[j] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
-      world[j + 1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
-      world[j + 2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
-      world[j + 3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
-    }
+    // unrolled, as jsMultiplyPairs
+    let b0 = local[o]!,
+      b1 = local[o + 1]!,
+      b2 = local[o + 2]!,
+      b3 = local[o + 3]!;
+    world[o] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    world[o + 1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    world[o + 2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    world[o + 3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    b0 = local[o + 4]!;
+    b1 = local[o + 5]!;
+    b2 = local[o + 6]!;
+    b3 = local[o + 7]!;
+    world[o + 4] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    world[o + 5] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    world[o + 6] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    world[o + 7] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    b0 = local[o + 8]!;
+    b1 = local[o + 9]!;
+    b2 = local[o + 10]!;
+    b3 = local[o + 11]!;
+    world[o + 8] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    world[o + 9] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    world[o + 10] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    world[o + 11] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+    b0 = local[o + 12]!;
+    b1 = local[o + 13]!;
+    b2 = local[o + 14]!;
+    b3 = local[o + 15]!;
+    world[o + 12] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    world[o + 13] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    world[o + 14] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    world[o + 15] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
   }
 }
