@@ -13,7 +13,7 @@
  * in chunks of up to 256 KiB.
  * @module
  */
-import type { ReadonlyMat4, ReadonlyVec3 } from "../types.js";
+import type { Out, ReadonlyMat4, ReadonlyVec3 } from "../types.js";
 import {
   BASE,
   chunkViews,
@@ -142,7 +142,12 @@ function writeMatrix(h: Float32Array, m: ReadonlyMat4): void {
  * @param count how many (default and maximum: as many as fit in all three)
  * @returns out
  */
-export function multiplyMatrices<T extends Float32Array>(out: T, a: Float32Array, b: Float32Array, count?: number): T {
+export function multiplyMatrices<T extends Float32Array>(
+  out: T,
+  a: Float32Array,
+  b: Float32Array,
+  count?: number,
+): Out<T, Float32Array> {
   const n = clampCount(Math.min(items(out, 16), items(a, 16), items(b, 16)), count);
   if (n === 0) return out;
   if (useWasm(n)) {
@@ -176,7 +181,7 @@ export function multiplyMatricesLeft<T extends Float32Array>(
   m: ReadonlyMat4,
   b: Float32Array,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(Math.min(items(out, 16), items(b, 16)), count);
   if (n === 0) return out;
   if (useWasm(n)) {
@@ -207,7 +212,7 @@ export function multiplyMatricesRight<T extends Float32Array>(
   a: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(Math.min(items(out, 16), items(a, 16)), count);
   if (n === 0) return out;
   if (useWasm(n)) {
@@ -381,7 +386,7 @@ export function composeMatrices<T extends Float32Array>(
   translations: Float32Array,
   scales: Float32Array,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(Math.min(items(out, 16), items(rotations, 4), items(translations, 3), items(scales, 3)), count);
   if (n === 0) return out;
   if (useWasm(n)) {
@@ -418,7 +423,7 @@ export function composeMatricesSharedScale<T extends Float32Array>(
   translations: Float32Array,
   scale: ReadonlyVec3,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(Math.min(items(out, 16), items(rotations, 4), items(translations, 3)), count);
   if (n === 0) return out;
   if (useWasm(n)) {
@@ -550,7 +555,7 @@ export function worldMatrices<T extends Float32Array>(
   local: Float32Array,
   parents: Int32Array,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(Math.min(items(world, 16), items(local, 16), parents.length), count);
   if (n === 0) return world;
   if (useWasm(n)) {
@@ -593,7 +598,7 @@ export function worldMatricesFromTRS<T extends Float32Array>(
   translations: Float32Array,
   scales: Float32Array,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const n = clampCount(
     Math.min(
       items(world, 16),

@@ -6,6 +6,7 @@
  * backend (see src/batch.ts; kernels in skinning.wat).
  * @module
  */
+import type { Out } from "../types.js";
 import { memoryOf, scratchMemory, useWasm } from "./backend.js";
 
 /** Joint indices: one byte or two per influence. */
@@ -120,7 +121,7 @@ export function skinPoints<T extends Float32Array>(
   weights: Float32Array,
   influences?: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const inf = influencesOf(influences);
   const n = vertexCount(out, positions, joints, weights, inf, count);
   if (n === 0) return out;
@@ -153,7 +154,7 @@ export function skinNormals<T extends Float32Array>(
   weights: Float32Array,
   influences?: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   const inf = influencesOf(influences);
   const n = vertexCount(out, normals, joints, weights, inf, count);
   if (n === 0) return out;

@@ -3,7 +3,7 @@
  * normals, vec4s), packed or interleaved, on either backend (see src/batch.ts).
  * @module
  */
-import type { ReadonlyMat4 } from "../types.js";
+import type { Out, ReadonlyMat4 } from "../types.js";
 import {
   BASE,
   CHUNK,
@@ -720,7 +720,7 @@ export function transformPoints<T extends Float32Array>(
   points: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(POINTS, out, points, m, 3, 0, count);
   return out;
 }
@@ -744,7 +744,7 @@ export function transformPointsStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(POINTS, out, points, m, stride, offset, count);
   return out;
 }
@@ -763,7 +763,7 @@ export function transformVectors<T extends Float32Array>(
   vectors: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VECTORS, out, vectors, m, 3, 0, count);
   return out;
 }
@@ -786,7 +786,7 @@ export function transformVectorsStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VECTORS, out, vectors, m, stride, offset, count);
   return out;
 }
@@ -813,7 +813,7 @@ export function transformNormals<T extends Float32Array>(
   normals: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(NORMALS, out, normals, m, 3, 0, count);
   return out;
 }
@@ -836,7 +836,7 @@ export function transformNormalsStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(NORMALS, out, normals, m, stride, offset, count);
   return out;
 }
@@ -854,7 +854,7 @@ export function transformVec4s<T extends Float32Array>(
   vectors: Float32Array,
   m: ReadonlyMat4,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VEC4S, out, vectors, m, 4, 0, count);
   return out;
 }
@@ -877,7 +877,7 @@ export function transformVec4sStrided<T extends Float32Array>(
   stride: number,
   offset: number,
   count?: number,
-): T {
+): Out<T, Float32Array> {
   run(VEC4S, out, vectors, m, stride, offset, count);
   return out;
 }
