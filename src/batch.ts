@@ -39,6 +39,12 @@
  * Zero copy: {@link allocate} gives a Float32Array in a WebAssembly memory of its own;
  * transforms on it in place run the kernel on it directly, with no copies.
  *
+ * Matrices: the same two backends for many mat4s at once in flat Float32Arrays
+ * ({@link composeMatrices}, {@link multiplyMatrices} and its one-matrix variants,
+ * {@link invertMatrices}, {@link normalFromMat4s}, {@link worldMatrices} for scene
+ * graphs, {@link skinPoints} and {@link skinNormals}); their inputs are several arrays,
+ * so their zero copy path takes arrays from one {@link allocateGroup} memory.
+ *
  * Layout: the public entry (this module) re-exports src/batch/: backend.ts (wasm
  * loading, backend choice, copying memory and chunking, {@link allocate}), the
  * kernels by kind (vectors.ts, matrices.ts, inverse.ts, skinning.ts) and their WebAssembly text

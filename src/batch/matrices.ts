@@ -9,8 +9,9 @@
  * gl-matrix calls named in each doc comment, item by item; the wasm backend is within
  * {@link MATRIX_WASM_MAX_ULPS}. Zero copy: when every array of a call lies in one
  * memory made by {@link allocateGroup} (or is one array from {@link allocate}), the
- * kernel runs on them in place; otherwise each call copies through the module's memory
- * in chunks of up to 256 KiB.
+ * kernel runs on them in place; otherwise each call copies through the module's 320 KiB
+ * copying memory in chunks of a few thousand matrices. `"auto"` takes the js backend
+ * below 32 items, the vector kernels' measured crossover (not measured separately here).
  * @module
  */
 import type { Out, ReadonlyMat4, ReadonlyVec3 } from "../types.js";

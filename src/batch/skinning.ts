@@ -3,7 +3,10 @@
  * normals by joint matrices in a flat Float32Array (16 floats per joint), up to 4
  * influences per vertex (Uint8Array or Uint16Array joint indices, Float32Array
  * weights, `influences` of each per vertex, as glTF's JOINTS_0 / WEIGHTS_0), on either
- * backend (see src/batch.ts; kernels in skinning.wat).
+ * backend (see src/batch.ts; kernels in skinning.wat). The wasm backend runs in place
+ * when every array of a call is in one memory made by {@link allocateGroup}; otherwise it
+ * copies them whole into a memory of its own, kept for later calls (made anew, larger,
+ * when a larger call comes).
  * @module
  */
 import type { Out } from "../types.js";
