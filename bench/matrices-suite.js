@@ -229,6 +229,48 @@ export const cases = {
     };
   },
 
+  /** out[i] = a[i]⁻¹ (rigid transforms with scale: all invertible) */
+  invert(n) {
+    const a = matrices(n, 8);
+    const out = new Float32Array(16 * n);
+    const g = B.allocateGroup({ a: 16 * n, out: 16 * n });
+    g.a.set(a);
+    const as = new Float32Array(16);
+    const m = new Float32Array(16);
+    const av = views(a, 16, n);
+    const ov = views(out, 16, n);
+    const ta = Array.from({ length: n }, (_, i) => new T.Matrix4().fromArray(a, 16 * i));
+    const tm = new T.Matrix4();
+    const tout = new Float32Array(16 * n);
+    return {
+      "glmx wasm, allocated": [() => B.invertMatrices(g.out, g.a) + g.out[5], "wasm"],
+      "glmx wasm": [() => B.invertMatrices(out, a) + out[5], "wasm"],
+      "glmx js": [() => B.invertMatrices(out, a) + out[5], "js"],
+      "gl-matrix, scratch + set": [
+        () => {
+          for (let i = 0; i < n; i++) {
+            for (let k = 0; k < 16; k++) as[k] = a[16 * i + k];
+            if (GL.mat4.invert(m, as)) out.set(m, 16 * i);
+          }
+          return out[5];
+        },
+      ],
+      "gl-matrix, views": [
+        () => {
+          for (let i = 0; i < n; i++) GL.mat4.invert(ov[i], av[i]);
+          return out[5];
+        },
+      ],
+      "three invert + toArray": [
+        () => {
+          for (let i = 0; i < n; i++) tm.copy(ta[i]).invert().toArray(tout, 16 * i);
+          return tout[5];
+        },
+      ],
+      "copies only": [copiesOnly([[a, 16]], [out, 16], 32, n)],
+    };
+  },
+
   /** skinned positions: 4 influences per vertex (Uint16Array joints), 64 joints */
   skinning(n) {
     const r = seeded(7);
