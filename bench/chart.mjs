@@ -162,19 +162,25 @@ function matricesSection(m) {
   );
   L.push("");
   L.push(
-    '`composeMatrices` (instance matrices from rotation, translation and scale), `multiplyMatricesLeft` (view-projection × each model matrix) and `multiplyMatrices` (pairwise) on flat Float32Arrays; "glmx wasm, allocated": every array made by `batch.allocateGroup` (no copies); "glmx wasm": the caller\'s arrays, copied into the module\'s memory and back; "glmx js": the js backend. Peers, each writing into a flat instance buffer: gl-matrix 3.4.4 through scratch arrays and `set`, gl-matrix on subarray views made once and reused (one Float32Array object per item, kept alive), and three.js (`Matrix4.compose` + `InstancedMesh.setMatrixAt`; `multiplyMatrices` + `toArray` on Matrix4 objects made once). "best peer" is the fastest of them in each row. "copies only" copies the same arrays into a WebAssembly memory and the output back, in the same chunks, with no kernel: the floor under "glmx wasm".',
+    'Each operation on flat Float32Arrays (16 floats a mat4): `composeMatrices` (instance matrices from rotation, translation and scale), `multiplyMatricesLeft` (view-projection × each model matrix), `multiplyMatrices` (pairwise), `invertMatrices`, `worldMatricesFromTRS` (local matrices from TRS and world matrices down a random tree, node 0 the root, each other node\'s parent a random earlier node) and `skinPoints` (4 influences, Uint16Array joints, 64 joints, the joint matrices computed in the same call). "glmx wasm, allocated": every array made by `batch.allocateGroup` (no copies); "glmx wasm": the caller\'s arrays, copied into the module\'s memory and back; "glmx js": the js backend. Peers, each writing into a flat Float32Array: gl-matrix 3.4.4 through scratch arrays and `set`, gl-matrix on subarray views made once and reused (one Float32Array object per item, kept alive), and three.js on its own objects made once (`Matrix4.compose` + `InstancedMesh.setMatrixAt`; `multiplyMatrices` + `toArray`; `invert` + `toArray`; `updateMatrixWorld(true)` on the same tree of Object3Ds; `SkinnedMesh.applyBoneTransform` per vertex). "best peer" is the fastest of them in each row, "best gl-matrix" the faster gl-matrix loop. "copies only" copies the same arrays into a WebAssembly memory and the output back, with no kernel: the floor under "glmx wasm" (for skinning it leaves out the joint indices).',
+  );
+  L.push("");
+  L.push(
+    'What bounds the figures: the js backend does gl-matrix\'s float64 operations, operation for operation (that is what keeps it bit-identical), so against gl-matrix on views made once, which adds little but a call per item, its ratio is near 1: that is the floor of a bit-identical JavaScript path; against scratch arrays and `set` it saves the copies. The wasm backend with copies costs about "copies only" plus "allocated". The kernels are bound by the vector units: a mat4 product is 16 f32x4 multiplies and 12 adds; compose and invert transpose 4 matrices at a time into lanes and back (shuffles), and invert needs more vector registers than x64 has, so part of its values live on the stack. At 100k nodes the scene graph\'s reads of random parents miss the cache (6.4 MB of world matrices).',
   );
   L.push("");
   for (const op of [...new Set(m.rows.map((r) => r.op))]) {
     const rows = m.rows.filter((r) => r.op === op);
     const vs = Object.keys(rows[0].ns);
     L.push(`### ${op}`, "");
-    L.push(`| items | ${vs.join(" | ")} | best peer / allocated | best peer / wasm | best gl-matrix / js |`);
-    L.push(`| ---: | ${vs.map(() => "---:").join(" | ")} | ---: | ---: | ---: |`);
+    L.push(
+      `| items | ${vs.join(" | ")} | best peer / allocated | best peer / wasm | three / allocated | best gl-matrix / js | gl-matrix scratch + set / js |`,
+    );
+    L.push(`| ---: | ${vs.map(() => "---:").join(" | ")} | ---: | ---: | ---: | ---: | ---: |`);
     for (const r of rows) {
       const s = r.speedup;
       L.push(
-        `| ${r.items.toLocaleString("en-US")} | ${vs.map((v) => fmt(r.ns[v], 2)).join(" | ")} | ${fmt(s["allocated / best peer"], 1)}× | ${fmt(s["wasm / best peer"], 1)}× | ${fmt(s["js / best gl-matrix"], 1)}× |`,
+        `| ${r.items.toLocaleString("en-US")} | ${vs.map((v) => fmt(r.ns[v], 2)).join(" | ")} | ${fmt(s["allocated / best peer"], 1)}× | ${fmt(s["wasm / best peer"], 1)}× | ${s["three / allocated"] ? `${fmt(s["three / allocated"], 1)}×` : "—"} | ${fmt(s["js / best gl-matrix"], 1)}× | ${r.ns["gl-matrix, scratch + set"] ? `${fmt(r.ns["gl-matrix, scratch + set"] / r.ns["glmx js"], 1)}×` : "—"} |`,
       );
     }
     L.push("");

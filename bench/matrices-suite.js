@@ -263,7 +263,10 @@ export const cases = {
       ],
       "three invert + toArray": [
         () => {
-          for (let i = 0; i < n; i++) tm.copy(ta[i]).invert().toArray(tout, 16 * i);
+          for (let i = 0; i < n; i++)
+            tm.copy(ta[i])
+              .invert()
+              .toArray(tout, 16 * i);
           return tout[5];
         },
       ],

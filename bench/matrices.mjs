@@ -84,6 +84,7 @@ export async function runMatrices({ quick = false, only = null } = {}) {
       const peers = names.filter(isPeer);
       const best = peers.reduce((b, v) => (b === null || ns[v] < ns[b] ? v : b), null);
       const bestGl = names.filter(isGlMatrix).reduce((b, v) => (b === null || ns[v] < ns[b] ? v : b), null);
+      const three = names.find((v) => v.startsWith("three"));
       rows.push({
         op: name,
         items: n,
@@ -93,6 +94,7 @@ export async function runMatrices({ quick = false, only = null } = {}) {
           "allocated / best peer": ns[best] / ns["glmx wasm, allocated"],
           "wasm / best peer": ns[best] / ns["glmx wasm"],
           "js / best gl-matrix": ns[bestGl] / ns["glmx js"],
+          "three / allocated": three ? ns[three] / ns["glmx wasm, allocated"] : null,
         },
         sink: Number.isFinite(sink) || Number.isNaN(sink),
       });
@@ -114,7 +116,7 @@ const fmt = (x, d = 2) => (x === null || x === undefined ? "—" : x.toFixed(d))
 function formatRow(r) {
   const cells = Object.entries(r.ns).map(([v, x]) => `${v} ${fmt(x)}`);
   const s = r.speedup;
-  return `${r.op.padEnd(14)} ${String(r.items).padStart(7)}  ${cells.join(" | ")}  → allocated ${fmt(s["allocated / best peer"], 1)}×, wasm ${fmt(s["wasm / best peer"], 1)}× the best peer (${r.bestPeer}); js ${fmt(s["js / best gl-matrix"], 1)}× gl-matrix`;
+  return `${r.op.padEnd(14)} ${String(r.items).padStart(7)}  ${cells.join(" | ")}  → allocated ${fmt(s["allocated / best peer"], 1)}×, wasm ${fmt(s["wasm / best peer"], 1)}× the best peer (${r.bestPeer}), allocated ${fmt(s["three / allocated"], 1)}× three; js ${fmt(s["js / best gl-matrix"], 1)}× gl-matrix`;
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
