@@ -396,12 +396,17 @@ describe("batch matrices: API", () => {
     }
   });
 
-  it("auto takes js (bit-identical) below 32 items and wasm from 32 on", () => {
-    batch.setBackend("auto");
+  it("auto takes js below 32 items (bit-identical) and, where there is SIMD, wasm from 32 on", () => {
     const [q, t, s] = bigInputs("compose", 40) as [Float32Array, Float32Array, Float32Array];
-    const small = batch.composeMatrices(new Float32Array(16 * 31), q, t, s);
-    batch.setBackend("js");
-    expect(Array.from(small)).toEqual(Array.from(batch.composeMatrices(new Float32Array(16 * 31), q, t, s)));
+    const composeWith = (backend: "auto" | "js" | "wasm", n: number) => {
+      batch.setBackend(backend);
+      return Array.from(batch.composeMatrices(new Float32Array(16 * n), q, t, s));
+    };
+    expect(composeWith("auto", 31)).toEqual(composeWith("js", 31));
+    if (batch.hasWasmSimd()) {
+      expect(composeWith("auto", 32)).toEqual(composeWith("wasm", 32));
+      expect(composeWith("wasm", 32)).not.toEqual(composeWith("js", 32)); // the inputs do tell the backends apart
+    }
   });
 });
 

@@ -173,9 +173,9 @@ for (const normals of [false, true]) {
       });
     }
 
-    it.skipIf(!batch.hasWasmSimd())("wasm: an allocated group (zero copy) gives the copying path's bits", () => {
+    it.skipIf(!batch.hasWasmSimd())("wasm: an allocated group (zero copy) gives the copying path's bits (3 chunks)", () => {
       batch.setBackend("wasm");
-      const n = 3001;
+      const n = 9001;
       const nj = 40;
       const g = batch.allocateGroup({
         src: 3 * n,

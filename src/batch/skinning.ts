@@ -5,8 +5,8 @@
  * weights, `influences` of each per vertex, as glTF's JOINTS_0 / WEIGHTS_0), on either
  * backend (see src/batch.ts; kernels in skinning.wat). The wasm backend runs in place
  * when every array of a call is in one memory made by {@link allocateGroup}; otherwise it
- * copies them whole into a memory of its own, kept for later calls (made anew, larger,
- * when a larger call comes).
+ * copies the joint matrices, then the vertices in chunks, into a memory of its own, kept
+ * for later calls (made anew, larger, when a call needs more).
  * @module
  */
 import type { Out } from "../types.js";
@@ -77,8 +77,11 @@ function runSkin(
     f(src.byteOffset, joints.byteOffset, jb, weights.byteOffset, inf, mats.byteOffset, nj, out.byteOffset, n);
     return;
   }
-  // layout: vec3s in (and out, in place), joints, weights, matrices, each 16-byte aligned with 64 bytes after
-  const sizes = [12 * n, jb * inf * n, 4 * inf * n, 64 * nj];
+  // through a memory of its own: the joint matrices once, then the vertices in chunks of
+  // up to SKIN_CHUNK (the vec3s, in place, their joints and weights), so that each chunk's
+  // copies and kernel stay in cache
+  const per = Math.min(n, SKIN_CHUNK);
+  const sizes = [64 * nj, 12 * per, jb * inf * per, 4 * inf * per];
   const at: number[] = [];
   let end = 64;
   for (const b of sizes) {
@@ -86,16 +89,23 @@ function runSkin(
     end += Math.ceil(b / 16) * 16 + 64;
   }
   const [k, buffer] = scratchMemory(end);
-  const v = new Float32Array(buffer, at[0], 3 * n);
-  v.set(src.subarray(0, 3 * n));
-  (jb === 1 ? new Uint8Array(buffer, at[1], inf * n) : new Uint16Array(buffer, at[1], inf * n)).set(
-    joints.subarray(0, inf * n),
-  );
-  new Float32Array(buffer, at[2], inf * n).set(weights.subarray(0, inf * n));
-  new Float32Array(buffer, at[3], 16 * nj).set(mats.subarray(0, 16 * nj));
-  (normals ? k.skinNormals : k.skinPoints)(at[0]!, at[1]!, jb, at[2]!, inf, at[3]!, nj, at[0]!, n);
-  out.set(v);
+  const kernel = normals ? k.skinNormals : k.skinPoints;
+  new Float32Array(buffer, at[0], 16 * nj).set(mats.subarray(0, 16 * nj));
+  const v = new Float32Array(buffer, at[1], 3 * per);
+  const j = jb === 1 ? new Uint8Array(buffer, at[2], inf * per) : new Uint16Array(buffer, at[2], inf * per);
+  const w = new Float32Array(buffer, at[3], inf * per);
+  for (let done = 0; done < n; done += per) {
+    const m = Math.min(per, n - done);
+    v.set(src.subarray(3 * done, 3 * (done + m)));
+    j.set(joints.subarray(inf * done, inf * (done + m)));
+    w.set(weights.subarray(inf * done, inf * (done + m)));
+    kernel(at[1]!, at[2]!, jb, at[3]!, inf, at[0]!, nj, at[1]!, m);
+    out.set(m === per ? v : v.subarray(0, 3 * m), 3 * done);
+  }
 }
+
+/** Vertices per chunk of the copying path (4096: about 150 KiB with 4 influences). */
+const SKIN_CHUNK = 4096;
 
 /**
  * Skinned positions: `out[i] = Σₖ weightₖ · transformMat4(positions[i], joint[jointₖ])`
