@@ -545,6 +545,10 @@ function jsComposeSharedScale(out: Float32Array, q: Float32Array, t: Float32Arra
  * overlap `local` or `parents`. The wasm backend runs in place when all three arrays are
  * in one memory made by {@link allocateGroup}; otherwise it copies them whole into a
  * memory of its own, kept for later calls (made anew, larger, when a larger tree comes).
+ * On the wasm backend each node is within {@link MATRIX_WASM_MAX_ULPS} of
+ * `mat4.multiply` of its parent's (wasm) world matrix and its local matrix, which is
+ * what the tests check: the difference from gl-matrix's own loop grows down the tree,
+ * as with any float32 evaluation.
  * @param world the receiving mat4s
  * @param local the nodes' matrices relative to their parents
  * @param parents each node's parent index, −1 for a root
