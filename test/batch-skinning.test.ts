@@ -173,35 +173,38 @@ for (const normals of [false, true]) {
       });
     }
 
-    it.skipIf(!batch.hasWasmSimd())("wasm: an allocated group (zero copy) gives the copying path's bits (3 chunks)", () => {
-      batch.setBackend("wasm");
-      const n = 9001;
-      const nj = 40;
-      const g = batch.allocateGroup({
-        src: 3 * n,
-        out: 3 * n,
-        mats: 16 * nj,
-        joints: ["uint16", 4 * n],
-        weights: 4 * n,
-      });
-      for (let i = 0; i < g.src.length; i++) g.src[i] = Math.sin(i) * 3;
-      for (let j = 0; j < nj; j++) {
-        gl.mat4.fromRotationTranslationScale(
-          g.mats.subarray(16 * j, 16 * j + 16),
-          gl.quat.normalize(gl.quat.create(), [Math.sin(j), Math.cos(j), 0.3, 0.5]),
-          [j, -j, 0.5],
-          [1, 1, 1],
-        );
-      }
-      for (let i = 0; i < 4 * n; i++) {
-        g.joints[i] = (i * 7) % (nj + 2);
-        g.weights[i] = (i % 4) / 6;
-      }
-      const fn = normals ? batch.skinNormals : batch.skinPoints;
-      const want = fn(new Float32Array(3 * n), g.src.slice(), g.mats.slice(), g.joints.slice(), g.weights.slice());
-      fn(g.out, g.src, g.mats, g.joints, g.weights);
-      expect(Array.from(g.out)).toEqual(Array.from(want));
-    });
+    it.skipIf(!batch.hasWasmSimd())(
+      "wasm: an allocated group (zero copy) gives the copying path's bits (3 chunks)",
+      () => {
+        batch.setBackend("wasm");
+        const n = 9001;
+        const nj = 40;
+        const g = batch.allocateGroup({
+          src: 3 * n,
+          out: 3 * n,
+          mats: 16 * nj,
+          joints: ["uint16", 4 * n],
+          weights: 4 * n,
+        });
+        for (let i = 0; i < g.src.length; i++) g.src[i] = Math.sin(i) * 3;
+        for (let j = 0; j < nj; j++) {
+          gl.mat4.fromRotationTranslationScale(
+            g.mats.subarray(16 * j, 16 * j + 16),
+            gl.quat.normalize(gl.quat.create(), [Math.sin(j), Math.cos(j), 0.3, 0.5]),
+            [j, -j, 0.5],
+            [1, 1, 1],
+          );
+        }
+        for (let i = 0; i < 4 * n; i++) {
+          g.joints[i] = (i * 7) % (nj + 2);
+          g.weights[i] = (i % 4) / 6;
+        }
+        const fn = normals ? batch.skinNormals : batch.skinPoints;
+        const want = fn(new Float32Array(3 * n), g.src.slice(), g.mats.slice(), g.joints.slice(), g.weights.slice());
+        fn(g.out, g.src, g.mats, g.joints, g.weights);
+        expect(Array.from(g.out)).toEqual(Array.from(want));
+      },
+    );
   });
 }
 
