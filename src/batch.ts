@@ -86,3 +86,6 @@ export {
   transformVectorsStrided,
   WASM_MAX_ULPS,
 } from "./batch/vectors.js";
+
+// Extensions for WebGPU: vec3s spread to WGSL's 16-byte array stride (docs/webgpu.md).
+export * from "./extensions/wgsl-batch.js";
