@@ -158,7 +158,7 @@ function matricesSection(m) {
   L.push("## Batch matrices (ns per item)");
   L.push("");
   L.push(
-    `Measured ${m.date.slice(0, 16).replace("T", " ")} UTC on ${m.cpu}, Node ${m.node}, with \`${m.command}\` (${m.rounds} rounds; each figure the median over rounds of the median ns per item within a round).`,
+    `Measured ${m.date.slice(0, 16).replace("T", " ")} UTC on ${m.cpu}, Node ${m.node}, with \`${m.command}\` (${m.rounds} rounds; each figure the median over rounds of the median ns per item within a round)${m.load ? `; load average at the start ${m.load.map((x) => x.toFixed(2)).join(" / ")} (1 / 5 / 15 min), on a machine shared with other work` : ""}.`,
   );
   L.push("");
   L.push(

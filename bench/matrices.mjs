@@ -5,7 +5,7 @@
 //                                                        (key "matrices") and re-render docs/performance.md
 // bench/run.mjs calls runMatrices() for `npm run bench`.
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
-import { cpus, tmpdir } from "node:os";
+import { cpus, loadavg, tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
 import { build } from "esbuild";
@@ -50,6 +50,7 @@ const isGlMatrix = (v) => v.startsWith("gl-matrix");
  */
 export async function runMatrices({ quick = false, only = null } = {}) {
   const suite = await loadSuite();
+  const load = loadavg();
   const rounds = quick ? 2 : 5;
   const ms = quick ? 25 : 60;
   const rows = [];
@@ -107,6 +108,8 @@ export async function runMatrices({ quick = false, only = null } = {}) {
     node: process.version,
     cpu: `${cpus()[0]?.model ?? "?"} × ${cpus().length}`,
     rounds,
+    /** the machine's load average (1, 5, 15 minutes) when the run started */
+    load,
     rows,
   };
 }
