@@ -116,6 +116,7 @@ function input(p, ns) {
   if (p.type === "Int32Array") return "new Int32Array(1)";
   if (p.type === "JointIndices") return "new Uint8Array(4)";
   if (p.type === "FieldOfView") return "FOV";
+  if (p.type === "EulerSequence") return '"XYZ"';
   if (p.type === "unknown" || p.type === "any" || p.type.startsWith("NonNullable<")) return "undefined";
   if (p.fn) return `${ns}.normalize`;
   throw new Error(`gen-type-tests: no argument for ${ns} parameter ${p.name}: ${p.type}`);
