@@ -65,7 +65,7 @@ const gl = namespaces(checker.getAmbientModules().find((m) => m.name === '"gl-ma
 const typeName = (t) =>
   checker
     .typeToString(t, undefined, ts.TypeFormatFlags.UseAliasDefinedOutsideCurrentScope)
-    .replace(/\b(Float(?:32|64)Array)<ArrayBufferLike>/g, "$1");
+    .replace(/\b((?:Float(?:32|64)|Int32|Uint8|Uint16)Array)<ArrayBufferLike>/g, "$1");
 
 /**
  * What a glmx parameter is: { out: true, type } for an out (`type`: its constraint's name),
@@ -75,7 +75,8 @@ function describe(param) {
   const decl = param.valueDeclaration;
   const type = checker.getTypeOfSymbol(param);
   const optional = Boolean(decl.questionToken || decl.initializer);
-  if (type.flags & ts.TypeFlags.TypeParameter) {
+  // a type parameter constrained by an array type is an out (batch.allocateGroup's layout is not)
+  if (type.flags & ts.TypeFlags.TypeParameter && isArrayType(typeName(checker.getBaseConstraintOfType(type)))) {
     return {
       name: param.name,
       out: true,
@@ -94,6 +95,10 @@ function describe(param) {
   };
 }
 
+/** Whether `outLength` knows the type: an out's constraint. */
+const isArrayType = (type) =>
+  type in LENGTH || type in READONLY || type === "IndexedCollection" || type === "Float32Array";
+
 /** Length of the array an out of constraint `type` in namespace `ns` gets (forEach: two vectors). */
 function outLength(type, ns) {
   if (type in LENGTH) return LENGTH[type];
@@ -108,6 +113,8 @@ function input(p, ns) {
   if (p.type in READONLY) return `R_${READONLY[p.type].toUpperCase()}`;
   if (p.type === "number") return "1";
   if (p.type === "Float32Array") return "new Float32Array(12)";
+  if (p.type === "Int32Array") return "new Int32Array(1)";
+  if (p.type === "JointIndices") return "new Uint8Array(4)";
   if (p.type === "FieldOfView") return "FOV";
   if (p.type === "EulerSequence") return '"XYZ"';
   if (p.type === "unknown" || p.type === "any" || p.type.startsWith("NonNullable<")) return "undefined";

@@ -25,78 +25,173 @@ class Vec extends Float32Array {
   readonly brand = "Vec";
 }
 
-/** batch.transformPoints: out is a Float32Array, and so is the result. */
-export function batch_transformPoints_keeps_f32(): void {
-  const r = batch.transformPoints(new Float32Array(12), new Float32Array(12), R_MAT4);
+/** batch.composeMatrices: out is a Float32Array, and so is the result. */
+export function batch_composeMatrices_keeps_f32(): void {
+  const r = batch.composeMatrices(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Float32Array(12));
   const kept: Float32Array = r;
   sink(kept);
 }
-/** batch.transformPoints: out is a subclass of Float32Array, and so is the result. */
-export function batch_transformPoints_keeps_subclass(): void {
-  const r = batch.transformPoints(new Vec(12), new Float32Array(12), R_MAT4);
+/** batch.composeMatrices: out is a subclass of Float32Array, and so is the result. */
+export function batch_composeMatrices_keeps_subclass(): void {
+  const r = batch.composeMatrices(new Vec(12), new Float32Array(12), new Float32Array(12), new Float32Array(12));
   const kept: Vec = r;
   sink(kept);
 }
-/** batch.transformPoints: out is a Float32Array. */
-export function batch_transformPoints_f32(): void {
-  const r = batch.transformPoints(new Float32Array(12), new Float32Array(12), R_MAT4);
+/** batch.composeMatrices: out is a Float32Array. */
+export function batch_composeMatrices_f32(): void {
+  const r = batch.composeMatrices(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Float32Array(12));
   const x: number = r[11];
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
 }
-/** batch.transformPointsStrided: out is a Float32Array, and so is the result. */
-export function batch_transformPointsStrided_keeps_f32(): void {
-  const r = batch.transformPointsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+/** batch.composeMatricesSharedScale: out is a Float32Array, and so is the result. */
+export function batch_composeMatricesSharedScale_keeps_f32(): void {
+  const r = batch.composeMatricesSharedScale(new Float32Array(12), new Float32Array(12), new Float32Array(12), R_VEC3);
   const kept: Float32Array = r;
   sink(kept);
 }
-/** batch.transformPointsStrided: out is a subclass of Float32Array, and so is the result. */
-export function batch_transformPointsStrided_keeps_subclass(): void {
-  const r = batch.transformPointsStrided(new Vec(12), new Float32Array(12), R_MAT4, 1, 1);
+/** batch.composeMatricesSharedScale: out is a subclass of Float32Array, and so is the result. */
+export function batch_composeMatricesSharedScale_keeps_subclass(): void {
+  const r = batch.composeMatricesSharedScale(new Vec(12), new Float32Array(12), new Float32Array(12), R_VEC3);
   const kept: Vec = r;
   sink(kept);
 }
-/** batch.transformPointsStrided: out is a Float32Array. */
-export function batch_transformPointsStrided_f32(): void {
-  const r = batch.transformPointsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+/** batch.composeMatricesSharedScale: out is a Float32Array. */
+export function batch_composeMatricesSharedScale_f32(): void {
+  const r = batch.composeMatricesSharedScale(new Float32Array(12), new Float32Array(12), new Float32Array(12), R_VEC3);
   const x: number = r[11];
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
 }
-/** batch.transformVectors: out is a Float32Array, and so is the result. */
-export function batch_transformVectors_keeps_f32(): void {
-  const r = batch.transformVectors(new Float32Array(12), new Float32Array(12), R_MAT4);
+/** batch.multiplyMatrices: out is a Float32Array, and so is the result. */
+export function batch_multiplyMatrices_keeps_f32(): void {
+  const r = batch.multiplyMatrices(new Float32Array(12), new Float32Array(12), new Float32Array(12));
   const kept: Float32Array = r;
   sink(kept);
 }
-/** batch.transformVectors: out is a subclass of Float32Array, and so is the result. */
-export function batch_transformVectors_keeps_subclass(): void {
-  const r = batch.transformVectors(new Vec(12), new Float32Array(12), R_MAT4);
+/** batch.multiplyMatrices: out is a subclass of Float32Array, and so is the result. */
+export function batch_multiplyMatrices_keeps_subclass(): void {
+  const r = batch.multiplyMatrices(new Vec(12), new Float32Array(12), new Float32Array(12));
   const kept: Vec = r;
   sink(kept);
 }
-/** batch.transformVectors: out is a Float32Array. */
-export function batch_transformVectors_f32(): void {
-  const r = batch.transformVectors(new Float32Array(12), new Float32Array(12), R_MAT4);
+/** batch.multiplyMatrices: out is a Float32Array. */
+export function batch_multiplyMatrices_f32(): void {
+  const r = batch.multiplyMatrices(new Float32Array(12), new Float32Array(12), new Float32Array(12));
   const x: number = r[11];
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
 }
-/** batch.transformVectorsStrided: out is a Float32Array, and so is the result. */
-export function batch_transformVectorsStrided_keeps_f32(): void {
-  const r = batch.transformVectorsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+/** batch.multiplyMatricesLeft: out is a Float32Array, and so is the result. */
+export function batch_multiplyMatricesLeft_keeps_f32(): void {
+  const r = batch.multiplyMatricesLeft(new Float32Array(12), R_MAT4, new Float32Array(12));
   const kept: Float32Array = r;
   sink(kept);
 }
-/** batch.transformVectorsStrided: out is a subclass of Float32Array, and so is the result. */
-export function batch_transformVectorsStrided_keeps_subclass(): void {
-  const r = batch.transformVectorsStrided(new Vec(12), new Float32Array(12), R_MAT4, 1, 1);
+/** batch.multiplyMatricesLeft: out is a subclass of Float32Array, and so is the result. */
+export function batch_multiplyMatricesLeft_keeps_subclass(): void {
+  const r = batch.multiplyMatricesLeft(new Vec(12), R_MAT4, new Float32Array(12));
   const kept: Vec = r;
   sink(kept);
 }
-/** batch.transformVectorsStrided: out is a Float32Array. */
-export function batch_transformVectorsStrided_f32(): void {
-  const r = batch.transformVectorsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+/** batch.multiplyMatricesLeft: out is a Float32Array. */
+export function batch_multiplyMatricesLeft_f32(): void {
+  const r = batch.multiplyMatricesLeft(new Float32Array(12), R_MAT4, new Float32Array(12));
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.multiplyMatricesRight: out is a Float32Array, and so is the result. */
+export function batch_multiplyMatricesRight_keeps_f32(): void {
+  const r = batch.multiplyMatricesRight(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.multiplyMatricesRight: out is a subclass of Float32Array, and so is the result. */
+export function batch_multiplyMatricesRight_keeps_subclass(): void {
+  const r = batch.multiplyMatricesRight(new Vec(12), new Float32Array(12), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.multiplyMatricesRight: out is a Float32Array. */
+export function batch_multiplyMatricesRight_f32(): void {
+  const r = batch.multiplyMatricesRight(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.worldMatrices: out is a Float32Array, and so is the result. */
+export function batch_worldMatrices_keeps_f32(): void {
+  const r = batch.worldMatrices(new Float32Array(12), new Float32Array(12), new Int32Array(1));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.worldMatrices: out is a subclass of Float32Array, and so is the result. */
+export function batch_worldMatrices_keeps_subclass(): void {
+  const r = batch.worldMatrices(new Vec(12), new Float32Array(12), new Int32Array(1));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.worldMatrices: out is a Float32Array. */
+export function batch_worldMatrices_f32(): void {
+  const r = batch.worldMatrices(new Float32Array(12), new Float32Array(12), new Int32Array(1));
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.worldMatricesFromTRS: out is a Float32Array, and so is the result. */
+export function batch_worldMatricesFromTRS_keeps_f32(): void {
+  const r = batch.worldMatricesFromTRS(new Float32Array(12), new Float32Array(12), new Int32Array(1), new Float32Array(12), new Float32Array(12), new Float32Array(12));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.worldMatricesFromTRS: out is a subclass of Float32Array, and so is the result. */
+export function batch_worldMatricesFromTRS_keeps_subclass(): void {
+  const r = batch.worldMatricesFromTRS(new Vec(12), new Float32Array(12), new Int32Array(1), new Float32Array(12), new Float32Array(12), new Float32Array(12));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.worldMatricesFromTRS: out is a Float32Array. */
+export function batch_worldMatricesFromTRS_f32(): void {
+  const r = batch.worldMatricesFromTRS(new Float32Array(12), new Float32Array(12), new Int32Array(1), new Float32Array(12), new Float32Array(12), new Float32Array(12));
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.skinNormals: out is a Float32Array, and so is the result. */
+export function batch_skinNormals_keeps_f32(): void {
+  const r = batch.skinNormals(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Uint8Array(4), new Float32Array(12));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.skinNormals: out is a subclass of Float32Array, and so is the result. */
+export function batch_skinNormals_keeps_subclass(): void {
+  const r = batch.skinNormals(new Vec(12), new Float32Array(12), new Float32Array(12), new Uint8Array(4), new Float32Array(12));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.skinNormals: out is a Float32Array. */
+export function batch_skinNormals_f32(): void {
+  const r = batch.skinNormals(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Uint8Array(4), new Float32Array(12));
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.skinPoints: out is a Float32Array, and so is the result. */
+export function batch_skinPoints_keeps_f32(): void {
+  const r = batch.skinPoints(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Uint8Array(4), new Float32Array(12));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.skinPoints: out is a subclass of Float32Array, and so is the result. */
+export function batch_skinPoints_keeps_subclass(): void {
+  const r = batch.skinPoints(new Vec(12), new Float32Array(12), new Float32Array(12), new Uint8Array(4), new Float32Array(12));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.skinPoints: out is a Float32Array. */
+export function batch_skinPoints_f32(): void {
+  const r = batch.skinPoints(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Uint8Array(4), new Float32Array(12));
   const x: number = r[11];
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
@@ -139,6 +234,44 @@ export function batch_transformNormalsStrided_f32(): void {
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
 }
+/** batch.transformPoints: out is a Float32Array, and so is the result. */
+export function batch_transformPoints_keeps_f32(): void {
+  const r = batch.transformPoints(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.transformPoints: out is a subclass of Float32Array, and so is the result. */
+export function batch_transformPoints_keeps_subclass(): void {
+  const r = batch.transformPoints(new Vec(12), new Float32Array(12), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.transformPoints: out is a Float32Array. */
+export function batch_transformPoints_f32(): void {
+  const r = batch.transformPoints(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.transformPointsStrided: out is a Float32Array, and so is the result. */
+export function batch_transformPointsStrided_keeps_f32(): void {
+  const r = batch.transformPointsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.transformPointsStrided: out is a subclass of Float32Array, and so is the result. */
+export function batch_transformPointsStrided_keeps_subclass(): void {
+  const r = batch.transformPointsStrided(new Vec(12), new Float32Array(12), R_MAT4, 1, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.transformPointsStrided: out is a Float32Array. */
+export function batch_transformPointsStrided_f32(): void {
+  const r = batch.transformPointsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
 /** batch.transformVec4s: out is a Float32Array, and so is the result. */
 export function batch_transformVec4s_keeps_f32(): void {
   const r = batch.transformVec4s(new Float32Array(12), new Float32Array(12), R_MAT4);
@@ -173,6 +306,44 @@ export function batch_transformVec4sStrided_keeps_subclass(): void {
 /** batch.transformVec4sStrided: out is a Float32Array. */
 export function batch_transformVec4sStrided_f32(): void {
   const r = batch.transformVec4sStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.transformVectors: out is a Float32Array, and so is the result. */
+export function batch_transformVectors_keeps_f32(): void {
+  const r = batch.transformVectors(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.transformVectors: out is a subclass of Float32Array, and so is the result. */
+export function batch_transformVectors_keeps_subclass(): void {
+  const r = batch.transformVectors(new Vec(12), new Float32Array(12), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.transformVectors: out is a Float32Array. */
+export function batch_transformVectors_f32(): void {
+  const r = batch.transformVectors(new Float32Array(12), new Float32Array(12), R_MAT4);
+  const x: number = r[11];
+  const declared: Float32Array = r;
+  sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** batch.transformVectorsStrided: out is a Float32Array, and so is the result. */
+export function batch_transformVectorsStrided_keeps_f32(): void {
+  const r = batch.transformVectorsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** batch.transformVectorsStrided: out is a subclass of Float32Array, and so is the result. */
+export function batch_transformVectorsStrided_keeps_subclass(): void {
+  const r = batch.transformVectorsStrided(new Vec(12), new Float32Array(12), R_MAT4, 1, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** batch.transformVectorsStrided: out is a Float32Array. */
+export function batch_transformVectorsStrided_f32(): void {
+  const r = batch.transformVectorsStrided(new Float32Array(12), new Float32Array(12), R_MAT4, 1, 1);
   const x: number = r[11];
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
