@@ -279,6 +279,35 @@ describe("development build: three bad calls for every export", () => {
     );
     expect(() => vec3.add!(vec3.create!(), { 0: 1 }, [1, 2, 3])).toThrow(/a must be an array or typed array of 3/);
   });
+
+  it("accepts any indexed collection that the types accept (an object with length and number elements)", () => {
+    const dev = development.index as Record<string, Module>;
+    const prod = production.index as Record<string, Module>;
+    /** An IndexedCollection that is neither an Array nor a typed array. */
+    class Collection implements Iterable<number> {
+      [index: number]: number;
+      constructor(
+        readonly length: number,
+        values: number[],
+      ) {
+        values.forEach((v, i) => {
+          this[i] = v;
+        });
+      }
+      *[Symbol.iterator]() {
+        for (let i = 0; i < this.length; i++) yield this[i]!;
+      }
+    }
+    const eye = new Collection(3, [3, 4, 5]);
+    const up = new Collection(3, [0, 1, 0]);
+    const viaDev = dev.mat4!.lookAt!(new Float32Array(16), eye, [0, 0, 0], up);
+    const viaProd = prod.mat4!.lookAt!(new Float32Array(16), eye, [0, 0, 0], up);
+    expect(Array.from(viaDev as Float32Array)).toEqual(Array.from(viaProd as Float32Array));
+    expect(dev.vec3!.length!(eye)).toBe(prod.vec3!.length!(eye));
+    const holdingString = new Collection(3, [1, 2, 3]);
+    (holdingString as unknown as unknown[])[1] = "2";
+    expect(() => dev.vec3!.length!(holdingString)).toThrow(/a\[1\] must be a number, got the string "2"/);
+  });
 });
 
 describe("development build: valid calls give the production bits", () => {

@@ -79,13 +79,18 @@ function options(): DevelopmentOptions {
 /** `x` is NaN or ±Infinity (x − x is NaN exactly then). */
 const nonFinite = (x: number): boolean => x - x !== 0;
 
-/** An array or a typed array (Float32Array and Float64Array first: V8 inlines those tests, not isView). */
+/**
+ * An array, a typed array, or any other indexed collection (an object with a numeric
+ * `length`, which the types and gl-matrix accept too). Float32Array and Float64Array first:
+ * V8 inlines those tests, not isView.
+ */
 function isArrayLike(x: unknown): x is ArrayLike<unknown> {
   return (
     x instanceof Float32Array ||
     x instanceof Float64Array ||
     Array.isArray(x) ||
-    (ArrayBuffer.isView(x) && !(x instanceof DataView))
+    (ArrayBuffer.isView(x) && !(x instanceof DataView)) ||
+    (typeof x === "object" && x !== null && typeof (x as { length?: unknown }).length === "number")
   );
 }
 
@@ -284,7 +289,8 @@ function checkArray(
     fail(fn, title, `${name} has ${a.length} elements, a ${kind} needs ${need}${likely ? ` (${likely}?)` : ""}`);
   }
   const n = need > 0 ? need : a.length;
-  if (input && Array.isArray(a)) {
+  // A typed array holds numbers by construction; anything else is checked element by element.
+  if (input && !ArrayBuffer.isView(a)) {
     for (let i = 0; i < n; i++) {
       if (typeof a[i] !== "number") fail(fn, title, `${name}[${i}] must be a number, got ${describeValue(a[i])}`);
     }
