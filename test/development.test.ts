@@ -281,8 +281,9 @@ describe("development build: three bad calls for every export", () => {
   });
 
   it("accepts any indexed collection that the types accept (an object with length and number elements)", () => {
-    const dev = development.index as Record<string, Module>;
-    const prod = production.index as Record<string, Module>;
+    const ns = (root: Module, name: string) => (root as Record<string, Module>)[name] as Record<string, AnyFunction>;
+    const [devMat4, devVec3] = [ns(development.index!, "mat4"), ns(development.index!, "vec3")];
+    const [prodMat4, prodVec3] = [ns(production.index!, "mat4"), ns(production.index!, "vec3")];
     /** An IndexedCollection that is neither an Array nor a typed array. */
     class Collection implements Iterable<number> {
       [index: number]: number;
@@ -300,13 +301,13 @@ describe("development build: three bad calls for every export", () => {
     }
     const eye = new Collection(3, [3, 4, 5]);
     const up = new Collection(3, [0, 1, 0]);
-    const viaDev = dev.mat4!.lookAt!(new Float32Array(16), eye, [0, 0, 0], up);
-    const viaProd = prod.mat4!.lookAt!(new Float32Array(16), eye, [0, 0, 0], up);
+    const viaDev = devMat4.lookAt!(new Float32Array(16), eye, [0, 0, 0], up);
+    const viaProd = prodMat4.lookAt!(new Float32Array(16), eye, [0, 0, 0], up);
     expect(Array.from(viaDev as Float32Array)).toEqual(Array.from(viaProd as Float32Array));
-    expect(dev.vec3!.length!(eye)).toBe(prod.vec3!.length!(eye));
+    expect(devVec3.length!(eye)).toBe(prodVec3.length!(eye));
     const holdingString = new Collection(3, [1, 2, 3]);
     (holdingString as unknown as unknown[])[1] = "2";
-    expect(() => dev.vec3!.length!(holdingString)).toThrow(/a\[1\] must be a number, got the string "2"/);
+    expect(() => devVec3.length!(holdingString)).toThrow(/a\[1\] must be a number, got the string "2"/);
   });
 });
 

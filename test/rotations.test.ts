@@ -339,7 +339,9 @@ describe("mat4.lookAtWithFallbackUp / targetToWithFallbackUp: never NaN, never d
         worst = Math.max(worst, Math.abs(d - (i === j ? 1 : 0)));
       }
     }
-    return worst <= 1e-15 && gl.mat4.determinant(m as Float64Array) > 0 && Array.from(m).every(Number.isFinite);
+    // det of the 3×3 alone: the 4×4 formula multiplies the translation in, which overflows near 1e308.
+    const det3 = gl.mat3.determinant(gl.mat3.fromMat4(new Float64Array(9), m as Float64Array));
+    return worst <= 1e-15 && det3 > 0 && Array.from(m).every(Number.isFinite);
   };
   it("up well away from the view direction (and not so short that gl-matrix's squares underflow): gl-matrix's lookAt and targetTo to 1e-12", () => {
     fc.assert(
@@ -421,13 +423,14 @@ describe("mat4.lookAtWithFallbackUp / targetToWithFallbackUp: never NaN, never d
       );
     }
   });
-  it("finite and rigid for any finite input, from subnormal to 1e300 (never NaN)", () => {
-    const wild = fc.oneof(coordinate, fc.constantFrom(0, -0, 1e300, -1e300, 1e-300, 5e-324, 1e150, -1e-160));
+  it("finite and rigid for any finite input, from subnormal to 1.7e308, also where eye − target overflows", () => {
+    const wild = fc.oneof(
+      coordinate,
+      fc.constantFrom(0, -0, 1e300, -1e300, 1.7e308, -1.7e308, 1e-300, 5e-324, 1e150, -1e-160),
+    );
     const wildVec = fc.tuple(wild, wild, wild);
     fc.assert(
       fc.property(wildVec, wildVec, wildVec, (eye, target, up) => {
-        const z = eye.map((v, i) => v - target[i]!);
-        fc.pre(z.every(Number.isFinite));
         const m = xmat4.targetToWithFallbackUp(f64(16), eye, target, up);
         expect(Array.from(m).every(Number.isFinite)).toBe(true);
         const r = xmat4.lookAtWithFallbackUp(f64(16), eye, target, up);
@@ -436,5 +439,11 @@ describe("mat4.lookAtWithFallbackUp / targetToWithFallbackUp: never NaN, never d
       }),
       { numRuns: 500 },
     );
+    // 1e308 − (−1e308) overflows to Infinity; the rotation is still the one for a direction of +x.
+    for (const f of [xmat4.targetToWithFallbackUp, xmat4.lookAtWithFallbackUp]) {
+      const huge = f(f64(16), [1e308, 0, 0], [-1e308, 0, 0], [0, 1, 0]);
+      const unit = f(f64(16), [1, 0, 0], [-1, 0, 0], [0, 1, 0]);
+      expect(Array.from(huge.subarray(0, 12))).toEqual(Array.from(unit.subarray(0, 12)));
+    }
   });
 });

@@ -600,6 +600,12 @@ function cameraBasis(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3):
   let z0 = eye[0] - target[0];
   let z1 = eye[1] - target[1];
   let z2 = eye[2] - target[2];
+  if (z0 - z0 + (z1 - z1) + (z2 - z2) !== 0) {
+    // A difference overflowed (finite coordinates more than ~1.8e308 apart): halves keep the direction.
+    z0 = eye[0] / 2 - target[0] / 2;
+    z1 = eye[1] / 2 - target[1] / 2;
+    z2 = eye[2] / 2 - target[2] / 2;
+  }
   let ux = up[0];
   let uy = up[1];
   let uz = up[2];
@@ -718,7 +724,9 @@ export function targetToWithFallbackUp<T extends mat4>(
  * - `up` parallel to the view direction (within ~1e-9 rad) or zero: the fallback up is the
  *   coordinate axis least aligned with the view direction (first of x, y, z on ties);
  * - `eye` within glMatrix.EPSILON of `center` on every axis: the identity, as `lookAt`.
- * Where `up` is well away from the view direction it equals `lookAt` to a few ulps.
+ * The 3×3 part is a rotation for any finite coordinates; the translation `−Rᵀ·eye` can
+ * overflow only when `eye` itself is near the float64 limit (~1e308). Where `up` is well away
+ * from the view direction it equals `lookAt` within 1e-12.
  * @param out the receiving matrix
  * @param eye position of the viewer
  * @param center point the viewer looks at
