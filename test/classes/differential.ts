@@ -105,7 +105,7 @@ function attempt(fn: AnyFunction, args: unknown[]): { returned?: unknown; threw?
   }
 }
 
-/** One case: same arguments, both calls, everything compared. */
+/** One case: same arguments, both calls, everything compared; false if both threw the same error. */
 export function compareCase(
   ours: AnyFunction,
   theirs: AnyFunction,
@@ -113,7 +113,7 @@ export function compareCase(
   values: readonly Value[],
   container: Container,
   alias: [number, number] | undefined,
-): void {
+): boolean {
   const prepared = alias === undefined ? values : values.map((v, i) => (i === alias[0] ? values[alias[1]] : v));
   const ourArgs = materialize(prepared, kinds, container);
   const theirArgs = materialize(prepared, kinds, container);
@@ -126,15 +126,19 @@ export function compareCase(
   const t = attempt(theirs, theirArgs);
   if (o.threw !== undefined || t.threw !== undefined) {
     if (o.threw !== t.threw) throw new Error(`${label}: glmx threw ${o.threw}, reference threw ${t.threw}`);
-    return;
+    return false;
   }
   sameReturn(`${label} return`, o.returned, t.returned, ourArgs, theirArgs);
   theirArgs.forEach((a, i) => {
     if (isArrayLike(a)) sameArray(`${label} arg${i}`, ourArgs[i], a);
   });
+  return true;
 }
 
-/** The property: every mode, container and aliasing; throws on the first difference. */
+/**
+ * The property: every mode, container and aliasing; throws on the first difference.
+ * @returns how many cases compared results (both sides returning); at least one, or it throws
+ */
 export function compareAll(
   ours: AnyFunction,
   theirs: AnyFunction,
@@ -150,14 +154,15 @@ export function compareAll(
       fc.property(argumentsFor(kinds, mode), (values) => {
         for (const container of containers) {
           for (const alias of aliases) {
-            compareCase(ours, theirs, kinds, values, container, alias);
-            cases++;
+            if (compareCase(ours, theirs, kinds, values, container, alias)) cases++;
           }
         }
       }),
       { numRuns: runs },
     );
   }
+  // Both sides throwing the same error is agreement, but not a comparison of results.
+  if (cases === 0) throw new Error("compareAll: every case threw on both sides; nothing was compared");
   return cases;
 }
 
