@@ -78,7 +78,7 @@ function measure(s: EulerSequence): Row {
   const rnd = seeded(12345 + SEQUENCES.indexOf(s));
   const angle = () => (rnd() * 2 - 1) * Math.PI;
   const middle = (minDelta: number, maxDelta = Infinity) => {
-    const span = Math.min(maxDelta, isProper(s) ? Math.PI / 2 : Math.PI / 2) - minDelta;
+    const span = Math.min(maxDelta, Math.PI / 2) - minDelta;
     const d = minDelta + rnd() * span;
     const upper = rnd() < 0.5;
     if (isProper(s)) return upper ? Math.PI - d : d;

@@ -29,8 +29,8 @@ const ANGLES_AWAY = 1e-12;
 const REPRODUCE = 2e-15;
 /**
  * A rotation reproduced at the lock (middle angle within 1e-9 of its limit): setting the third
- * angle to 0 moves the rotation by at most |δ|·(1 + |third|) ≲ 4.2e-9 (measured in
- * euler-accuracy.test.ts).
+ * angle to 0 moves the rotation by about 2δ; measured at most 1.8e-9 rad in
+ * euler-accuracy.test.ts, and held to this bound.
  */
 const REPRODUCE_LOCK = 5e-9;
 /** The distance of the middle angle from its nearest limit. */
@@ -409,10 +409,8 @@ describe("scale: non-unit quaternions, uniformly scaled matrices", () => {
             q.map((v) => v * k),
             s,
           );
-          const scaled = q.map((v) => v * k);
           expectRanges(back, s);
           expectAtMost(reproductionError("quat", back, q, s), reproduceBound("quat", back, s), `k = ${k}`);
-          expect(scaled.every(Number.isFinite)).toBe(true);
         }
       }),
       RUNS,

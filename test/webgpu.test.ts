@@ -53,7 +53,7 @@ const WGPU_ULPS: Record<Precision, number> = { f64: 4, f32: 1 };
  * Except wgpu-matrix's `perspective` (ZO), which takes f = tan(π/2 − fovy/2): the subtraction
  * from π/2 (itself rounded) costs an absolute 1e-16 in the angle, a relative error of about
  * 1e-16 / (fovy/2) in f, so hundreds of float64 ulps at narrow fields of view. glmx's
- * 1 / tan(fovy/2) stays within 1 ulp of the exact cotangent (measured below); the depth row
+ * 1 / tan(fovy/2) stays within COT_ULPS (2) of the exact cotangent (measured 1.4); the depth row
  * agrees within WGPU_ULPS.
  */
 const WGPU_PERSPECTIVE_XY_ULPS: Record<Precision, number> = { f64: 2000, f32: 1 };

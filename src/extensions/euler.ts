@@ -10,8 +10,9 @@ import type { EulerSequence, Out, quat, ReadonlyQuat, vec3 } from "../types.js";
 /**
  * `|cot p|` at or below which the extraction applies the gimbal-lock rule of eq. 30: pitch
  * within about 1e-9 rad of ±π/2, which includes `p = ±Math.PI / 2` (whose float64 cosine is
- * 6e-17, not 0). Reporting the lock there changes the matrix of the returned angles by at most
- * about 1e-9, far below float32 resolution; relative to |e32|, so a uniform scale does not matter.
+ * 6e-17, not 0). Reporting the lock there changes the rotation of the returned angles by about
+ * 2e-9 rad (measured at most 1.8e-9, tested within 5e-9), far below float32 resolution;
+ * relative to |e32|, so a uniform scale does not matter.
  */
 const GIMBAL_LOCK_COT = 1e-9;
 

@@ -97,7 +97,8 @@ export function fromEulerAngles<T extends mat3>(
  * Ranges: first and third angle in (−π, π]; the middle one in [−π/2, π/2] (Tait–Bryan, e.g.
  * `"XYZ"`) or [0, π] (proper, e.g. `"ZXZ"`). Gimbal lock (the middle angle within about 1e-9
  * rad of a limit): the third angle is 0 and the first carries the whole rotation about the
- * locked axis; the angles then reproduce m to about 1e-9 (measured: docs/euler.md), elsewhere
+ * locked axis; the angles then reproduce m within 5e-9 rad (tested; measured at most 1.8e-9:
+ * docs/euler.md), elsewhere
  * to a few ulps. A uniform positive scale does not change the result. Any other matrix (a
  * non-uniform scale, a shear, a mirror) gives finite angles of no particular meaning: remove
  * the scale first (`mat4.decomposeWithMirror`). The zero matrix gives [0, 0, 0].

@@ -434,7 +434,8 @@ export function fromEulerAngles<T extends quat>(
  * the middle one in [−π/2, π/2] (Tait–Bryan, e.g. `"XYZ"`) or [0, π] (proper, e.g. `"ZXZ"`).
  * Gimbal lock (the middle angle within about 1e-9 rad of a limit): the third angle is 0 and
  * the first carries the whole rotation about the locked axis; the middle one is not rounded
- * to the limit. The angles then reproduce q to about 1e-9 (measured: docs/euler.md), and
+ * to the limit. The angles then reproduce q within 5e-9 rad (tested; measured at most 1.8e-9:
+ * docs/euler.md), and
  * everywhere else to a few ulps. q need not be unit (only its direction matters; q and −q give
  * the same angles); the zero quaternion gives [0, 0, 0].
  * @param out receives `[a1, a2, a3]` in radians
