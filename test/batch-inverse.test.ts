@@ -4,24 +4,16 @@
  * INVERSE_WASM_MAX_ULPS of each element's scale, singular matrices flagged and left
  * untouched.
  */
+
 import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it } from "vitest";
 import * as batch from "../src/batch.js";
+import { ulp32 } from "./harness/bits.js";
 
 const BOUND = batch.INVERSE_WASM_MAX_ULPS;
 const RUNS = Number(process.env.BATCH_RUNS ?? 200);
 const F32_MAX = 3.4028234663852886e38;
-
-const f32 = new Float32Array(1);
-const u32 = new Uint32Array(f32.buffer);
-function ulp32(x: number): number {
-  f32[0] = Math.abs(x);
-  if (!Number.isFinite(f32[0]!)) return Number.POSITIVE_INFINITY;
-  const v = f32[0]!;
-  u32[0] = u32[0]! + 1;
-  return f32[0]! - v;
-}
 
 type Kind = "invert" | "normal" | "padded";
 const WIDTH: Record<Kind, number> = { invert: 16, normal: 9, padded: 12 };

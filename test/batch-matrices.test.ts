@@ -4,25 +4,16 @@
  * buffers), the wasm backend within MATRIX_WASM_MAX_ULPS float32 ulps of each
  * component's magnitude scale (the sum of the absolute values of its terms).
  */
+
 import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it, vi } from "vitest";
 import * as batch from "../src/batch.js";
+import { ulp32 } from "./harness/bits.js";
 
 const BOUND = batch.MATRIX_WASM_MAX_ULPS;
 const RUNS = Number(process.env.BATCH_RUNS ?? 200);
 const F32_MAX = 3.4028234663852886e38;
-
-const f32 = new Float32Array(1);
-const u32 = new Uint32Array(f32.buffer);
-/** The spacing of float32 values at |x| (the smallest subnormal at 0). */
-function ulp32(x: number): number {
-  f32[0] = Math.abs(x);
-  if (!Number.isFinite(f32[0]!)) return Number.POSITIVE_INFINITY;
-  const v = f32[0]!;
-  u32[0] = u32[0]! + 1;
-  return f32[0]! - v;
-}
 
 /** A view of item i of `width` floats. */
 const item = (a: Float32Array, i: number, width: number) => a.subarray(i * width, (i + 1) * width);

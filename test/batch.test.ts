@@ -6,11 +6,13 @@
  * with one rounding on store; their difference is measured in float32 ulps of each
  * component's magnitude scale (see `scale*` below and WASM_MAX_ULPS in src/batch.ts).
  */
+
 import { execFileSync } from "node:child_process";
 import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it, vi } from "vitest";
 import * as batch from "../src/batch.js";
+import { ulp32 } from "./harness/bits.js";
 
 /**
  * The bound the wasm backend is held to, in float32 ulps of a component's scale (the
@@ -22,17 +24,6 @@ import * as batch from "../src/batch.js";
  * 5000 runs per property (`BATCH_RUNS=5000`), so 4 keeps a margin of 2×.
  */
 const WASM_ULPS = batch.WASM_MAX_ULPS;
-
-const f32 = new Float32Array(1);
-const u32 = new Uint32Array(f32.buffer);
-/** The spacing of float32 values at |x| (the smallest subnormal at 0). */
-function ulp32(x: number): number {
-  f32[0] = Math.abs(x);
-  if (!Number.isFinite(f32[0]!)) return Number.POSITIVE_INFINITY;
-  const v = f32[0]!;
-  u32[0] = u32[0]! + 1;
-  return f32[0]! - v;
-}
 
 type Op = "points" | "vectors" | "normals" | "vec4s";
 const WIDTH: Record<Op, number> = { points: 3, vectors: 3, normals: 3, vec4s: 4 };

@@ -57,3 +57,12 @@ export function show(x: unknown): string {
 export function sameBits(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
   return a.length === b.length && Array.from(a).every((x, i) => Object.is(x, b[i]));
 }
+
+/** The spacing of float32 values at |x| (the smallest subnormal at 0; Infinity beyond the float32 range). */
+export function ulp32(x: number): number {
+  f32[0] = Math.abs(x);
+  if (!Number.isFinite(f32[0]!)) return Number.POSITIVE_INFINITY;
+  const v = f32[0]!;
+  f32Bits[0] = f32Bits[0]! + 1; // |x| ≥ 0: the next float32 up
+  return f32[0]! - v;
+}
