@@ -403,6 +403,12 @@ describe("mat4.lookAtWithFallbackUp / targetToWithFallbackUp: never NaN, never d
       }),
       { numRuns: 200 },
     );
+    // Found by fast-check: a subnormal multiple of z rounds to an up a little off z, whose
+    // cross product with z was orthogonal to z only to 5 ε before the Gram–Schmidt step.
+    const eye = [-0.05058697693384155, 0, 0];
+    const center = [0, 24.81730346417003, -16.774857987177608];
+    const up = eye.map((v, i) => (v - center[i]!) * 9.4e-323);
+    expect(isRigid(xmat4.targetToWithFallbackUp(f64(16), eye, center, up))).toBe(true);
   });
   it("eye = target (within EPSILON on every axis): the identity, both forms", () => {
     for (const [eye, target] of [

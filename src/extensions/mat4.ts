@@ -658,7 +658,17 @@ function cameraBasis(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3):
     }
     xx = x0 * x0 + x1 * x1 + x2 * x2;
   }
-  const xl = Math.sqrt(xx);
+  let xl = Math.sqrt(xx);
+  x0 /= xl;
+  x1 /= xl;
+  x2 /= xl;
+  // up × z is orthogonal to z only to rounding relative to |up||z|/|up × z|, large when up is
+  // nearly parallel: one Gram–Schmidt step takes out the residue along z.
+  const xz = x0 * z0 + x1 * z1 + x2 * z2;
+  x0 -= xz * z0;
+  x1 -= xz * z1;
+  x2 -= xz * z2;
+  xl = Math.sqrt(x0 * x0 + x1 * x1 + x2 * x2);
   x0 /= xl;
   x1 /= xl;
   x2 /= xl;
