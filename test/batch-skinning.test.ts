@@ -119,8 +119,9 @@ function check(normals: boolean, s: Skin, exact: boolean, inPlace: boolean): voi
       if (!(o.total <= F32_MAX && o.raw <= F32_MAX)) continue; // beyond float32's range
       // normals: lengths whose square leaves float32's range (as transformNormals documents)
       if (normals && (o.length < 2 ** -63 || o.length > 2 ** 63)) continue;
+      // The subnormal grid's absolute error (o.tiny) counts for both; normalizing divides it by the length.
       const unit = normals
-        ? ulp32((o.terms[r]! + Math.abs(want) * o.total) / o.length + 1)
+        ? ulp32((o.terms[r]! + Math.abs(want) * o.total) / o.length + 1) + o.tiny / o.length
         : ulp32(o.terms[r]!) + o.tiny;
       const d = Number.isFinite(have) && Number.isFinite(want) ? Math.abs(have - want) / unit : Infinity;
       const key = normals ? "normals" : "points";
@@ -163,6 +164,41 @@ for (const normals of [false, true]) {
           { numRuns: RUNS },
         );
       });
+    }
+
+    if (normals) {
+      it.skipIf(!batch.hasWasmSimd())(
+        "wasm: a subnormal normal is within the bound plus its subnormal error (found by fast-check)",
+        () => {
+          batch.setBackend("wasm");
+          const src = new Float32Array(48);
+          src.set([Number.NaN], 1);
+          src.set([Number.NaN, 0, Number.NaN], 20);
+          src.set([-1.401298464324817e-45, 4.0637655465419695e-44], 30);
+          const weights = new Float32Array(48);
+          weights[28] = Number.NaN;
+          weights[30] = 1.0000000150474662e30;
+          const mats = new Float32Array([
+            0,
+            0,
+            0.5000000596046448,
+            0,
+            0.017241381108760834,
+            0,
+            0.5,
+            0,
+            0,
+            0,
+            0,
+            0,
+            0,
+            Number.NaN,
+            0,
+            1,
+          ]);
+          check(true, { n: 16, inf: 3, src, mats, joints: new Uint8Array(48), weights }, false, false);
+        },
+      );
     }
 
     it.skipIf(!batch.hasWasmSimd())(

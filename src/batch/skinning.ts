@@ -24,8 +24,9 @@ export type JointIndices = Uint8Array | Uint16Array;
  * weight and one in the sum, against the composition's roundings of its scratch vec3 and
  * its sum: the property tests (test/batch-skinning.test.ts, which prints the worst seen)
  * measured at most 3 for positions and 0.5 for normals over 2000 runs per property
- * (`BATCH_RUNS=2000`); the bound is 4 (plus, where a transformed vertex is subnormal,
- * its absolute error of up to 2⁻¹⁴⁹ times the weight). Outside the bound: terms beyond
+ * (`BATCH_RUNS=2000`); the bound is 4 (plus, where a transformed vertex or normal is
+ * subnormal, its absolute error of up to 2⁻¹⁴⁹ times the weight, divided by the length for
+ * a normal). Outside the bound: terms beyond
  * float32's range (an influence whose transform overflows float32 gives NaN even at
  * weight 0, where the float64 composition gives 0), and non-affine joint matrices (see
  * {@link skinPoints}).
