@@ -6,49 +6,16 @@
  */
 import fc from "fast-check";
 import { show } from "../harness/bits.js";
-import {
-  ARRAY_SIZES,
-  argumentsFor,
-  arrayKindOf,
-  isOut,
-  type Kind,
-  MODES,
-  type Mode,
-  type Value,
-} from "../harness/kinds.js";
+import { argumentsFor, type Kind, MODES, type Mode, type Value } from "../harness/kinds.js";
+import { aliasPairs, CONTAINERS, type Container, materialize } from "../harness/oracle.js";
 
 // biome-ignore lint/suspicious/noExplicitAny: methods are called generically
 export type AnyFunction = (...args: any[]) => unknown;
 
-export type Container = "Float32Array" | "Float64Array" | "Array";
-export const CONTAINERS: readonly Container[] = ["Float32Array", "Float64Array", "Array"];
+export { CONTAINERS, type Container } from "../harness/oracle.js";
 
 /** Cases per mode (random, structured, special); GLMX_RUNS overrides. */
 export const RUNS = Number(process.env.GLMX_RUNS ?? 25);
-
-function materialize(values: readonly Value[], kinds: readonly Kind[], container: Container): unknown[] {
-  return values.map((v, i) => {
-    if (arrayKindOf(kinds[i] as Kind) === undefined) return v;
-    const arr = v as number[];
-    if (container === "Float32Array") return new Float32Array(arr);
-    if (container === "Float64Array") return new Float64Array(arr);
-    return arr.slice();
-  });
-}
-
-/** Each (out index, input index) pair of the same length. */
-function aliasPairs(kinds: readonly Kind[]): Array<[number, number]> {
-  const pairs: Array<[number, number]> = [];
-  kinds.forEach((o, oi) => {
-    if (!isOut(o)) return;
-    const n = ARRAY_SIZES[arrayKindOf(o) as keyof typeof ARRAY_SIZES];
-    kinds.forEach((k, ki) => {
-      const ak = arrayKindOf(k);
-      if (ki !== oi && !isOut(k) && ak !== undefined && ARRAY_SIZES[ak] === n) pairs.push([oi, ki]);
-    });
-  });
-  return pairs;
-}
 
 function isArrayLike(x: unknown): x is ArrayLike<number> & object {
   return ArrayBuffer.isView(x) || Array.isArray(x);

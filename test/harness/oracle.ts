@@ -34,9 +34,10 @@ export interface Signature {
 export type Signatures = Record<string, Signature>;
 
 export type Container = "Float32Array" | "Float64Array" | "Array";
-const CONTAINERS: readonly Container[] = ["Float32Array", "Float64Array", "Array"];
+export const CONTAINERS: readonly Container[] = ["Float32Array", "Float64Array", "Array"];
 
-function materialize(values: readonly Value[], kinds: readonly Kind[], container: Container): unknown[] {
+/** The arguments of one case, arrays made as `container`s. */
+export function materialize(values: readonly Value[], kinds: readonly Kind[], container: Container): unknown[] {
   return values.map((v, i) => {
     if (arrayKindOf(kinds[i] as Kind) === undefined) return v;
     const arr = v as number[];
@@ -47,7 +48,7 @@ function materialize(values: readonly Value[], kinds: readonly Kind[], container
 }
 
 /** Each (out index, input index) pair where the two have the same length. */
-function aliasPairs(kinds: readonly Kind[]): Array<[number, number]> {
+export function aliasPairs(kinds: readonly Kind[]): Array<[number, number]> {
   const pairs: Array<[number, number]> = [];
   kinds.forEach((o, oi) => {
     if (!isOut(o)) return;
