@@ -10,7 +10,7 @@
  * needs the floats `4i … 4i + 2`): nothing past `out.length` is written.
  * @module
  */
-import { transformNormalsStrided, transformPointsStrided } from "../batch.js";
+import { transformNormalsStrided, transformPointsStrided } from "../batch/vectors.js";
 import type { Out, ReadonlyMat4 } from "../types.js";
 
 /** How many vec3s, one every `stride` floats (3 floats each), fit in `length` floats. */

@@ -8,7 +8,7 @@
  * than `offset + 12` elements gives null and is left as it was.
  * @module
  */
-import { normalFromMat4 } from "../mat3.js";
+import { normalFromMat4 } from "../normal-matrix.js";
 import type { mat3, Out, ReadonlyMat3, ReadonlyMat4 } from "../types.js";
 
 /** Floats in a WGSL `mat3x3<f32>`: three columns of vec3, each padded to 4. */
