@@ -5,7 +5,7 @@
 //       the signature table (constants and namespaces re-exported, ARRAY_TYPE stays live)
 //   dist/esm/development/signatures.json    the table, for the tests (and unchecked.json: parameters
 //       whose type has no check yet, checked as "any"; the tests require it to be empty)
-//   dist/glmx.development.js, dist/glmx-batch.development.js   the script-tag files (not minified)
+//   dist/glmx{,-extensions,-batch}.development.js   the script-tag files (not minified)
 //   package.json exports                    a "development" condition in `import` and `require`
 //       of every entry point, and an explicit "./development[/<name>]" subpath for each
 //       (written here when missing, so entry points that others add get theirs)
@@ -18,6 +18,7 @@ import { dirname, join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
 import { build } from "esbuild";
 import ts from "typescript";
+import { requireCore, scriptTagEntries, scriptTagKeys } from "./script-tag.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const dist = join(root, "dist");
@@ -245,19 +246,28 @@ writeFileSync(join(dist, "esm", "development", "signatures.json"), `${JSON.strin
 writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.stringify(unchecked, null, 1)}\n`);
 if (unchecked.length > 0) console.warn(`build-development: no check for ${unchecked.join("; ")} (add it to kindOf)`);
 
-// The script-tag files, as scripts/build.mjs splits the production ones: glmx.development.js
-// (the global `glMatrix` with every root namespace but batch) and glmx-batch.development.js
+// The script-tag files, as scripts/script-tag.mjs splits the production ones: glmx.development.js
+// (the global `glMatrix` with gl-matrix-min.js's namespaces and keys), glmx-extensions.development.js
+// (adds glmx's other functions to them; unlike the minified file it bundles its own copy of the
+// modules, which only the development checks tell apart) and glmx-batch.development.js
 // (adds `glMatrix.batch`); unminified, so that stack frames read well.
 const devRoot = join(dist, "esm", "development");
-const rootNamespaces = Object.keys(modules.get("index")?.namespaces ?? {}).filter((n) => n !== "batch");
 const scriptTag = { bundle: true, format: "iife", target: "es2020", platform: "browser", logLevel: "warning" };
 const banner = `/*! ${pkg.name} ${pkg.version} development build | ${pkg.license} */`;
+const devEntries = scriptTagEntries(await scriptTagKeys(root, join(dist, "esm")), (module) => `./${module}.js`);
 await build({
   ...scriptTag,
-  stdin: { contents: `export { ${rootNamespaces.join(", ")} } from "./index.js";`, resolveDir: devRoot },
-  globalName: "glMatrix",
+  stdin: { contents: devEntries.core, resolveDir: devRoot },
   banner: { js: banner },
   outfile: join(dist, "glmx.development.js"),
+});
+await build({
+  ...scriptTag,
+  stdin: { contents: devEntries.extensions, resolveDir: devRoot },
+  banner: {
+    js: `${banner}\n"use strict";\n${requireCore("glmx-extensions.development.js", "the extensions", "glmx.development.js")}`,
+  },
+  outfile: join(dist, "glmx-extensions.development.js"),
 });
 await build({
   ...scriptTag,

@@ -1,7 +1,8 @@
 // Builds dist/ from src/:
 //   dist/esm/*.js + *.d.ts   ES modules, one file per source module (type: module from package.json)
 //   dist/cjs/*.js + *.d.ts   CommonJS, one file per source module (dist/cjs/package.json: type commonjs)
-//   dist/glmx.min.js         minified script-tag bundle defining the global `glMatrix` (like gl-matrix-min.js)
+//   dist/glmx.min.js         minified script-tag bundle defining the global `glMatrix` (gl-matrix-min.js's keys)
+//   dist/glmx-extensions.min.js  script-tag file that adds glmx's other namespace functions to it
 //   dist/glmx-batch.min.js   minified script-tag file that adds `glMatrix.batch` to it
 //   <subpath>/package.json   stubs for resolvers that predate `exports` (TypeScript's node10, webpack 4),
 //                            the same layout gl-matrix 3.4.4 ships
@@ -80,38 +81,14 @@ for (const file of filesEndingWith(join(dist, "esm"), ".d.ts")) {
   copyFileSync(file, to);
 }
 
-// 3. The script-tag files. glmx.min.js: the global `glMatrix` with gl-matrix-min.js's
-//    namespaces (and the lecture's extensions in them). glmx-batch.min.js, loaded after it,
-//    adds `glMatrix.batch`; batch shares no module with the rest, so nothing is bundled twice.
-const scriptTag = {
-  bundle: true,
-  format: "iife",
-  minify: true,
-  target,
-  platform: "browser",
-  legalComments: "inline",
-  logLevel: "warning",
-};
-const banner = `/*! ${pkg.name} ${pkg.version} | ${pkg.license} | drop-in for gl-matrix 3.4.4 */`;
-await build({
-  ...scriptTag,
-  stdin: {
-    contents: 'export { glMatrix, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "./index.ts";',
-    resolveDir: src,
-    loader: "ts",
-  },
-  globalName: "glMatrix",
-  banner: { js: banner },
-  outfile: join(dist, "glmx.min.js"),
-});
-await build({
-  ...scriptTag,
-  entryPoints: [join(src, "batch.ts")],
-  globalName: "glMatrix.batch",
-  banner: {
-    js: `${banner}\n"use strict";\nif (typeof glMatrix !== "object") throw new Error("glmx-batch.min.js adds glMatrix.batch: load glmx.min.js before it");`,
-  },
-  outfile: join(dist, "glmx-batch.min.js"),
+// 3. The script-tag files (scripts/script-tag.mjs): glmx.min.js, the global `glMatrix` with
+//    exactly gl-matrix-min.js's namespaces and keys; glmx-extensions.min.js, loaded after it,
+//    adds the rest of glmx's namespace functions to them, calling the core's functions through
+//    the global (no module is in both files); glmx-batch.min.js adds `glMatrix.batch`.
+await (await import("./script-tag.mjs")).buildScriptTags({
+  root,
+  outdir: dist,
+  banner: `/*! ${pkg.name} ${pkg.version} | ${pkg.license} | drop-in for gl-matrix 3.4.4 */`,
 });
 
 // 4. Stub folders for subpaths under resolvers without `exports` support (they are in `files`).
@@ -132,4 +109,4 @@ for (const key of Object.keys(pkg.exports)) {
 
 await import("./build-development.mjs");
 
-console.log(`build: ${entryPoints.length} modules → dist/esm, dist/cjs, dist/glmx.min.js, dist/glmx-batch.min.js`);
+console.log(`build: ${entryPoints.length} modules → dist/esm, dist/cjs, dist/glmx{,-extensions,-batch}.min.js`);

@@ -22,6 +22,7 @@ import {
 import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
+import { pathToFileURL } from "node:url";
 import vm from "node:vm";
 import { gzipSync } from "node:zlib";
 import * as gl from "gl-matrix";
@@ -323,17 +324,149 @@ function glMatrixMin() {
   glMatrixMinCache ??= scriptTag(join(repo, "node_modules/gl-matrix/gl-matrix-min.js"));
   return glMatrixMinCache;
 }
-/** The installed package's script-tag files: the one `unpkg` names, and batch's, which goes after it. */
-function scriptFiles(): { main: string; batch: string } {
+/** The installed package's script-tag files: the one `unpkg` names, and those that go after it. */
+function scriptFiles(): { main: string; extensions: string; batch: string } {
   const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
-  return { main: join(installed, pkg.unpkg), batch: join(installed, "dist/glmx-batch.min.js") };
+  return {
+    main: join(installed, pkg.unpkg),
+    extensions: join(installed, "dist/glmx-extensions.min.js"),
+    batch: join(installed, "dist/glmx-batch.min.js"),
+  };
+}
+/** The development script-tag files, in the same roles. */
+function developmentScriptFiles(): { main: string; extensions: string; batch: string } {
+  return {
+    main: join(installed, "dist/glmx.development.js"),
+    extensions: join(installed, "dist/glmx-extensions.development.js"),
+    batch: join(installed, "dist/glmx-batch.development.js"),
+  };
 }
 const gzipped = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const globals = (c: vm.Context) => vm.runInContext("Object.keys(globalThis)", c) as string[];
 const keys = (c: vm.Context, path: string) => vm.runInContext(`Object.keys(${path})`, c) as string[];
+/** Each namespace of the global with its keys, sorted. */
+const namespaceKeys = (c: vm.Context): Record<string, string[]> =>
+  Object.fromEntries([...keys(c, "glMatrix")].sort().map((ns) => [ns, [...keys(c, `glMatrix.${ns}`)].sort()]));
+
+/** The installed ESM root's gl-matrix namespaces, each with its keys, sorted: what glmx.min.js had before issue 22. */
+async function esmNamespaces(): Promise<Record<string, Record<string, unknown>>> {
+  const root = await import(pathToFileURL(join(installed, "dist/esm/index.js")).href);
+  return Object.fromEntries(GL_NAMESPACES.map((ns) => [ns, root[ns]]));
+}
+
+/**
+ * Source of `(g, cases) => results`: runs each case `[ns, fn, args]` on the namespaces of `g`
+ * (the args encoded as below, built afresh in the realm it runs in) and returns, per case, the
+ * return value and every array argument afterwards, numbers as strings that keep −0 and NaN.
+ * Arguments: `["f32" | "f64" | "arr", numbers]` arrays, `["num", n]`, `["str", s]`, `["obj", {…}]`, `["undef"]`.
+ */
+const RUN_CASES = `(g, cases) => {
+  const num = (s) => (s === "-0" ? -0 : Number(s));
+  const enc = (x) => (Object.is(x, -0) ? "-0" : String(x));
+  const show = (v) =>
+    v === null || v === undefined || typeof v !== "object"
+      ? typeof v === "number" ? enc(v) : String(v)
+      : Array.from(v, enc).join(",") + ":" + v.constructor.name;
+  return cases.map(([ns, fn, args]) => {
+    const built = args.map(([t, v]) =>
+      t === "f32" ? new Float32Array(v.map(num)) : t === "f64" ? new Float64Array(v.map(num)) : t === "arr" ? v.map(num)
+      : t === "num" ? num(v) : t === "obj" ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, num(x)]))
+      : t === "str" ? v : undefined);
+    let result;
+    try { result = show(g[ns][fn](...built)); } catch (e) { result = "throws " + e.message; }
+    return [result, ...built.map((b) => (typeof b === "object" && b !== null ? show(b) : ""))].join(" | ");
+  });
+}`;
+
+/** Functions the differential leaves out, each with its reason. */
+const NOT_RUN: Record<string, string> = {
+  "glMatrix.ARRAY_TYPE": "the array type, a constructor",
+  "glMatrix.RANDOM": "Math.random",
+  "glMatrix.setMatrixArrayType": "changes the state of the realm",
+  "vec2.forEach": "takes a function",
+  "vec3.forEach": "takes a function",
+  "vec4.forEach": "takes a function",
+  "vec2.random": "Math.random",
+  "vec3.random": "Math.random",
+  "vec4.random": "Math.random",
+  "quat.random": "Math.random",
+};
+
+/**
+ * Seeded cases for every function of `namespaces` from the development build's signature table
+ * (the declared parameter kinds): numbers mostly in ±10 with special values mixed in, arrays of
+ * the kind's size as Float32Array, Float64Array or number[], `offset`s small integers.
+ */
+function differentialCases(namespaces: Record<string, Record<string, unknown>>, perFunction: number) {
+  const table = JSON.parse(readFileSync(join(installed, "dist/esm/development/signatures.json"), "utf8"));
+  const sizes: Record<string, number> = {
+    vec2: 2,
+    vec3: 3,
+    vec4: 4,
+    quat: 4,
+    quat2: 8,
+    mat2: 4,
+    mat2d: 6,
+    mat3: 9,
+    mat4: 16,
+    f32: 16,
+  };
+  const specials = ["0", "-0", "NaN", "Infinity", "-Infinity", "1e30", "-1e-40", "1", "-1", "0.5"];
+  let seed = 0x2545f491;
+  const random = () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+  const number = () =>
+    random() < 0.15 ? specials[Math.floor(random() * specials.length)]! : String((random() - 0.5) * 20);
+  const cases: [string, string, [string, unknown?][]][] = [];
+  const ran: string[] = [];
+  for (const [ns, namespace] of Object.entries(namespaces)) {
+    for (const [fn, value] of Object.entries(namespace)) {
+      if (typeof value !== "function" || `${ns}.${fn}` in NOT_RUN) continue;
+      const overloads = (table[ns === "glMatrix" ? "common" : ns]?.[fn] as unknown[] | undefined)?.filter(
+        Array.isArray,
+      );
+      expect(overloads, `signature of ${ns}.${fn}`).toBeDefined();
+      const params = overloads![overloads!.length - 1] as [string, string, number?][];
+      ran.push(`${ns}.${fn}`);
+      for (let i = 0; i < perFunction; i++) {
+        const args = params.map(([name, kind]): [string, unknown?] => {
+          const base = kind.replace(/^out:/, "");
+          if (base in sizes) {
+            const container =
+              kind === "f32" || kind === "out:f32" ? "f32" : ["f32", "f64", "arr"][Math.floor(random() * 3)]!;
+            return [container, Array.from({ length: sizes[base]! }, number)];
+          }
+          if (name === "offset") return ["num", String(Math.floor(random() * 4))];
+          if (kind.startsWith("string:")) {
+            const options = kind.slice(7).split("|");
+            return ["str", options[Math.floor(random() * options.length)]];
+          }
+          if (kind.startsWith("object:"))
+            return [
+              "obj",
+              Object.fromEntries(
+                kind
+                  .slice(7)
+                  .split(",")
+                  .map((k) => [k, String(random() * 80)]),
+              ),
+            ];
+          expect(["number", "number|null"], `kind ${kind} of ${ns}.${fn}(${name})`).toContain(kind);
+          return ["num", number()];
+        });
+        cases.push([ns, fn, args]);
+      }
+    }
+  }
+  return { cases, ran };
+}
 
 describe("the script-tag files", () => {
-  it("the main one is what package.json names in unpkg and jsdelivr, and both are minified", () => {
+  it("the main one is what package.json names in unpkg and jsdelivr, and all are minified", () => {
     const pkg = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
     expect(pkg.unpkg).toBe(pkg.jsdelivr);
     for (const file of Object.values(scriptFiles())) {
@@ -341,50 +474,132 @@ describe("the script-tag files", () => {
     }
   });
 
-  it("the main one defines the global glMatrix with exactly gl-matrix-min.js's namespaces and results", () => {
+  it("the main one defines the global glMatrix with exactly gl-matrix-min.js's namespaces, keys and results", () => {
     const ours = scriptTag(scriptFiles().main);
     const theirs = glMatrixMin();
     expect(globals(ours.context)).toEqual(["glMatrix"]);
     expect(globals(theirs.context)).toEqual(["glMatrix"]);
-    const theirKeys = [...keys(theirs.context, "glMatrix")].sort();
-    expect([...keys(ours.context, "glMatrix")].sort()).toEqual(theirKeys);
-    for (const ns of theirKeys) {
-      const mine = keys(ours.context, `glMatrix.${ns}`);
-      const missing = keys(theirs.context, `glMatrix.${ns}`).filter((k) => !mine.includes(k));
-      expect(missing, `glMatrix.${ns} lacks`).toEqual([]);
-    }
+    expect(namespaceKeys(ours.context)).toEqual(namespaceKeys(theirs.context));
     expect(vm.runInContext("glMatrix.glMatrix.ARRAY_TYPE === Float32Array", ours.context)).toBe(true);
+    // ARRAY_TYPE stays live, as gl-matrix's getter is.
+    expect(
+      vm.runInContext(
+        "glMatrix.glMatrix.setMatrixArrayType(Array); const t = [glMatrix.glMatrix.ARRAY_TYPE === Array, Array.isArray(glMatrix.vec3.create())]; glMatrix.glMatrix.setMatrixArrayType(Float32Array); t",
+        ours.context,
+      ),
+    ).toEqual([true, true]);
     expect(ours.results).toBe(theirs.results);
   });
 
-  it("the batch one, loaded after it, adds glMatrix.batch and nothing else; alone, it says what to load first", () => {
-    const { main, batch } = scriptFiles();
-    const both = scriptTag(main, batch);
+  it("the extensions one, loaded after it, adds the rest of glmx's namespaces: then the keys are the ESM root's", async () => {
+    const { main, extensions } = scriptFiles();
+    const both = scriptTag(main, extensions);
+    const esm = await esmNamespaces();
     expect(globals(both.context)).toEqual(["glMatrix"]);
-    expect([...keys(both.context, "glMatrix")].sort()).toEqual(
-      [...keys(glMatrixMin().context, "glMatrix"), "batch"].sort(),
+    const esmKeys = Object.fromEntries(Object.entries(esm).map(([ns, m]) => [ns, Object.keys(m).sort()]));
+    expect(namespaceKeys(both.context)).toEqual(Object.fromEntries(Object.entries(esmKeys).sort()));
+    const added =
+      Object.values(namespaceKeys(both.context)).flat().length -
+      Object.values(namespaceKeys(glMatrixMin().context)).flat().length;
+    expect(added, "extension functions").toBeGreaterThan(40);
+    // It adds keys and replaces none: the core's functions stay the same objects.
+    const core = scriptTag(main).context;
+    vm.runInContext(
+      "globalThis.saved = Object.fromEntries(Object.keys(glMatrix).map((ns) => [ns, { ...glMatrix[ns] }]))",
+      core,
     );
+    vm.runInContext(readFileSync(extensions, "utf8"), core);
+    const replaced = vm.runInContext(
+      `Object.entries(saved).flatMap(([ns, o]) =>
+        Object.keys(o).filter((k) => typeof o[k] === "function" && glMatrix[ns][k] !== o[k]).map((k) => ns + "." + k))`,
+      core,
+    );
+    expect(replaced).toEqual([]);
     expect(both.results).toBe(glMatrixMin().results);
-    const moved = vm.runInContext(
-      "Array.from(glMatrix.batch.transformPoints(new Float32Array(6), new Float32Array([1, 2, 3, -1, 0, 0.5]), glMatrix.mat4.fromTranslation(glMatrix.mat4.create(), [1, 2, 3])))",
-      both.context,
-    );
-    expect(moved, "batch.transformPoints by a translation").toEqual([2, 4, 6, 0, 2, 3.5]);
-    expect(() => scriptTag(batch)).toThrow(/load glmx\.min\.js before it/);
   });
 
-  // 16.3 KB before issues 12 and 13. Issue 13's WebGPU extensions (frustumZO, reverse-Z, WGSL's
-  // padded mat3) added 0.5 KB; issue 12's Euler angles in 24 sequences 1.4 KB, decomposeWithMirror
-  // and the look-at fallback 0.85 KB, the accuracy fixes 0.6 KB: 19.7 KB.
-  it("the main one stays ≤ 20 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
-    const { main, batch } = scriptFiles();
+  it("the core and extensions files give the ESM root's results bit for bit, for every function", async () => {
+    const { main, extensions } = scriptFiles();
+    const both = scriptTag(main, extensions).context;
+    const esm = await esmNamespaces();
+    const { cases, ran } = differentialCases(esm, 12);
+    const ours = vm.runInContext(`(${RUN_CASES})(glMatrix, ${JSON.stringify(cases)})`, both) as string[];
+    const reference = vm.runInThisContext(`(${RUN_CASES})`)(esm, cases) as string[];
+    const differing = cases.flatMap(([ns, fn, args], i) =>
+      ours[i] === reference[i] ? [] : [`${ns}.${fn}(${JSON.stringify(args)}): ${ours[i]} vs ${reference[i]}`],
+    );
+    expect(differing.slice(0, 5)).toEqual([]);
+    const functions = Object.entries(esm).flatMap(([ns, m]) =>
+      Object.keys(m)
+        .filter((k) => typeof m[k] === "function")
+        .map((k) => `${ns}.${k}`),
+    );
+    expect([...ran, ...Object.keys(NOT_RUN)].sort()).toEqual(functions.sort());
+    console.log(
+      `script-tag differential: ${ran.length} functions, ${cases.length} cases bit-identical to the ESM root`,
+    );
+  });
+
+  it("the extensions and batch ones, loaded alone or after gl-matrix-min.js, say what to load first", () => {
+    const { main, extensions, batch } = scriptFiles();
+    expect(() => scriptTag(extensions)).toThrow(/glmx-extensions\.min\.js .*: load glmx\.min\.js before it/);
+    expect(() => scriptTag(join(repo, "node_modules/gl-matrix/gl-matrix-min.js"), extensions)).toThrow(
+      /load glmx\.min\.js before it/,
+    );
+    expect(() => scriptTag(batch)).toThrow(/glmx-batch\.min\.js .*: load glmx\.min\.js before it/);
+    expect(() => scriptTag(batch, main)).toThrow(/load glmx\.min\.js before it/);
+    expect(() => scriptTag(extensions, main)).toThrow(/load glmx\.min\.js before it/);
+  });
+
+  it("the batch one, loaded after it (and after the extensions), adds glMatrix.batch and nothing else", () => {
+    const { main, extensions, batch } = scriptFiles();
+    for (const files of [
+      [main, batch],
+      [main, extensions, batch],
+      [main, batch, extensions],
+    ]) {
+      const loaded = scriptTag(...files);
+      expect(globals(loaded.context)).toEqual(["glMatrix"]);
+      expect([...keys(loaded.context, "glMatrix")].sort()).toEqual(
+        [...keys(glMatrixMin().context, "glMatrix"), "batch"].sort(),
+      );
+      expect(loaded.results).toBe(glMatrixMin().results);
+      const moved = vm.runInContext(
+        "Array.from(glMatrix.batch.transformPoints(new Float32Array(6), new Float32Array([1, 2, 3, -1, 0, 0.5]), glMatrix.mat4.fromTranslation(glMatrix.mat4.create(), [1, 2, 3])))",
+        loaded.context,
+      );
+      expect(moved, "batch.transformPoints by a translation").toEqual([2, 4, 6, 0, 2, 3.5]);
+    }
+  });
+
+  it("the development ones mirror the split: the same keys, checked", () => {
+    const dev = developmentScriptFiles();
+    const prod = scriptFiles();
+    const core = scriptTag(dev.main);
+    expect(namespaceKeys(core.context)).toEqual(namespaceKeys(glMatrixMin().context));
+    expect(core.results).toBe(glMatrixMin().results);
+    const all = scriptTag(dev.main, dev.extensions, dev.batch);
+    expect(namespaceKeys(all.context)).toEqual(
+      namespaceKeys(scriptTag(prod.main, prod.extensions, prod.batch).context),
+    );
+    expect(() =>
+      vm.runInContext("glMatrix.mat4.fromEulerAngles(glMatrix.mat4.create(), 1, 2, 3, 'abc')", all.context),
+    ).toThrow(/glmx: mat4\.fromEulerAngles/);
+    expect(() => scriptTag(dev.extensions)).toThrow(/load glmx\.development\.js before it/);
+  });
+
+  // 19.7 KB with the extensions in it (issues 12 and 13); gl-matrix's surface alone, minified by
+  // terser: 12.7 KB (issue 22).
+  it("the main one is at most gl-matrix-min.js's size gzipped (gzip -9)", () => {
+    const { main, extensions, batch } = scriptFiles();
     const sizes = {
       main: gzipped(main),
+      extensions: gzipped(extensions),
       batch: gzipped(batch),
       glMatrixMin: gzipped(join(repo, "node_modules/gl-matrix/gl-matrix-min.js")),
     };
     console.log(`script-tag files, gzip -9: ${JSON.stringify(sizes)}`);
-    expect(sizes.main).toBeLessThanOrEqual(20_000);
+    expect(sizes.main).toBeLessThanOrEqual(sizes.glMatrixMin);
   });
 });
 
