@@ -9,7 +9,7 @@ import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it } from "vitest";
 import * as batch from "../src/batch.js";
-import { ulp32 } from "./harness/bits.js";
+import { ulp } from "./harness/ulp.js";
 
 const BOUND = batch.INVERSE_WASM_MAX_ULPS;
 const RUNS = Number(process.env.BATCH_RUNS ?? 200);
@@ -105,7 +105,7 @@ function scales(kind: Kind, m: Float32Array, result: Float32Array): { unit: numb
   const unit: number[] = [];
   const at = kind === "padded" ? [0, 1, 2, 4, 5, 6, 8, 9, 10] : index.map((_, k) => k);
   index.forEach((e, k) => {
-    unit[at[k]!] = ulp32((terms[e]! + Math.abs(result[at[k]!]!) * D) / Math.abs(det));
+    unit[at[k]!] = ulp((terms[e]! + Math.abs(result[at[k]!]!) * D) / Math.abs(det), "f32");
   });
   // float32's normal range: every product of gl-matrix's expressions (entries × entries in
   // the minors, minors × minors in det, entries × minors in the cofactors), the minors

@@ -9,7 +9,7 @@ import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it, vi } from "vitest";
 import * as batch from "../src/batch.js";
-import { ulp32 } from "./harness/bits.js";
+import { ulp } from "./harness/ulp.js";
 
 const BOUND = batch.MATRIX_WASM_MAX_ULPS;
 const RUNS = Number(process.env.BATCH_RUNS ?? 200);
@@ -36,7 +36,7 @@ interface Want {
  * subnormal, their absolute rounding error of up to 2⁻¹⁵⁰ is multiplied by the factor).
  */
 function unitOf(w: Want, k: number): number {
-  return Math.max(ulp32(w.terms[k]! * w.factor[k]!), ulp32(w.terms[k]!) * w.factor[k]!);
+  return Math.max(ulp(w.terms[k]! * w.factor[k]!, "f32"), ulp(w.terms[k]!, "f32") * w.factor[k]!);
 }
 
 type Op = "multiply" | "multiplyLeft" | "multiplyRight" | "compose" | "composeSharedScale";
@@ -456,7 +456,7 @@ function checkWorldSteps(world: Float32Array, local: Float32Array, parents: Int3
       const w = want[k]!;
       if (have === w || (Number.isNaN(have) && Number.isNaN(w))) continue;
       if (!(terms[k]! <= F32_MAX)) continue;
-      const d = Number.isFinite(have) && Number.isFinite(w) ? Math.abs(have - w) / ulp32(terms[k]!) : Infinity;
+      const d = Number.isFinite(have) && Number.isFinite(w) ? Math.abs(have - w) / ulp(terms[k]!, "f32") : Infinity;
       if (d > (worst.world ?? 0)) worst.world = d;
       if (!(d <= BOUND)) throw new Error(`world node ${i} [${k}]: wasm ${have}, gl-matrix step ${w}, ${d} ulps`);
     }

@@ -7,7 +7,7 @@ import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it } from "vitest";
 import * as batch from "../src/batch.js";
-import { ulp32 } from "./harness/bits.js";
+import { ulp } from "./harness/ulp.js";
 
 const BOUND = batch.SKINNING_WASM_MAX_ULPS;
 const RUNS = Number(process.env.BATCH_RUNS ?? 200);
@@ -121,8 +121,8 @@ function check(normals: boolean, s: Skin, exact: boolean, inPlace: boolean): voi
       if (normals && (o.length < 2 ** -63 || o.length > 2 ** 63)) continue;
       // The subnormal grid's absolute error (o.tiny) counts for both; normalizing divides it by the length.
       const unit = normals
-        ? ulp32((o.terms[r]! + Math.abs(want) * o.total) / o.length + 1) + o.tiny / o.length
-        : ulp32(o.terms[r]!) + o.tiny;
+        ? ulp((o.terms[r]! + Math.abs(want) * o.total) / o.length + 1, "f32") + o.tiny / o.length
+        : ulp(o.terms[r]!, "f32") + o.tiny;
       const d = Number.isFinite(have) && Number.isFinite(want) ? Math.abs(have - want) / unit : Infinity;
       const key = normals ? "normals" : "points";
       if (d > (worst[key] ?? 0)) worst[key] = d;

@@ -12,7 +12,7 @@ import * as fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterAll, afterEach, describe, expect, it, vi } from "vitest";
 import * as batch from "../src/batch.js";
-import { ulp32 } from "./harness/bits.js";
+import { ulp } from "./harness/ulp.js";
 
 /**
  * The bound the wasm backend is held to, in float32 ulps of a component's scale (the
@@ -57,19 +57,21 @@ function oracle(op: Op, v: number[], m: Float32Array): Oracle {
     const ww = Math.abs(w0 || 1);
     const unit = [0, 1, 2].map((i) => {
       const num = Math.abs(m[i]! * x) + Math.abs(m[4 + i]! * y) + Math.abs(m[8 + i]! * z) + Math.abs(m[12 + i]!);
-      return ulp32((num + Math.abs(t3[i]!) * wt) / ww + Math.abs(t3[i]!)) + 2 ** -149 / ww;
+      return ulp((num + Math.abs(t3[i]!) * wt) / ww + Math.abs(t3[i]!), "f32") + 2 ** -149 / ww;
     });
     return { value: t3.slice(), unit, w: w0 };
   }
   if (op === "vectors") {
     gl.vec3.transformMat3(t3, [x, y, z], gl.mat3.fromMat4(g9, m));
-    const unit = [0, 1, 2].map((i) => ulp32(Math.abs(m[i]! * x) + Math.abs(m[4 + i]! * y) + Math.abs(m[8 + i]! * z)));
+    const unit = [0, 1, 2].map((i) =>
+      ulp(Math.abs(m[i]! * x) + Math.abs(m[4 + i]! * y) + Math.abs(m[8 + i]! * z), "f32"),
+    );
     return { value: t3.slice(), unit };
   }
   if (op === "vec4s") {
     gl.vec4.transformMat4(t4, [x, y, z, w], m);
     const unit = [0, 1, 2, 3].map((i) =>
-      ulp32(Math.abs(m[i]! * x) + Math.abs(m[4 + i]! * y) + Math.abs(m[8 + i]! * z) + Math.abs(m[12 + i]! * w)),
+      ulp(Math.abs(m[i]! * x) + Math.abs(m[4 + i]! * y) + Math.abs(m[8 + i]! * z) + Math.abs(m[12 + i]! * w), "f32"),
     );
     return { value: t4.slice(), unit };
   }
@@ -85,7 +87,7 @@ function oracle(op: Op, v: number[], m: Float32Array): Oracle {
   const len = Math.sqrt(vx * vx + vy * vy + vz * vz);
   const terms = [0, 1, 2].map((i) => Math.abs(x * g9[i]!) + Math.abs(y * g9[3 + i]!) + Math.abs(z * g9[6 + i]!));
   const total = terms[0]! + terms[1]! + terms[2]!;
-  const unit = [0, 1, 2].map((i) => ulp32((len > 0 ? (terms[i]! + Math.abs(t3[i]!) * total) / len : 0) + 1));
+  const unit = [0, 1, 2].map((i) => ulp((len > 0 ? (terms[i]! + Math.abs(t3[i]!) * total) / len : 0) + 1, "f32"));
   return { value: t3.slice(), unit, length: len };
 }
 
@@ -352,7 +354,7 @@ describe.skipIf(!batch.hasWasmSimd())("batch: wasm points by a projective matrix
       const got = a[i * 3]!;
       expect(got).toBe(f(x * f(1 / w))); // the reciprocal
       expect(got).not.toBe(f(x / w)); // gl-matrix's divide
-      expect(Math.abs(got - f(x / w))).toBeLessThanOrEqual(ulp32(x / w));
+      expect(Math.abs(got - f(x / w))).toBeLessThanOrEqual(ulp(x / w, "f32"));
     }
   });
 });

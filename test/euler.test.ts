@@ -14,6 +14,7 @@ import * as xquat from "../src/extensions/quat.js";
 import * as mat3 from "../src/mat3.js";
 import type { EulerSequence } from "../src/types.js";
 import { isProper, productOfAxisRotations, SEQUENCES } from "./harness/euler.js";
+import { ulpsApart } from "./harness/ulp.js";
 
 // ---------------------------------------------------------------------------------------------
 // Tolerances
@@ -205,11 +206,7 @@ describe("fromEulerAngles: the convention (docs/euler.md)", () => {
 });
 
 describe("gl-matrix's quat.fromEuler(out, x°, y°, z°, order) is fromEulerAngles with ORDER (intrinsic) and the radians in the order's letters", () => {
-  const ulps = (a: number, b: number) => {
-    if (a === b) return 0;
-    const ulp = Math.max(2 ** (Math.floor(Math.log2(Math.max(Math.abs(a), Math.abs(b)))) - 52), 2 ** -1074);
-    return Math.abs(a - b) / ulp;
-  };
+  const ulps = (a: number, b: number) => ulpsApart(a, b, "f64");
   it.each(["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"] as const)("order %s: within 4 ulp, and bit for bit", (order) => {
     // Below 1e-300° the half angle in radians is subnormal: x·(π/180)·0.5 and gl-matrix's
     // x·(π/360) then round differently on the subnormal grid (checked separately below).

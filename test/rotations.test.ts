@@ -12,18 +12,13 @@ import { describe, expect, it } from "vitest";
 import * as xmat4 from "../src/extensions/mat4.js";
 import * as xquat from "../src/extensions/quat.js";
 import * as mat4 from "../src/mat4.js";
-import { D, type Dec, dec } from "./harness/precise.js";
+import { D, type Dec, dec, ulpError } from "./harness/precise.js";
 import { seeded } from "./harness/seeded.js";
 
 const f64 = (n: number) => new Float64Array(n);
 
 /** Distance in ulps of float64 x from the exact value, the ulp taken at the exact value. */
-function ulps(x: number, exact: Dec): number {
-  const e = exact.toNumber();
-  const mag = Math.max(Math.abs(e), 2 ** -1022);
-  const ulp = 2 ** (Math.floor(Math.log2(mag)) - 52);
-  return dec(x).minus(exact).abs().div(ulp).toNumber();
-}
+const ulps = (x: number, exact: Dec) => ulpError(x, exact, "f64");
 function worstUlps(xs: ArrayLike<number>, exact: readonly Dec[]): number {
   let w = 0;
   for (let i = 0; i < exact.length; i++) w = Math.max(w, ulps(xs[i] as number, exact[i] as Dec));

@@ -15,9 +15,10 @@ import * as wgsl from "../src/extensions/wgsl.js";
 import * as wgslBatch from "../src/extensions/wgsl-batch.js";
 import * as mat3 from "../src/mat3.js";
 import * as mat4 from "../src/mat4.js";
-import { type Precision, sameBits, ulpDistance } from "./harness/bits.js";
+import { sameBits } from "./harness/bits.js";
 import { cotangent, div, exact, inUlpsOf, mul, type Rational, sub, ulpError } from "./harness/exact.js";
 import { SPECIAL_VALUES } from "./harness/kinds.js";
+import { type Precision, ulpDistance } from "./harness/ulp.js";
 
 const RUNS = { numRuns: Number(process.env.WEBGPU_RUNS ?? 400) };
 

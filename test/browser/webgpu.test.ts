@@ -24,8 +24,8 @@ import * as glMatrix from "../../src/common.js";
 import * as mat3 from "../../src/mat3.js";
 import * as mat4 from "../../src/mat4.js";
 import * as quat from "../../src/quat.js";
-import { ulpDistance } from "../harness/bits.js";
 import { seeded } from "../harness/seeded.js";
+import { ulpDistance } from "../harness/ulp.js";
 import { browserLaunchOptions, WEBGPU_ARGS } from "./chromium.js";
 
 const HERE = fileURLToPath(new URL(".", import.meta.url));

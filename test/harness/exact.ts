@@ -3,7 +3,7 @@
  * of the same formula on the same float inputs: every float is a rational m · 2^e, and
  * + − × ÷ of rationals are exact.
  */
-import type { Precision } from "./bits.js";
+import { type Precision, ulpExponent } from "./ulp.js";
 
 /** A rational n / d with d > 0 (not necessarily reduced). */
 export interface Rational {
@@ -51,17 +51,13 @@ function exponent(q: Rational): number {
   return e;
 }
 
-const MANTISSA = { f64: 52, f32: 23 } as const;
-const MIN_EXPONENT = { f64: -1022, f32: -126 } as const;
-
 /**
  * |err| in ulps of `ref` in the given precision: the spacing of that precision's floats at
- * |ref| (subnormal spacing below the normal range), to 1e-9.
+ * |ref| (subnormal spacing below the normal range; ulp.ts's `ulpExponent`), to 1e-9.
  */
 export function inUlpsOf(err: Rational, ref: Rational, precision: Precision): number {
   if (err.n === 0n) return 0;
-  const e = ref.n === 0n ? MIN_EXPONENT[precision] : Math.max(exponent(ref), MIN_EXPONENT[precision]);
-  const ulpExp = e - MANTISSA[precision];
+  const ulpExp = ulpExponent(ref.n === 0n ? Number.NEGATIVE_INFINITY : exponent(ref), precision);
   let num = abs(err.n) * 1_000_000_000n;
   let den = err.d;
   if (ulpExp >= 0) den <<= BigInt(ulpExp);

@@ -57,9 +57,9 @@ export function importGraph(root: string, dir: string): ImportGraph {
       if (!s.startsWith(".")) continue;
       const target = resolve(dirname(file), s.replace(/\.js$/, ".ts"));
       if (!existsSync(target)) throw new Error(`${relative(root, file)} imports "${s}": no file ${target}`);
-      targets.add(relative(root, target).replaceAll("\\", "/"));
+      targets.add(relative(root, target).replace(/\\/g, "/"));
     }
-    graph.set(relative(root, file).replaceAll("\\", "/"), [...targets].sort());
+    graph.set(relative(root, file).replace(/\\/g, "/"), [...targets].sort());
   }
   return graph;
 }

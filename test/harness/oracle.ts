@@ -5,9 +5,10 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { precisionOf, show, ulpDistance } from "./bits.js";
+import { precisionOf, show } from "./bits.js";
 import { ARRAY_SIZES, argumentsFor, arrayKindOf, isOut, type Kind, MODES, type Mode, type Value } from "./kinds.js";
 import { record } from "./summary.js";
+import { ulpDistance } from "./ulp.js";
 
 // biome-ignore lint/suspicious/noExplicitAny: library functions are called generically
 export type AnyFunction = (...args: any[]) => unknown;

@@ -7,6 +7,7 @@
 
 import type { Decimal } from "decimal.js";
 import decimalModule from "decimal.js";
+import { binade, type Precision, ulpExponent } from "./ulp.js";
 
 /** decimal.js at 40 significant digits (float64 has ~16; the reference error is ~1e-40). */
 // decimal.js's typings describe its CommonJS build; its ES module's default export is the class.
@@ -29,6 +30,23 @@ export type DQuat = [Dec, Dec, Dec, Dec];
  */
 export function dec(x: number): Dec {
   return new D(Number.isFinite(x) ? x.toPrecision(100) : x);
+}
+
+/**
+ * The error of the float `x` from the reference `ref`, in ulps of `ref` in the given precision
+ * (ulp.ts's `ulpExponent` at |ref|'s binade, as exact.ts's `ulpError` takes it): a correctly
+ * rounded result is at most 0.5 (to the reference's 40 digits); Infinity for a non-finite `x`.
+ */
+export function ulpError(x: number, ref: Dec, precision: Precision): number {
+  if (!Number.isFinite(x)) return Number.POSITIVE_INFINITY;
+  const r = ref.abs();
+  let e = binade(r.toNumber());
+  if (Number.isFinite(e) && new D(2).pow(e).gt(r)) e--; // |ref| just below 2^e rounded up to it
+  return dec(x)
+    .minus(ref)
+    .abs()
+    .div(new D(2).pow(ulpExponent(e, precision)))
+    .toNumber();
 }
 
 /** The Hamilton product a·b. */
