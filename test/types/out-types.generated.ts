@@ -1342,24 +1342,6 @@ export function mat3_fromQuat_keeps_subclass(): void {
   const kept: Vec = r;
   sink(kept);
 }
-/** mat3.normalFromMat4: out is a Float32Array, and so is the result. */
-export function mat3_normalFromMat4_keeps_f32(): void {
-  const r = mat3.normalFromMat4(new Float32Array(9), R_MAT4);
-  const kept: Float32Array = r;
-  sink(kept);
-}
-/** mat3.normalFromMat4: out is a Float64Array, and so is the result. */
-export function mat3_normalFromMat4_keeps_f64(): void {
-  const r = mat3.normalFromMat4(new Float64Array(9), R_MAT4);
-  const kept: Float64Array = r;
-  sink(kept);
-}
-/** mat3.normalFromMat4: out is a subclass of Float32Array, and so is the result. */
-export function mat3_normalFromMat4_keeps_subclass(): void {
-  const r = mat3.normalFromMat4(new Vec(9), R_MAT4);
-  const kept: Vec = r;
-  sink(kept);
-}
 /** mat3.projection: out is a Float32Array, and so is the result. */
 export function mat3_projection_keeps_f32(): void {
   const r = mat3.projection(new Float32Array(9), 1, 1);
@@ -1447,6 +1429,24 @@ export function mat3_multiplyScalarAndAdd_keeps_f64(): void {
 /** mat3.multiplyScalarAndAdd: out is a subclass of Float32Array, and so is the result. */
 export function mat3_multiplyScalarAndAdd_keeps_subclass(): void {
   const r = mat3.multiplyScalarAndAdd(new Vec(9), R_MAT3, R_MAT3, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat3.normalFromMat4: out is a Float32Array, and so is the result. */
+export function mat3_normalFromMat4_keeps_f32(): void {
+  const r = mat3.normalFromMat4(new Float32Array(9), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat3.normalFromMat4: out is a Float64Array, and so is the result. */
+export function mat3_normalFromMat4_keeps_f64(): void {
+  const r = mat3.normalFromMat4(new Float64Array(9), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat3.normalFromMat4: out is a subclass of Float32Array, and so is the result. */
+export function mat3_normalFromMat4_keeps_subclass(): void {
+  const r = mat3.normalFromMat4(new Vec(9), R_MAT4);
   const kept: Vec = r;
   sink(kept);
 }
