@@ -59,6 +59,47 @@ export function rangeDivisor(x: number, y: number, z: number, w: number): number
   return m === 0 || m === Infinity || Number.isNaN(m) ? 1 : m;
 }
 
+/** Written by {@link scaledDifference}: `(q − p)/k` in [0], [1], [2] and its length `|q − p|/k` in [3]. */
+export const scaledDiff = /*@__PURE__*/ new Float64Array(4);
+
+/**
+ * `q − p` for any finite points, as a direction and a length that neither overflow nor
+ * underflow: writes `(q − p)/k` and `|q − p|/k` into {@link scaledDiff} and returns `|q − p|`
+ * (Infinity if that exceeds float64). k = 1 while `|q − p|²` is within [2^-900, 2^900] (the
+ * plain formula, bit for bit); beyond, k is the largest |component| ({@link rangeDivisor}), and
+ * a difference that overflows (coordinates more than ~1.8e308 apart) is taken as `q/2 − p/2`
+ * with k doubled. NaN or infinite coordinates give the plain formula's NaN or Infinity.
+ */
+export function scaledDifference(p: { readonly [i: number]: number }, q: { readonly [i: number]: number }): number {
+  let x = (q[0] as number) - (p[0] as number);
+  let y = (q[1] as number) - (p[1] as number);
+  let z = (q[2] as number) - (p[2] as number);
+  let k = 1;
+  let s = x * x + y * y + z * z;
+  if (outOfSquareRange(s)) {
+    if (x - x + (y - y) + (z - z) !== 0) {
+      // a difference overflowed (or the input is not finite): halves keep the direction
+      x = (q[0] as number) / 2 - (p[0] as number) / 2;
+      y = (q[1] as number) / 2 - (p[1] as number) / 2;
+      z = (q[2] as number) / 2 - (p[2] as number) / 2;
+      k = 2;
+    }
+    const m = rangeDivisor(x, y, z, 0);
+    x /= m;
+    y /= m;
+    z /= m;
+    k *= m;
+    s = x * x + y * y + z * z;
+  }
+  const length = Math.sqrt(s);
+  const out = scaledDiff;
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  out[3] = length;
+  return k * length;
+}
+
 /**
  * Writes the cofactor matrix of the upper-left 3×3 of `a` (columns x, y, z read at stride
  * `inStride`): columns y × z, z × x, x × y, at stride `outStride`. It is det · (A⁻¹)ᵀ, the

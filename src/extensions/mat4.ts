@@ -8,7 +8,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import { outOfSquareRange, rangeDivisor } from "../internal.js";
+import { outOfSquareRange, rangeDivisor, scaledDiff, scaledDifference } from "../internal.js";
 import type { EulerSequence, mat4, Out, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromMatrix, headingPitchRollFromEntries, matrixFromEulerAngles } from "./euler.js";
 
@@ -34,6 +34,12 @@ function setAffine<T extends mat4>(
  * cosines u = (p2 − p1)/|p2 − p1| of eqs. 8–10 (an axis along x, d = 0, needs no special case).
  * Points on the line stay fixed; agrees with {@link fromQuatAboutPoint} of
  * `quat.fromRotationAboutLine`.
+ * Any finite points at least glMatrix.EPSILON apart: a difference whose squared length leaves
+ * [2^-900, 2^900] (|p2 − p1| beyond ~1e135) is first divided by its largest component, one that
+ * overflows is taken from halves (as the look-at functions do); below, the plain formula, bit for
+ * bit. Against a 40-digit reference (test/line-functions.test.ts) the 3×3 entries are within
+ * 6 ε (2^-52) and the translation `p1 − R·p1` within 8 ε·max|p1ᵢ|; the translation is ±Infinity
+ * where its exact value exceeds float64, and can also overflow when |p1| itself does (~1.8e308).
  * @param out the receiving matrix
  * @param p1 a point on the axis (moved to the origin by T, eq. 11)
  * @param p2 a second point on the axis; p2 − p1 gives the positive direction
@@ -50,14 +56,12 @@ export function fromRotationAboutLine<T extends mat4>(
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
-  let a = p2[0] - x1;
-  let b = p2[1] - y1;
-  let c = p2[2] - z1;
-  const len = Math.sqrt(a * a + b * b + c * c);
-  if (len < EPSILON) return null;
-  a /= len;
-  b /= len;
-  c /= len;
+  if (scaledDifference(p1, p2) < EPSILON) return null;
+  const v = scaledDiff;
+  const len = v[3] as number;
+  const a = (v[0] as number) / len;
+  const b = (v[1] as number) / len;
+  const c = (v[2] as number) / len;
   const s = Math.sin(rad);
   const co = Math.cos(rad);
   const t = 1 - co;
@@ -83,6 +87,11 @@ export function fromRotationAboutLine<T extends mat4>(
  * the direction u = (p2 − p1)/|p2 − p1| onto +z (steps 1–2 of eq. 23, so that
  * `R(θ) = M⁻¹ · Rz(θ) · M`). With `d = √(b² + c²)`: `cos α = c/d`, `sin α = b/d` (eqs. 12–15),
  * `cos β = d`, `sin β = −a` (eqs. 17–20). When d = 0 (axis along ±x) Rx(α) is the identity.
+ * Below d = 1e-150, where b and c as components of u can be subnormals with bits lost, or 0,
+ * α comes from the differences themselves, so `cos α = c/d` holds to a few ulps for any non-zero
+ * b, c. Any finite points at least glMatrix.EPSILON apart, as {@link fromRotationAboutLine}:
+ * the 3×3 entries are within 6 ε of the exact ones and the translation `−M·p1` within
+ * 8 ε·max|p1ᵢ|; its z, `−u·p1`, is ±Infinity where the exact value exceeds float64.
  * @param out the receiving matrix
  * @param p1 the point moved to the origin
  * @param p2 a second point on the axis; p2 − p1 is turned onto +z
@@ -93,28 +102,37 @@ export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: Re
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
-  let a = p2[0] - x1;
-  let b = p2[1] - y1;
-  let c = p2[2] - z1;
-  const len = Math.sqrt(a * a + b * b + c * c);
-  if (len < EPSILON) return null;
-  a /= len;
-  b /= len;
-  c /= len;
+  if (scaledDifference(p1, p2) < EPSILON) return null;
+  const v = scaledDiff;
+  const len = v[3] as number;
+  const a = (v[0] as number) / len;
+  const b = (v[1] as number) / len;
+  const c = (v[2] as number) / len;
   let d = Math.sqrt(b * b + c * c);
-  if (d < 1e-150 && (b !== 0 || c !== 0)) {
-    // b² + c² underflows (subnormal or 0): take d through the larger of |b|, |c|
-    const m = Math.max(Math.abs(b), Math.abs(c));
-    d = m * Math.sqrt((b / m) * (b / m) + (c / m) * (c / m));
+  let ca = c / d; // cos α (eq. 12)
+  let sa = b / d; // sin α (eq. 15)
+  let alongX = false;
+  if (d < 1e-150) {
+    // b² + c² underflows, and b, c, as components of u, may be subnormals with bits lost, or 0:
+    // d through the larger of |b|, |c|, and α from the differences themselves (the same ratio)
+    if (b !== 0 || c !== 0) {
+      const m = Math.max(Math.abs(b), Math.abs(c));
+      d = m * Math.sqrt((b / m) * (b / m) + (c / m) * (c / m));
+    }
+    const vb = p2[1] - y1;
+    const vc = p2[2] - z1;
+    const m = Math.max(Math.abs(vb), Math.abs(vc));
+    alongX = m === 0;
+    const n = Math.sqrt((vb / m) * (vb / m) + (vc / m) * (vc / m));
+    ca = vc / m / n;
+    sa = vb / m / n;
   }
-  // Ry(β)·Rx(α), rows: [d, −ab/d, −ac/d], [0, c/d, −b/d], [a, b, c]; Rx = I when d = 0.
+  // Ry(β)·Rx(α), rows: [d, −a·sin α, −a·cos α], [0, cos α, −sin α], [a, b, c]; Rx = I along ±x.
   let r01 = 0;
   let r02 = -a;
   let r11 = 1;
   let r12 = 0;
-  if (d !== 0) {
-    const ca = c / d;
-    const sa = b / d;
+  if (!alongX) {
     r01 = -a * sa;
     r02 = -a * ca;
     r11 = ca;
@@ -385,6 +403,8 @@ export function fromReflectionInPlane<T extends mat4>(
  * Reflection about the line through p1 and p2 (the lecture: equivalent to a 180° rotation
  * about it), in closed form without sin π rounding: linear part `2uuᵀ − I` with
  * u = (p2 − p1)/|p2 − p1|, translation `p1 − (2uuᵀ − I)·p1`. Involutory, det +1.
+ * Any finite points at least glMatrix.EPSILON apart, with the accuracy and overflow rules of
+ * {@link fromRotationAboutLine} (the entries `2uᵢuⱼ − δᵢⱼ` within 6 ε of the exact ones).
  * @param out the receiving matrix
  * @param p1 a point on the line
  * @param p2 a second point on the line
@@ -399,14 +419,12 @@ export function fromReflectionAboutLine<T extends mat4>(
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
-  let a = p2[0] - x1;
-  let b = p2[1] - y1;
-  let c = p2[2] - z1;
-  const len = Math.sqrt(a * a + b * b + c * c);
-  if (len < EPSILON) return null;
-  a /= len;
-  b /= len;
-  c /= len;
+  if (scaledDifference(p1, p2) < EPSILON) return null;
+  const v = scaledDiff;
+  const len = v[3] as number;
+  const a = (v[0] as number) / len;
+  const b = (v[1] as number) / len;
+  const c = (v[2] as number) / len;
   const r00 = 2 * a * a - 1;
   const r01 = 2 * a * b;
   const r02 = 2 * a * c;
@@ -598,31 +616,22 @@ const cameraAxes = /*@__PURE__*/ new Float64Array(9);
  * {@link targetToWithFallbackUp}; false if eye and target are within EPSILON on every axis.
  */
 function cameraBasis(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3): boolean {
-  let z0 = eye[0] - target[0];
-  let z1 = eye[1] - target[1];
-  let z2 = eye[2] - target[2];
-  if (z0 - z0 + (z1 - z1) + (z2 - z2) !== 0) {
-    // A difference overflowed (finite coordinates more than ~1.8e308 apart): halves keep the direction.
-    z0 = eye[0] / 2 - target[0] / 2;
-    z1 = eye[1] / 2 - target[1] / 2;
-    z2 = eye[2] / 2 - target[2] / 2;
-  }
   let ux = up[0];
   let uy = up[1];
   let uz = up[2];
-  if (Math.abs(z0) < EPSILON && Math.abs(z1) < EPSILON && Math.abs(z2) < EPSILON) return false;
-  let zz = z0 * z0 + z1 * z1 + z2 * z2;
-  if (outOfSquareRange(zz)) {
-    const d = rangeDivisor(z0, z1, z2, 0);
-    z0 /= d;
-    z1 /= d;
-    z2 /= d;
-    zz = z0 * z0 + z1 * z1 + z2 * z2;
+  if (
+    Math.abs(eye[0] - target[0]) < EPSILON &&
+    Math.abs(eye[1] - target[1]) < EPSILON &&
+    Math.abs(eye[2] - target[2]) < EPSILON
+  ) {
+    return false;
   }
-  const zl = Math.sqrt(zz);
-  z0 /= zl;
-  z1 /= zl;
-  z2 /= zl;
+  scaledDifference(target, eye);
+  const v = scaledDiff;
+  const zl = v[3] as number;
+  const z0 = (v[0] as number) / zl;
+  const z1 = (v[1] as number) / zl;
+  const z2 = (v[2] as number) / zl;
   let uu = ux * ux + uy * uy + uz * uz;
   if (outOfSquareRange(uu)) {
     const d = rangeDivisor(ux, uy, uz, 0);

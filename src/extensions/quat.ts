@@ -7,7 +7,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import { differenceOfProducts, outOfSquareRange, rangeDivisor } from "../internal.js";
+import { differenceOfProducts, outOfSquareRange, rangeDivisor, scaledDiff, scaledDifference } from "../internal.js";
 import type { EulerSequence, Out, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromQuat, headingPitchRollFromEntries, quatFromEulerAngles } from "./euler.js";
 
@@ -23,6 +23,9 @@ const ANTIPARALLEL = 1.4901161193847656e-8;
  * direction cosines u = (p2 − p1)/|p2 − p1| of eqs. 8–10): `(sin(θ/2)·u, cos(θ/2))`,
  * counter-clockwise looking from p2 towards p1. A quaternion has no position: combine it with
  * p1 through `mat4.fromQuatAboutPoint(out, q, p1)` (eq. 53) to get `mat4.fromRotationAboutLine`.
+ * Any finite points at least glMatrix.EPSILON apart: beyond |p2 − p1| ≈ 1e135 the difference is
+ * first divided by its largest component (taken from halves if it overflows), below it the plain
+ * formula bit for bit; every component within 2 ε (2^-52) of the exact value (test/line-functions.test.ts).
  * @param out the receiving quaternion
  * @param p1 a point on the axis
  * @param p2 a second point on the axis; p2 − p1 is the positive direction
@@ -36,16 +39,13 @@ export function fromRotationAboutLine<T extends quat>(
   p2: ReadonlyVec3,
   rad: number,
 ): Out<T, quat> | null {
-  const a = p2[0] - p1[0];
-  const b = p2[1] - p1[1];
-  const c = p2[2] - p1[2];
-  const len = Math.sqrt(a * a + b * b + c * c);
-  if (len < EPSILON) return null;
+  if (scaledDifference(p1, p2) < EPSILON) return null;
+  const v = scaledDiff;
   const half = rad * 0.5;
-  const s = Math.sin(half) / len;
-  out[0] = s * a;
-  out[1] = s * b;
-  out[2] = s * c;
+  const s = Math.sin(half) / (v[3] as number);
+  out[0] = s * (v[0] as number);
+  out[1] = s * (v[1] as number);
+  out[2] = s * (v[2] as number);
   out[3] = Math.cos(half);
   return out;
 }
