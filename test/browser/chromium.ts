@@ -21,6 +21,19 @@ export const CHROMIUM_ENV = "GLMX_CHROMIUM";
 /** Flags that give a headless page WebGPU on SwiftShader (the page must be served from localhost). */
 export const WEBGPU_ARGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-webgpu-adapter=swiftshader"];
 
+/**
+ * WEBGPU_ARGS plus Vulkan on SwiftShader for the GPU process itself, which lets a WebGPU canvas
+ * present: its swap-chain images then have a shared-image backing that both Dawn and the
+ * compositor can use. Without it Chromium logs "Could not find SharedImageBackingFactory … usage:
+ * …WebgpuSwapChainTexture…" and the page loses its WebGPU instance at the first frame. Launch with
+ * `{ gpuProcess: true }`: Chromium refuses Vulkan in an in-process GPU ("Vulkan not supported
+ * with in process gpu"), as the pinned package's `--single-process` and `--in-process-gpu` give.
+ */
+export const WEBGPU_CANVAS_ARGS = [...WEBGPU_ARGS, "--use-vulkan=swiftshader"];
+
+/** The pinned package's flags that put the GPU in the browser process (dropped for `gpuProcess`). */
+const IN_PROCESS_GPU_ARGS = ["--single-process", "--in-process-gpu"];
+
 /** Flags for every launch: no sandbox (CI runs as root), and no attempts to reach the network, which is closed. */
 const COMMON_ARGS = [
   "--no-sandbox",
@@ -113,9 +126,13 @@ function checkLibraries(executablePath: string): void {
  * The executable and flags to launch with playwright-core's `chromium.launch` or
  * `launchPersistentContext`: the pinned Chromium, or the one `GLMX_CHROMIUM` names.
  * @param extraArgs flags to add, such as {@link WEBGPU_ARGS}
+ * @param options `gpuProcess`: run the GPU in a process of its own (as a desktop browser does),
+ *   not in the browser process as the pinned package's flags have it; needed for
+ *   {@link WEBGPU_CANVAS_ARGS}
  */
 export async function browserLaunchOptions(
   extraArgs: string[] = [],
+  options: { gpuProcess?: boolean } = {},
 ): Promise<{ executablePath: string; args: string[] }> {
   const override = process.env[CHROMIUM_ENV];
   if (override) {
@@ -125,5 +142,8 @@ export async function browserLaunchOptions(
   const executablePath = await pinnedChromium();
   checkLibraries(executablePath);
   // The package's own flags (headless shell, single process, SwiftShader for WebGL), then ours.
-  return { executablePath, args: [...sparticuz.args, ...COMMON_ARGS, ...extraArgs] };
+  const packageArgs = options.gpuProcess
+    ? sparticuz.args.filter((arg) => !IN_PROCESS_GPU_ARGS.includes(arg))
+    : sparticuz.args;
+  return { executablePath, args: [...packageArgs, ...COMMON_ARGS, ...extraArgs] };
 }

@@ -10,7 +10,9 @@
  * (c) reverse-Z with depth compare "greater" keeps two surfaces apart at a distance where
  *     the standard ZO mapping with the same depth32float buffer cannot tell them apart.
  * Then the playground on WebGPU: it says so, draws what its WebGL renderer draws, its depth
- * view shows glmx's figures, and a screenshot goes to test-results/playground-webgpu.png.
+ * view shows glmx's figures, and a screenshot goes to test-results/playground-webgpu.png; and,
+ * in a browser whose GPU process has Vulkan (WEBGPU_CANVAS_ARGS), its visible WebGPU canvas
+ * presents: the composited pixels (test-results/playground-webgpu-canvas.png) are its frame.
  */
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
@@ -26,7 +28,7 @@ import * as mat4 from "../../src/mat4.js";
 import * as quat from "../../src/quat.js";
 import { ulpDistance } from "../harness/bits.js";
 import { seeded } from "../harness/seeded.js";
-import { browserLaunchOptions, WEBGPU_ARGS } from "./chromium.js";
+import { browserLaunchOptions, WEBGPU_ARGS, WEBGPU_CANVAS_ARGS } from "./chromium.js";
 
 const HERE = fileURLToPath(new URL(".", import.meta.url));
 const RESULTS = fileURLToPath(new URL("../../test-results", import.meta.url));
@@ -512,9 +514,154 @@ describe("the playground on WebGPU", () => {
     // headless browser down with it; afterAll closes the browser.
   });
 
+  /** Mean colours of BLOCK × BLOCK blocks of a PNG (a screenshot), decoded in `p`, as blocks() gives them. */
+  async function pngBlocks(
+    p: Page,
+    png: Buffer,
+  ): Promise<{ width: number; height: number; means: number[]; drawn: number }> {
+    return p.evaluate(
+      async ([base64, block]) => {
+        const image = new Image();
+        image.src = `data:image/png;base64,${base64}`;
+        await image.decode();
+        const scratch = document.createElement("canvas");
+        scratch.width = image.width;
+        scratch.height = image.height;
+        const g = scratch.getContext("2d")!;
+        g.drawImage(image, 0, 0);
+        const { width, height, data: rgba } = g.getImageData(0, 0, image.width, image.height);
+        const bg = [rgba[0]!, rgba[1]!, rgba[2]!];
+        let drawn = 0;
+        for (let i = 0; i < rgba.length; i += 4) {
+          if (Math.abs(rgba[i]! - bg[0]!) + Math.abs(rgba[i + 1]! - bg[1]!) + Math.abs(rgba[i + 2]! - bg[2]!) > 12)
+            drawn++;
+        }
+        const means: number[] = [];
+        for (let by = 0; by + block <= height; by += block) {
+          for (let bx = 0; bx + block <= width; bx += block) {
+            for (let c = 0; c < 3; c++) {
+              let sum = 0;
+              for (let y = by; y < by + block; y++)
+                for (let x = bx; x < bx + block; x++) sum += rgba[(y * width + x) * 4 + c]!;
+              means.push(sum / (block * block));
+            }
+          }
+        }
+        return { width, height, means, drawn };
+      },
+      [png.toString("base64"), BLOCK] as const,
+    );
+  }
+
+  /** The share of blocks whose mean colours differ by more than 24 (summed over r, g, b). */
+  function differingShare(a: { means: number[] }, b: { means: number[] }): number {
+    let differing = 0;
+    for (let i = 0; i < a.means.length; i += 3) {
+      const d = [0, 1, 2].reduce((sum, c) => sum + Math.abs(a.means[i + c]! - b.means[i + c]!), 0);
+      if (d > 24) differing++;
+    }
+    return differing / (a.means.length / 3);
+  }
+
+  it("presents on its visible WebGPU canvas where the GPU process has Vulkan (WEBGPU_CANVAS_ARGS): the composited pixels are the WebGPU frame; screenshot saved", async () => {
+    // A browser of its own: a separate GPU process with Vulkan on SwiftShader lets a WebGPU
+    // canvas present (test/browser/chromium.ts, WEBGPU_CANVAS_ARGS; docs/webgpu.md lists what was tried).
+    const canvasBrowser = await chromium.launch({
+      ...(await browserLaunchOptions(WEBGPU_CANVAS_ARGS, { gpuProcess: true })),
+      headless: true,
+    });
+    try {
+      const p = await canvasBrowser.newPage({ viewport: { width: 1440, height: 900 } });
+      const pageErrors: string[] = [];
+      p.on("console", (m) => {
+        if (m.type() === "error") pageErrors.push(m.text());
+      });
+      p.on("pageerror", (e) => pageErrors.push(String(e)));
+      await p.goto(`${docs.url}playground/${HASH}`); // no query: the default, a WebGPU canvas
+      await p.waitForFunction(() => Number(document.body.dataset.frame) > 0);
+      expect(await p.evaluate(() => document.body.dataset.renderer)).toBe("webgpu");
+      expect(await p.evaluate(() => document.body.dataset.presentation)).toBe("canvas");
+      expect(await p.textContent("#renderer")).toBe("WebGPU (swiftshader), reverse-Z depth32float");
+      // The visible canvas holds a WebGPU context: neither a 2D nor a WebGL one can be taken from it.
+      expect(
+        await p.evaluate(() => {
+          const canvas = document.querySelector<HTMLCanvasElement>("#gl")!;
+          const kinds = [canvas.getContext("2d"), canvas.getContext("webgl2"), canvas.getContext("webgl")];
+          return [canvas.getContext("webgpu") instanceof GPUCanvasContext, ...kinds];
+        }),
+      ).toEqual([true, null, null, null]);
+      // Two animation frames for the compositor to take the last one, then the visible pixels:
+      // a screenshot of the canvas's box, with the overlays (labels, legend, renderer line) hidden.
+      await p.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      mkdirSync(RESULTS, { recursive: true });
+      const path = join(RESULTS, "playground-webgpu-canvas.png");
+      // The box is clipped to the canvas's own pixels (at device pixel ratio 1), from its top left:
+      // its CSS box can be a fraction of a pixel larger.
+      const box = await p.$eval("#gl", (e) => {
+        const r = e.getBoundingClientRect();
+        const c = e as HTMLCanvasElement;
+        return { x: r.x, y: r.y, width: c.width, height: c.height, ratio: window.devicePixelRatio };
+      });
+      expect(box.ratio).toBe(1);
+      const png = await p.screenshot({
+        path,
+        clip: { x: box.x, y: box.y, width: box.width, height: box.height },
+        style: "#labels, #banner, #renderer, .legend { visibility: hidden !important; }",
+      });
+      console.log(`playground screenshot of the visible WebGPU canvas: ${path}`);
+      const shown = await pngBlocks(p, png);
+      expect(shown.drawn).toBeGreaterThan(shown.width * shown.height * 0.03);
+      // Pixel by pixel, in the page: the screenshot against the same frame drawn again by the
+      // page's WebGPU device into a texture and read back (GpuScene.capture).
+      const pixels = await p.evaluate(async (base64) => {
+        const image = new Image();
+        image.src = `data:image/png;base64,${base64}`;
+        await image.decode();
+        const scratch = document.createElement("canvas");
+        scratch.width = image.width;
+        scratch.height = image.height;
+        const g = scratch.getContext("2d")!;
+        g.drawImage(image, 0, 0);
+        const seen = g.getImageData(0, 0, image.width, image.height).data;
+        type Capture = { capture(): Promise<{ width: number; height: number; rgba: Uint8Array }> };
+        const scene = (window as unknown as { glmxPlayground: { scene: Capture } }).glmxPlayground.scene;
+        const { width, height, rgba } = await scene.capture();
+        let differing = 0;
+        let worst = 0;
+        for (let i = 0; i < rgba.length; i += 4) {
+          const d = Math.max(...[0, 1, 2].map((c) => Math.abs(seen[i + c]! - rgba[i + c]!)));
+          worst = Math.max(worst, d);
+          if (d > 2) differing++;
+        }
+        return { size: [image.width, image.height, width, height], total: rgba.length / 4, differing, worst };
+      }, png.toString("base64"));
+      const [w, h] = pixels.size;
+      expect(pixels.size).toEqual([w, h, w, h]);
+      // And the WebGL renderer's frame of the same scene, in this browser.
+      const gl = await canvasBrowser.newPage({ viewport: { width: 1440, height: 900 } });
+      await gl.goto(`${docs.url}playground/?webgpu=off${HASH}`);
+      await gl.waitForFunction(() => Number(document.body.dataset.frame) > 0);
+      expect(await gl.evaluate(() => document.body.dataset.renderer)).toBe("webgl2");
+      const againstWebgl = differingShare(shown, await blocks(gl));
+      console.log(
+        `playground on its WebGPU canvas: the screenshot has ${shown.drawn} drawn pixels of ${pixels.total}; ` +
+          `${pixels.differing} differ from the capture by more than 2 levels (worst ${pixels.worst}); ` +
+          `${(100 * againstWebgl).toFixed(2)}% of ${BLOCK}×${BLOCK} blocks differ from the WebGL renderer's frame`,
+      );
+      // Seen: 0 pixels, worst 0, on the pinned Chromium; a GPU's compositor may round a little.
+      expect(pixels.differing / pixels.total).toBeLessThan(0.001);
+      expect(againstWebgl).toBeLessThan(0.02);
+      expect(await p.textContent("#renderer")).not.toContain("device lost");
+      expect(pageErrors).toEqual([]);
+    } finally {
+      await canvasBrowser.close();
+    }
+  });
+
   it("by default tries a WebGPU canvas on a scratch canvas first, and falls back to WebGL where it cannot present (here)", async () => {
     const { p, pageErrors } = await open("");
-    // This headless browser loses the device when a WebGPU canvas presents: the probe sees
+    // With WEBGPU_ARGS alone (no Vulkan in the GPU process, which runs in the browser process)
+    // this headless browser loses the device when a WebGPU canvas presents: the probe sees
     // it, and the visible canvas gets WebGL, with a drawn frame, instead of a blank view.
     // (WebGL 1 or 2: after the lost WebGPU instance, this single-process browser may refuse WebGL 2.)
     expect(await p.evaluate(() => document.body.dataset.renderer)).toMatch(/^webgl2?$/);
