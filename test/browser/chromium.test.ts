@@ -2,7 +2,13 @@
 import { readFileSync } from "node:fs";
 import { chromium } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { browserLaunchOptions, CHROMIUM_ENV, missingLibrariesMessage } from "./chromium.js";
+import {
+  browserLaunchOptions,
+  CHROMIUM_ENV,
+  missingLibrariesMessage,
+  WEBGPU_ARGS,
+  WEBGPU_CANVAS_ARGS,
+} from "./chromium.js";
 
 const pinned = JSON.parse(readFileSync(new URL("../../package.json", import.meta.url), "utf8")).devDependencies[
   "@sparticuz/chromium"
@@ -29,6 +35,16 @@ describe("the browser for the browser tests", () => {
     } finally {
       await browser.close();
     }
+  });
+
+  it("gpuProcess leaves out the package's --single-process and --in-process-gpu, and nothing else", async () => {
+    delete process.env[CHROMIUM_ENV];
+    const inProcess = await browserLaunchOptions(WEBGPU_CANVAS_ARGS);
+    const separate = await browserLaunchOptions(WEBGPU_CANVAS_ARGS, { gpuProcess: true });
+    expect(inProcess.args).toContain("--single-process");
+    expect(inProcess.args).toContain("--in-process-gpu");
+    expect(inProcess.args.filter((a) => a !== "--single-process" && a !== "--in-process-gpu")).toEqual(separate.args);
+    expect(separate.args.slice(-WEBGPU_CANVAS_ARGS.length)).toEqual([...WEBGPU_ARGS, "--use-vulkan=swiftshader"]);
   });
 
   it(`${CHROMIUM_ENV} overrides it, and a wrong path says which variable is wrong`, async () => {
