@@ -69,6 +69,8 @@ export const scaledDiff = /*@__PURE__*/ new Float64Array(4);
  * plain formula, bit for bit); beyond, k is the largest |component| ({@link rangeDivisor}), and
  * a difference that overflows (coordinates more than ~1.8e308 apart) is taken as `q/2 − p/2`
  * with k doubled. NaN or infinite coordinates give the plain formula's NaN or Infinity.
+ * Callers compute the plain difference inline and come here only when {@link outOfSquareRange}
+ * says its squared length left the range, so the common path pays one comparison.
  */
 export function scaledDifference(p: { readonly [i: number]: number }, q: { readonly [i: number]: number }): number {
   let x = (q[0] as number) - (p[0] as number);

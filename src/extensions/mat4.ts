@@ -56,12 +56,25 @@ export function fromRotationAboutLine<T extends mat4>(
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
-  if (scaledDifference(p1, p2) < EPSILON) return null;
-  const v = scaledDiff;
-  const len = v[3] as number;
-  const a = (v[0] as number) / len;
-  const b = (v[1] as number) / len;
-  const c = (v[2] as number) / len;
+  let a = p2[0] - x1;
+  let b = p2[1] - y1;
+  let c = p2[2] - z1;
+  const ss = a * a + b * b + c * c;
+  let len: number;
+  if (outOfSquareRange(ss)) {
+    // |p2 − p1| beyond ~1e±135 (a rare path): scaled, so that u neither over- nor underflows
+    if (scaledDifference(p1, p2) < EPSILON) return null;
+    a = scaledDiff[0] as number;
+    b = scaledDiff[1] as number;
+    c = scaledDiff[2] as number;
+    len = scaledDiff[3] as number;
+  } else {
+    len = Math.sqrt(ss);
+    if (len < EPSILON) return null;
+  }
+  a /= len;
+  b /= len;
+  c /= len;
   const s = Math.sin(rad);
   const co = Math.cos(rad);
   const t = 1 - co;
@@ -102,12 +115,25 @@ export function fromLineToZAxis<T extends mat4>(out: T, p1: ReadonlyVec3, p2: Re
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
-  if (scaledDifference(p1, p2) < EPSILON) return null;
-  const v = scaledDiff;
-  const len = v[3] as number;
-  const a = (v[0] as number) / len;
-  const b = (v[1] as number) / len;
-  const c = (v[2] as number) / len;
+  let a = p2[0] - x1;
+  let b = p2[1] - y1;
+  let c = p2[2] - z1;
+  const ss = a * a + b * b + c * c;
+  let len: number;
+  if (outOfSquareRange(ss)) {
+    // |p2 − p1| beyond ~1e±135 (a rare path): scaled, so that u neither over- nor underflows
+    if (scaledDifference(p1, p2) < EPSILON) return null;
+    a = scaledDiff[0] as number;
+    b = scaledDiff[1] as number;
+    c = scaledDiff[2] as number;
+    len = scaledDiff[3] as number;
+  } else {
+    len = Math.sqrt(ss);
+    if (len < EPSILON) return null;
+  }
+  a /= len;
+  b /= len;
+  c /= len;
   let d = Math.sqrt(b * b + c * c);
   let ca = c / d; // cos α (eq. 12)
   let sa = b / d; // sin α (eq. 15)
@@ -419,12 +445,25 @@ export function fromReflectionAboutLine<T extends mat4>(
   const x1 = p1[0];
   const y1 = p1[1];
   const z1 = p1[2];
-  if (scaledDifference(p1, p2) < EPSILON) return null;
-  const v = scaledDiff;
-  const len = v[3] as number;
-  const a = (v[0] as number) / len;
-  const b = (v[1] as number) / len;
-  const c = (v[2] as number) / len;
+  let a = p2[0] - x1;
+  let b = p2[1] - y1;
+  let c = p2[2] - z1;
+  const ss = a * a + b * b + c * c;
+  let len: number;
+  if (outOfSquareRange(ss)) {
+    // |p2 − p1| beyond ~1e±135 (a rare path): scaled, so that u neither over- nor underflows
+    if (scaledDifference(p1, p2) < EPSILON) return null;
+    a = scaledDiff[0] as number;
+    b = scaledDiff[1] as number;
+    c = scaledDiff[2] as number;
+    len = scaledDiff[3] as number;
+  } else {
+    len = Math.sqrt(ss);
+    if (len < EPSILON) return null;
+  }
+  a /= len;
+  b /= len;
+  c /= len;
   const r00 = 2 * a * a - 1;
   const r01 = 2 * a * b;
   const r02 = 2 * a * c;
@@ -619,19 +658,25 @@ function cameraBasis(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3):
   let ux = up[0];
   let uy = up[1];
   let uz = up[2];
-  if (
-    Math.abs(eye[0] - target[0]) < EPSILON &&
-    Math.abs(eye[1] - target[1]) < EPSILON &&
-    Math.abs(eye[2] - target[2]) < EPSILON
-  ) {
-    return false;
+  let z0 = eye[0] - target[0];
+  let z1 = eye[1] - target[1];
+  let z2 = eye[2] - target[2];
+  if (Math.abs(z0) < EPSILON && Math.abs(z1) < EPSILON && Math.abs(z2) < EPSILON) return false;
+  const zz = z0 * z0 + z1 * z1 + z2 * z2;
+  let zl: number;
+  if (outOfSquareRange(zz)) {
+    // any distance (a rare path): scaled, and from halves when a difference overflows
+    scaledDifference(target, eye);
+    z0 = scaledDiff[0] as number;
+    z1 = scaledDiff[1] as number;
+    z2 = scaledDiff[2] as number;
+    zl = scaledDiff[3] as number;
+  } else {
+    zl = Math.sqrt(zz);
   }
-  scaledDifference(target, eye);
-  const v = scaledDiff;
-  const zl = v[3] as number;
-  const z0 = (v[0] as number) / zl;
-  const z1 = (v[1] as number) / zl;
-  const z2 = (v[2] as number) / zl;
+  z0 /= zl;
+  z1 /= zl;
+  z2 /= zl;
   let uu = ux * ux + uy * uy + uz * uz;
   if (outOfSquareRange(uu)) {
     const d = rangeDivisor(ux, uy, uz, 0);

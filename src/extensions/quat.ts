@@ -39,13 +39,27 @@ export function fromRotationAboutLine<T extends quat>(
   p2: ReadonlyVec3,
   rad: number,
 ): Out<T, quat> | null {
-  if (scaledDifference(p1, p2) < EPSILON) return null;
-  const v = scaledDiff;
+  let a = p2[0] - p1[0];
+  let b = p2[1] - p1[1];
+  let c = p2[2] - p1[2];
+  const ss = a * a + b * b + c * c;
+  let len: number;
+  if (outOfSquareRange(ss)) {
+    // |p2 − p1| beyond ~1e±135 (a rare path): scaled, so that neither |v|² nor u over- or underflows
+    if (scaledDifference(p1, p2) < EPSILON) return null;
+    a = scaledDiff[0] as number;
+    b = scaledDiff[1] as number;
+    c = scaledDiff[2] as number;
+    len = scaledDiff[3] as number;
+  } else {
+    len = Math.sqrt(ss);
+    if (len < EPSILON) return null;
+  }
   const half = rad * 0.5;
-  const s = Math.sin(half) / (v[3] as number);
-  out[0] = s * (v[0] as number);
-  out[1] = s * (v[1] as number);
-  out[2] = s * (v[2] as number);
+  const s = Math.sin(half) / len;
+  out[0] = s * a;
+  out[1] = s * b;
+  out[2] = s * c;
   out[3] = Math.cos(half);
   return out;
 }
