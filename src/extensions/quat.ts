@@ -7,7 +7,7 @@
  * @module
  */
 import { EPSILON } from "../common.js";
-import { differenceOfProducts, outOfSquareRange, rangeDivisor } from "../internal.js";
+import { differenceOfProducts, outOfSquareRange, rangeDivisor, scaledDiff, scaledDifference } from "../internal.js";
 import type { EulerSequence, Out, quat, ReadonlyQuat, ReadonlyVec3, vec3 } from "../types.js";
 import { eulerAnglesFromQuat, headingPitchRollFromEntries, quatFromEulerAngles } from "./euler.js";
 
@@ -23,6 +23,9 @@ const ANTIPARALLEL = 1.4901161193847656e-8;
  * direction cosines u = (p2 − p1)/|p2 − p1| of eqs. 8–10): `(sin(θ/2)·u, cos(θ/2))`,
  * counter-clockwise looking from p2 towards p1. A quaternion has no position: combine it with
  * p1 through `mat4.fromQuatAboutPoint(out, q, p1)` (eq. 53) to get `mat4.fromRotationAboutLine`.
+ * Any finite points at least glMatrix.EPSILON apart: beyond |p2 − p1| ≈ 1e135 the difference is
+ * first divided by its largest component (taken from halves if it overflows), below it the plain
+ * formula bit for bit; every component within 2 ε (2^-52) of the exact value (test/line-functions.test.ts).
  * @param out the receiving quaternion
  * @param p1 a point on the axis
  * @param p2 a second point on the axis; p2 − p1 is the positive direction
@@ -36,11 +39,22 @@ export function fromRotationAboutLine<T extends quat>(
   p2: ReadonlyVec3,
   rad: number,
 ): Out<T, quat> | null {
-  const a = p2[0] - p1[0];
-  const b = p2[1] - p1[1];
-  const c = p2[2] - p1[2];
-  const len = Math.sqrt(a * a + b * b + c * c);
-  if (len < EPSILON) return null;
+  let a = p2[0] - p1[0];
+  let b = p2[1] - p1[1];
+  let c = p2[2] - p1[2];
+  const ss = a * a + b * b + c * c;
+  let len: number;
+  if (outOfSquareRange(ss)) {
+    // |p2 − p1| beyond ~1e±135 (a rare path): scaled, so that neither |v|² nor u over- or underflows
+    if (scaledDifference(p1, p2) < EPSILON) return null;
+    a = scaledDiff[0] as number;
+    b = scaledDiff[1] as number;
+    c = scaledDiff[2] as number;
+    len = scaledDiff[3] as number;
+  } else {
+    len = Math.sqrt(ss);
+    if (len < EPSILON) return null;
+  }
   const half = rad * 0.5;
   const s = Math.sin(half) / len;
   out[0] = s * a;
