@@ -3,8 +3,13 @@
 //   dist/{esm,cjs}/development/<module>.js  one per module of an entry point: the production
 //       module's exports, each function wrapped by src/development/check.ts with its entry of
 //       the signature table (constants and namespaces re-exported, ARRAY_TYPE stays live)
+//       and gl-matrix 4's classes replaced by checked subclasses (checkedClasses)
+//   dist/{esm,cjs}/development/domain.js    registers the domain checks of every
+//       src/development/domain/*.ts (globbed: files that others add are picked up); every
+//       development module imports it
 //   dist/esm/development/signatures.json    the table, for the tests (and unchecked.json: parameters
-//       whose type has no check yet, checked as "any"; the tests require it to be empty)
+//       whose type has no check yet, checked as "any"; the tests require it to be empty;
+//       classes.json: the classes' entries)
 //   dist/glmx.development.js, dist/glmx-batch.development.js   the script-tag files (not minified)
 //   package.json exports                    a "development" condition in `import` and `require`
 //       of every entry point, and an explicit "./development[/<name>]" subpath for each
@@ -13,7 +18,7 @@
 // The table is derived once, from the declarations in src/ through the TypeScript compiler
 // API: each parameter's name and declared type (ReadonlyVec3, T extends mat4, number, …).
 // Usage: node scripts/build-development.mjs
-import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
 import { build } from "esbuild";
@@ -143,12 +148,87 @@ function uncheckedKind(where, text) {
   return "any";
 }
 
+/**
+ * gl-matrix's forEach reads its stride, offset and count as `if (!stride)`, `if (count)`:
+ * null, undefined, false and 0 mean the default there. Its array is read and written at
+ * the vectors they select (`strided:<size>`).
+ */
+const FALSY_PARAMETERS = { forEach: ["stride", "offset", "count"] };
+
+/** The entry of one function-like declaration (a function, method, setter or function type). */
+function entryOf(decl, where, module) {
+  const name = where.slice(where.lastIndexOf(".") + 1).replace(/^.*#/, "");
+  const params = decl.parameters.map((p) => {
+    const pname = p.name.getText();
+    if (p.dotDotDotToken) {
+      if (p.type && p.type.getText() === "number[]") return [pname, "rest:number"];
+      throw new Error(`build-development: ${where}: rest parameters other than number[] have no check`);
+    }
+    let kind = kindOf(p, `${where}(${pname})`);
+    if (FALSY_PARAMETERS[name]?.includes(pname)) kind = "number|falsy";
+    const size = ARRAY_LENGTHS[module.split("/").pop()];
+    if (name === "forEach" && p === decl.parameters[0] && kind === "numbers" && size) kind = `strided:${size}`;
+    const entry = [pname, kind];
+    if (p.questionToken || p.initializer) entry.push(1);
+    return entry;
+  });
+  const signature = checker.getSignatureFromDeclaration(decl);
+  const returns = signature ? checker.getReturnTypeOfSignature(signature) : undefined;
+  const nullable = returns?.isUnion() && returns.types.some((t) => t.flags & ts.TypeFlags.Null);
+  return nullable ? [params, 1] : [params];
+}
+const ARRAY_LENGTHS = { vec2: 2, vec3: 3, vec4: 4 };
+
+/** The class declaration an exported value stands for (`Mat4`, or `const mat4 = Mat4`), or undefined. */
+function classDeclaration(symbol, seen = 0) {
+  const decl = resolve(symbol).valueDeclaration;
+  if (decl === undefined || seen > 10) return undefined;
+  if (ts.isClassDeclaration(decl)) return decl.getSourceFile().isDeclarationFile ? undefined : decl;
+  if (ts.isVariableDeclaration(decl) && decl.initializer && ts.isIdentifier(decl.initializer)) {
+    const s = checker.getSymbolAtLocation(decl.initializer);
+    return s ? classDeclaration(s, seen + 1) : undefined;
+  }
+  return undefined;
+}
+
+/** A class's entry (ClassEntry in src/development/check.ts): its kind, static and instance methods, setters. */
+function classEntry(decl, module) {
+  const name = decl.name.getText();
+  const kind = name.toLowerCase();
+  if (!ARRAY_KINDS.has(kind)) throw new Error(`build-development: class ${name} holds no known array kind`);
+  const entry = { name, kind, statics: {}, methods: {}, setters: {} };
+  for (const member of decl.members) {
+    if (!member.name || !ts.isIdentifier(member.name)) continue; // [Symbol.species]
+    const key = member.name.getText();
+    const isStatic = member.modifiers?.some((m) => m.kind === ts.SyntaxKind.StaticKeyword);
+    const where = `${module}.${name}${isStatic ? "." : "#"}${key}`;
+    if (ts.isMethodDeclaration(member)) {
+      (isStatic ? entry.statics : entry.methods)[key] = entryOf(member, where, module);
+    } else if (ts.isSetAccessorDeclaration(member) && !isStatic) {
+      entry.setters[key] = entryOf(member, where, module);
+    } else if (ts.isPropertyDeclaration(member) && isStatic) {
+      // `static copy = mat4.copy`, or `static fromEuler: (out, …) => … = …`
+      let fn;
+      if (member.type && ts.isFunctionTypeNode(member.type)) fn = member.type;
+      else if (member.initializer) {
+        const init = member.initializer;
+        const target = ts.isPropertyAccessExpression(init) ? init.name : ts.isIdentifier(init) ? init : undefined;
+        const s = target && checker.getSymbolAtLocation(target);
+        fn = s && functionDeclaration(s);
+      }
+      if (fn) entry.statics[key] = entryOf(fn, where, module);
+    }
+  }
+  return entry;
+}
+
 /** One module's exports: functions with their table entries, namespaces, other values. */
 function describeModule(file) {
   const sourceFile = program.getSourceFile(file);
   const functions = {};
   const namespaces = {};
   const values = [];
+  const classes = {};
   for (const symbol of checker.getExportsOfModule(checker.getSymbolAtLocation(sourceFile))) {
     const target = resolve(symbol);
     // `import * as mat4` exported beside `type mat4`: one merged symbol, the namespace's module behind it
@@ -163,21 +243,14 @@ function describeModule(file) {
     if (!(target.flags & ts.SymbolFlags.Value)) continue; // types only
     const fn = functionDeclaration(symbol);
     if (fn === undefined) {
-      values.push(symbol.name);
+      const cls = classDeclaration(symbol);
+      if (cls) classes[symbol.name] = classEntry(cls, modulePath(cls.getSourceFile()));
+      else values.push(symbol.name);
       continue;
     }
-    const where = `${modulePath(sourceFile)}.${symbol.name}`;
-    const params = fn.parameters.map((p) => {
-      if (p.dotDotDotToken) throw new Error(`build-development: ${where}: rest parameters have no check`);
-      const entry = [p.name.getText(), kindOf(p, `${where}(${p.name.getText()})`)];
-      if (p.questionToken || p.initializer) entry.push(1);
-      return entry;
-    });
-    const returns = checker.getReturnTypeOfSignature(checker.getSignatureFromDeclaration(fn));
-    const nullable = returns.isUnion() && returns.types.some((t) => t.flags & ts.TypeFlags.Null);
-    functions[symbol.name] = nullable ? [params, 1] : [params];
+    functions[symbol.name] = entryOf(fn, `${modulePath(sourceFile)}.${symbol.name}`, modulePath(sourceFile));
   }
-  return { functions, namespaces, values };
+  return { functions, namespaces, values, classes };
 }
 
 // Every module to mirror: the entry points and the modules they re-export as namespaces.
@@ -203,34 +276,87 @@ function specifier(from, to) {
   return r.startsWith(".") ? r : `./${r}`;
 }
 
+// The domain checks (docs/debugging.md): every src/development/domain/*.ts, compiled by
+// scripts/build.mjs beside check.js, listed by one generated module (domain.js) that every
+// development module imports and hands to checkedFunctions / checkedClasses (a value, not a
+// bare import, which bundlers drop under "sideEffects": false).
+const domainDir = join(root, "src", "development", "domain");
+const domainFiles = existsSync(domainDir)
+  ? readdirSync(domainDir)
+      .filter((f) => f.endsWith(".ts") && !f.endsWith(".d.ts"))
+      .sort()
+      .map((f) => f.slice(0, -3))
+  : [];
+for (const format of ["esm", "cjs"]) {
+  let text = HEADER;
+  text += "// The domain checks of every src/development/domain/*.ts, for checkedFunctions and checkedClasses.\n";
+  if (format === "esm") {
+    domainFiles.forEach((f, i) => {
+      text += `import { domainChecks as domain${i} } from "./domain/${f}.js";\n`;
+    });
+    text += `export const domains = [${domainFiles.map((_, i) => `domain${i}`).join(", ")}];\n`;
+  } else {
+    text += `"use strict";\nObject.defineProperty(exports, "__esModule", { value: true });\n`;
+    text += `exports.domains = [${domainFiles.map((f) => `require("./domain/${f}.js").domainChecks`).join(", ")}];\n`;
+  }
+  mkdirSync(join(dist, format, "development"), { recursive: true });
+  writeFileSync(join(dist, format, "development", "domain.js"), text);
+}
+
 const table = {};
-for (const [m, { functions, namespaces, values }] of modules) {
+const classTable = {};
+for (const [m, { functions, namespaces, values, classes }] of modules) {
   table[m] = functions;
   const names = Object.keys(functions);
   const tableText = JSON.stringify(functions);
+  // one entry per class; aliases (`mat4` for `Mat4`) name the same class
+  const classKeys = Object.keys(classes);
+  const classFirst = new Map();
+  for (const name of classKeys) {
+    const json = JSON.stringify(classes[name]);
+    if (!classFirst.has(json)) classFirst.set(json, name);
+  }
+  const classOwn = Object.fromEntries([...classFirst].map(([json, name]) => [name, JSON.parse(json)]));
+  if (classKeys.length > 0) classTable[m] = classOwn;
+  const classOfName = (name) => classFirst.get(JSON.stringify(classes[name]));
   for (const format of ["esm", "cjs"]) {
     const file = join(dist, format, "development", `${m}.js`);
     const production = specifier(file, join(dist, format, `${m}.js`));
     const check = specifier(file, join(dist, format, "development", "check.js"));
+    const domain = specifier(file, join(dist, format, "development", "domain.js"));
     const dev = (n) => specifier(file, join(dist, format, "development", `${n}.js`));
+    const self = `./${m.split("/").pop()}.js`;
+    const namespace = JSON.stringify(nameOf(m));
+    const imports = [names.length > 0 && "checkedFunctions", classKeys.length > 0 && "checkedClasses"].filter(Boolean);
+    const needsProduction = imports.length > 0 || values.length > 0;
     let text = HEADER;
-    const checks = names.length > 0;
     if (format === "esm") {
-      if (checks || values.length > 0) text += `import * as production from "${production}";\n`;
-      if (checks) text += `import { checkedFunctions } from "${check}";\n`;
+      if (needsProduction) text += `import * as production from "${production}";\n`;
+      if (imports.length > 0) text += `import { ${imports.join(", ")} } from "${check}";\n`;
+      if (imports.length > 0) text += `import { domains } from "${domain}";\n`;
+      // its own namespace object: \`this\` of a call vec4.fromValues(…), to name vec4 in reports
+      if (names.length > 0) text += `import * as self from "${self}";\n`;
       for (const [name, n] of Object.entries(namespaces)) text += `import * as ${name} from "${dev(n)}";\n`;
-      if (checks) text += `const checked = checkedFunctions(${JSON.stringify(nameOf(m))}, production, ${tableText});\n`;
+      if (names.length > 0)
+        text += `const checked = checkedFunctions(${namespace}, production, ${tableText}, self, domains);\n`;
       for (const name of names) text += `export const ${name} = checked.${name};\n`;
+      if (classKeys.length > 0)
+        text += `const classes = checkedClasses(production, ${JSON.stringify(classOwn)}, domains);\n`;
+      for (const name of classKeys) text += `export const ${name} = classes.${classOfName(name)};\n`;
       if (values.length > 0) text += `export { ${values.join(", ")} } from "${production}";\n`;
       if (Object.keys(namespaces).length > 0) text += `export { ${Object.keys(namespaces).join(", ")} };\n`;
     } else {
       text += `"use strict";\nObject.defineProperty(exports, "__esModule", { value: true });\n`;
-      if (checks || values.length > 0) text += `const production = require("${production}");\n`;
-      if (checks) {
-        text += `const { checkedFunctions } = require("${check}");\n`;
-        text += `const checked = checkedFunctions(${JSON.stringify(nameOf(m))}, production, ${tableText});\n`;
+      if (needsProduction) text += `const production = require("${production}");\n`;
+      if (imports.length > 0) text += `const { ${imports.join(", ")} } = require("${check}");\n`;
+      if (imports.length > 0) text += `const { domains } = require("${domain}");\n`;
+      if (names.length > 0) {
+        text += `const checked = checkedFunctions(${namespace}, production, ${tableText}, exports, domains);\n`;
       }
       for (const name of names) text += `exports.${name} = checked.${name};\n`;
+      if (classKeys.length > 0)
+        text += `const classes = checkedClasses(production, ${JSON.stringify(classOwn)}, domains);\n`;
+      for (const name of classKeys) text += `exports.${name} = classes.${classOfName(name)};\n`;
       // getters, so that ARRAY_TYPE stays the production module's live value
       for (const name of values) {
         text += `Object.defineProperty(exports, "${name}", { enumerable: true, get: () => production.${name} });\n`;
@@ -242,7 +368,21 @@ for (const [m, { functions, namespaces, values }] of modules) {
   }
 }
 writeFileSync(join(dist, "esm", "development", "signatures.json"), `${JSON.stringify(table, null, 1)}\n`);
+writeFileSync(join(dist, "esm", "development", "classes.json"), `${JSON.stringify(classTable, null, 1)}\n`);
 writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.stringify(unchecked, null, 1)}\n`);
+// A domain check keyed by a name no module exports never runs: say so (the feature may not have landed yet).
+const publicNames = new Set(
+  [...modules].flatMap(([m, d]) => [
+    ...Object.keys(d.functions).map((f) => `${nameOf(m)}.${f}`),
+    ...Object.values(d.classes).flatMap(() => []),
+  ]),
+);
+for (const f of domainFiles) {
+  const { domainChecks } = await import(join(dist, "esm", "development", "domain", `${f}.js`));
+  const unknown = Object.keys(domainChecks ?? {}).filter((k) => !publicNames.has(k));
+  if (unknown.length > 0)
+    console.warn(`build-development: domain/${f}.ts checks ${unknown.join(", ")}, which no module exports`);
+}
 if (unchecked.length > 0) console.warn(`build-development: no check for ${unchecked.join("; ")} (add it to kindOf)`);
 
 // The script-tag files, as scripts/build.mjs splits the production ones: glmx.development.js

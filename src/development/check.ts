@@ -5,22 +5,34 @@
  *
  * {@link checkedFunctions} wraps each production function of a namespace in a function
  * that checks the arguments against the signature table, calls the production function
- * (so results are the production bits) and looks at the result for NaN and ±Infinity.
+ * (so results are the production bits) and looks at the result for NaN and ±Infinity;
+ * {@link checkedClasses} does the same for the classes' constructors, static and instance
+ * methods and setters, from the same table.
+ *
+ * The rule (docs/debugging.md): a call throws only where production gives a meaningless
+ * result — an input array too short or not an array, a non-numeric value where a number is
+ * read, a typed-array out too short to hold the result, a required argument missing. It
+ * warns, once per call site, where production computes but the call is probably a mistake
+ * (a numeric string where a number is read). Everything else passes silently: a plain Array
+ * out of any length, longer inputs, extra arguments, and null, undefined or 0 where
+ * gl-matrix treats a parameter as optional or falsy.
  * @internal
  * @module development/check
  */
 
 /**
  * What one parameter takes, as the generator writes it:
- * - `"number"`, `"number|null"`, `"string"` (any string, or `"a|b|c"` for those values),
- *   `"function"`, `"any"`;
+ * - `"number"`, `"number|null"` (null allowed), `"number|falsy"` (null, undefined, false
+ *   and 0 allowed: gl-matrix reads the parameter as `if (!stride)`), `"string"` (any
+ *   string, or `"string:a|b|c"` for those values), `"function"`, `"any"`;
  * - an array kind (`"vec3"`, `"mat4"`, …) for an array the function reads, `"out:vec3"`,
- *   … for one it writes; `"numbers"` for an array of numbers of any length that it reads
- *   and writes (forEach), `"in:numbers"` for one it only reads; `"f32"` / `"out:f32"` for
- *   a Float32Array of any length (batch);
+ *   … for one it writes; `"strided:3"` for forEach's array of vectors of 3 (the elements
+ *   its stride, offset and count select are read and written); `"numbers"` / `"in:numbers"`
+ *   for an array of numbers of any length written and read / only read; `"f32"` /
+ *   `"out:f32"` for a Float32Array of any length (batch);
  * - `"typed:Uint8Array|Uint16Array"` for one of those typed arrays (any length);
  * - `"object:p,q"` for an object whose properties p, q are numbers, `"object"` for any
- *   object; `"boolean"`.
+ *   object; `"boolean"`; `"rest:number"` for a rest parameter of numbers.
  */
 export type ParamKind = string;
 
@@ -30,10 +42,35 @@ export type Param = readonly [name: string, kind: ParamKind, optional?: 1];
 /** A function's entry in the table: its parameters, and 1 if it may return `null`. */
 export type Entry = readonly [params: readonly Param[], nullable?: 1];
 
-/** How the development build reports a NaN or ±Infinity result, and whether `null` returns are reported. */
+/**
+ * A class's entry in the table (gl-matrix 4's classes): its name, the array kind it holds (`"mat4"`),
+ * and the entries of its static methods, instance methods and setters, by name.
+ */
+export interface ClassEntry {
+  /** The class's name as declared (a bundler may rename the class itself). */
+  name: string;
+  kind: string;
+  statics: Record<string, Entry>;
+  methods: Record<string, Entry>;
+  setters: Record<string, Entry>;
+}
+
+/**
+ * Domain checks (src/development/domain/*.ts, docs/debugging.md), by public name
+ * (`"vec3.projectNO"`): each gets the call's arguments and returns a message, or undefined.
+ */
+export type DomainChecks = Readonly<Record<string, (args: readonly unknown[]) => string | undefined>>;
+
+/** How the development build reports what it finds, through the global `glmxDevelopment`. */
 export interface DevelopmentOptions {
-  /** `"warn"` (the default): console.warn, once per call site; `"throw"`: an Error; `"silent"`: nothing. */
+  /** A NaN or ±Infinity result: `"warn"` (the default): console.warn, once per call site; `"throw"`: an Error; `"silent"`: nothing. */
   nonFinite?: "warn" | "throw" | "silent";
+  /**
+   * A call production computes but that is probably a mistake (a numeric string, null or a
+   * boolean where a number is read; constructor arguments a class ignores): `"warn"` (the
+   * default), once per call site; `"throw"`: an Error; `"silent"`.
+   */
+  suspicious?: "warn" | "throw" | "silent";
   /** Report the documented `null` returns (a singular matrix in `invert`, …), as nonFinite says; default false. */
   reportNull?: boolean;
 }
@@ -65,10 +102,28 @@ const LIKELY: Record<number, string> = {
 // biome-ignore lint/suspicious/noExplicitAny: wraps functions of every signature
 type AnyFunction = (...args: any[]) => unknown;
 
-/** One checked function per production function, so aliases stay one object (mul === multiply). */
-const checkedOf = new Map<AnyFunction, AnyFunction>();
-/** Call sites that have already had their NaN warning. */
+/**
+ * One checked function per production function, so that aliases and functions shared by
+ * namespaces stay one object (mat4.mul === mat4.multiply, quat.add === vec4.add), with the
+ * owners it is registered under (each namespace object, or class, and its title there).
+ */
+const checkedOf = new Map<AnyFunction, { checked: AnyFunction; owners: Owner[] }>();
+/** Call sites (and what was reported there) that have already had their warning. */
 const warned = new Set<string>();
+/** Domain checks by public name (`"vec3.projectNO"`), from src/development/domain/*.ts. */
+const domainChecks = new Map<string, Array<(args: readonly unknown[]) => string | undefined>>();
+
+/** Where a checked function is exported: the namespace object (or class) and the title to report there. */
+interface Owner {
+  /** The module namespace object or class, as `this` of a call `vec4.fromValues(…)`; undefined if unknown. */
+  self: unknown;
+  /** `vec4.fromValues(x, y, z, w)` */
+  title: string;
+  /** The public names to look domain checks up by (`vec4.fromValues`, and aliases). */
+  keys: string[];
+  /** Messages name class kinds (`a Mat4 needs 16`), as in a class's static method. */
+  classes: boolean;
+}
 
 /** The user's options, read when there is something to report (never on the fast path). */
 function options(): DevelopmentOptions {
@@ -94,6 +149,17 @@ function isArrayLike(x: unknown): x is ArrayLike<unknown> {
   );
 }
 
+/** What a value reads as where a number is read: 0 a number; 1 production converts it (a numeric string, null, a boolean); 2 it gives NaN. */
+function numberish(x: unknown): 0 | 1 | 2 {
+  if (typeof x === "number") return 0;
+  if (x === undefined || typeof x === "symbol") return 2;
+  try {
+    return Number.isNaN(Number(x)) ? 2 : 1;
+  } catch {
+    return 2; // an object whose valueOf throws
+  }
+}
+
 function describeValue(x: unknown): string {
   if (x === null) return "null";
   if (x === undefined) return "undefined";
@@ -102,6 +168,8 @@ function describeValue(x: unknown): string {
   if (Array.isArray(x)) return `an array of ${x.length}`;
   if (isArrayLike(x)) return `a ${x.constructor.name} of ${x.length}`;
   if (typeof x === "function") return "a function";
+  if (typeof x === "boolean") return String(x);
+  if (x instanceof ArrayBuffer) return `an ArrayBuffer of ${x.byteLength} bytes`;
   return `a ${typeof x}`;
 }
 
@@ -214,41 +282,89 @@ const V8Error = Error as ErrorConstructor & {
   captureStackTrace?: (holder: object, below: AnyFunction) => void;
 };
 
+/** A stack is being read: a report from inside a user's Error.prepareStackTrace names no site. */
+let readingStack = false;
+
 /** `file:line` of the first stack frame outside glmx below the checked function `fn`, or undefined. */
 function callSite(fn: AnyFunction): string | undefined {
+  if (readingStack) return undefined;
+  readingStack = true;
   const holder: { stack?: string } = {};
   const limit = V8Error.stackTraceLimit;
-  V8Error.stackTraceLimit = 50;
-  if (typeof V8Error.captureStackTrace === "function") V8Error.captureStackTrace(holder, fn);
-  else holder.stack = new Error().stack;
-  V8Error.stackTraceLimit = limit;
-  for (const line of (holder.stack ?? "").split("\n")) {
-    const at = frameLocation(line);
-    if (at && !insideGlmx(at.file))
-      return `${shorten(at.file)}:${originalLine(at.file, at.line, at.column) ?? at.line}`;
+  try {
+    V8Error.stackTraceLimit = 50;
+    if (typeof V8Error.captureStackTrace === "function") V8Error.captureStackTrace(holder, fn);
+    else holder.stack = new Error().stack;
+    // read here, inside try: a user's prepareStackTrace runs now, and may throw
+    const stack = String(holder.stack ?? "");
+    for (const line of stack.split("\n")) {
+      const at = frameLocation(line);
+      if (at && !insideGlmx(at.file))
+        return `${shorten(at.file)}:${originalLine(at.file, at.line, at.column) ?? at.line}`;
+    }
+    return undefined;
+  } catch {
+    return undefined; // no site rather than no report
+  } finally {
+    V8Error.stackTraceLimit = limit;
+    readingStack = false;
   }
-  return undefined;
 }
 
 // --- reports ---
 
-/** A mistake that makes the result meaningless: always a TypeError. */
-function fail(fn: AnyFunction, title: string, problem: string): never {
-  const site = callSite(fn);
-  throw new TypeError(`glmx: ${title}: ${problem}${site ? `, at ${site}` : ""}`);
+/** A checked function (or class) and the owners it is registered under. */
+interface Wrapper {
+  checked: AnyFunction;
+  owners: Owner[];
 }
 
-/** A NaN, ±Infinity or null result: warned once per call site, thrown or silenced as the options say. */
-function report(fn: AnyFunction, title: string, problem: string): void {
-  const mode = options().nonFinite ?? "warn";
+/** The owner a call was made through: `this` is its namespace object or class (or the only owner). */
+function ownerOf(owners: readonly Owner[], self: unknown): Owner | undefined {
+  for (const o of owners) if (o.self === self) return o;
+  return owners.length === 1 ? owners[0] : undefined;
+}
+
+/**
+ * The title of a report: `vec4.fromValues(x, y, z, w)` when the call came through the vec4
+ * namespace object; every owner's name (`quat.fromValues or vec4.fromValues(…)`) where `this`
+ * does not say (a bare call of an imported function, or a bundler that inlined the namespace).
+ */
+function titleOf(w: Wrapper, self: unknown): string {
+  const o = ownerOf(w.owners, self);
+  if (o !== undefined) return o.title;
+  const first = w.owners[0] as Owner;
+  const params = first.title.slice(first.title.indexOf("("));
+  const names = [...new Set(w.owners.map((x) => x.title.slice(0, x.title.indexOf("("))))].sort();
+  return `${names.join(" or ")}${params}`;
+}
+
+/** Messages name class kinds (`a Mat4 needs 16 (a Mat3?)`) for the owner the call came through. */
+function classStyle(w: Wrapper, self: unknown): boolean {
+  return ownerOf(w.owners, self)?.classes ?? false;
+}
+
+/** A mistake that makes the result meaningless: always a TypeError. */
+function fail(w: Wrapper, self: unknown, problem: string): never {
+  const site = callSite(w.checked);
+  throw new TypeError(`glmx: ${titleOf(w, self)}: ${problem}${site ? `, at ${site}` : ""}`);
+}
+
+/** Something production computes on but that is worth saying: warned once per call site (and kind of report), or thrown or silenced. */
+function report(w: Wrapper, self: unknown, problem: string, mode: "warn" | "throw" | "silent", category: string): void {
   if (mode === "silent") return;
-  const site = callSite(fn);
-  const message = `glmx: ${title}: ${problem}${site ? `, at ${site}` : ""}`;
+  const site = callSite(w.checked);
+  const message = `glmx: ${titleOf(w, self)}: ${problem}${site ? `, at ${site}` : ""}`;
   if (mode === "throw") throw new Error(message);
-  const key = site ?? message;
+  const key = `${category} ${site ?? message}`;
   if (warned.has(key)) return;
   warned.add(key);
   console.warn(message);
+}
+
+/** A value production converts to a number, or arguments it ignores: probably a mistake. */
+function suspicious(w: Wrapper, self: unknown, problem: string): void {
+  report(w, self, problem, options().suspicious ?? "warn", "suspicious");
 }
 
 // --- the checks ---
@@ -259,48 +375,135 @@ interface Found {
   where: string;
 }
 
+/** The names of the array kinds as the classes call them, and what a length probably is. */
+const CLASS_NAMES: Record<string, string> = {
+  vec2: "Vec2",
+  vec3: "Vec3",
+  vec4: "Vec4",
+  quat: "Quat",
+  quat2: "Quat2",
+  mat2: "Mat2",
+  mat2d: "Mat2d",
+  mat3: "Mat3",
+  mat4: "Mat4",
+};
+const LIKELY_CLASS: Record<number, string> = {
+  2: "a Vec2",
+  3: "a Vec3",
+  4: "a Vec4, Quat or Mat2",
+  6: "a Mat2d",
+  8: "a Quat2",
+  9: "a Mat3",
+  16: "a Mat4",
+};
+
+/** `b has 9 elements, a mat4 needs 16 (a mat3?)`, in the namespaces' or the classes' words. */
+function lengthProblem(name: string, length: number, kind: string, need: number, classes: boolean): string {
+  const likely = (classes ? LIKELY_CLASS : LIKELY)[length];
+  const kindName = classes ? (CLASS_NAMES[kind] ?? kind) : kind;
+  return `${name} has ${length} elements, a ${kindName} needs ${need}${likely ? ` (${likely}?)` : ""}`;
+}
+
 /**
- * Checks one array argument: an array or typed array, at least `need` elements (0: any),
- * holding numbers if the function reads it (`input`; an out's old contents do not matter);
- * returns the first NaN or ±Infinity among its first `need` elements (all, for need 0) if `scan`.
+ * Checks the elements `from` … `to` − 1 of a plain array or collection that the function
+ * reads: a non-numeric one throws, a converted one (a numeric string) is warned about.
  */
-function checkArray(
-  fn: AnyFunction,
-  title: string,
-  name: string,
-  x: unknown,
-  need: number,
-  kind: string,
-  f32: boolean,
-  input: boolean,
-  scan: boolean,
-): Found | undefined {
-  if (f32 ? !(x instanceof Float32Array) : !isArrayLike(x)) {
-    const what = f32
+function checkElements(w: Wrapper, self: unknown, name: string, a: ArrayLike<unknown>, from: number, to: number): void {
+  for (let i = from; i < to; i++) {
+    const v = a[i];
+    if (typeof v === "number") continue;
+    const sort = numberish(v);
+    if (sort === 2) fail(w, self, `${name}[${i}] must be a number, got ${describeValue(v)}`);
+    suspicious(
+      w,
+      self,
+      `${name}[${i}] is ${describeValue(v)}, not a number (production converts it, or joins it as text where it adds)`,
+    );
+  }
+}
+
+/** Checks a number argument: a numeric value passes, a converted one is warned about, others throw. */
+function checkNumber(w: Wrapper, self: unknown, name: string, x: unknown): void {
+  const sort = numberish(x);
+  if (sort === 2) fail(w, self, `${name} must be a number, got ${describeValue(x)}`);
+  if (sort === 1) {
+    suspicious(
+      w,
+      self,
+      `${name} is ${describeValue(x)}, not a number (production converts it, or joins it as text where it adds)`,
+    );
+  }
+}
+
+/**
+ * Checks one array argument against its kind: an array, typed array or indexed collection;
+ * an input at least `need` long, holding numbers; an out of any length if it can grow (a
+ * plain Array), at least `need` if it cannot (a typed array, whose writes past the end are
+ * lost). Returns the first NaN or ±Infinity among the input's first `need` elements if `scan`.
+ */
+function checkArray(w: Wrapper, self: unknown, p: ParsedParam, x: unknown, scan: boolean): Found | undefined {
+  const { name, need, kind } = p;
+  if (p.f32 ? !(x instanceof Float32Array) : !isArrayLike(x)) {
+    const what = p.f32
       ? "a Float32Array"
       : need > 0
-        ? `an array or typed array of ${need} numbers (a ${kind})`
+        ? `an array or typed array of ${need} numbers (a ${classStyle(w, self) ? (CLASS_NAMES[kind] ?? kind) : kind})`
         : "an array";
-    fail(fn, title, `${name} must be ${what}, got ${describeValue(x)}`);
+    fail(w, self, `${name} must be ${what}, got ${describeValue(x)}`);
   }
   const a = x as ArrayLike<unknown>;
-  if (a.length < need) {
-    const likely = LIKELY[a.length];
-    fail(fn, title, `${name} has ${a.length} elements, a ${kind} needs ${need}${likely ? ` (${likely}?)` : ""}`);
+  const typed = ArrayBuffer.isView(a);
+  if (a.length < need && (p.input || typed)) {
+    const problem = lengthProblem(name, a.length, kind, need, classStyle(w, self));
+    fail(
+      w,
+      self,
+      p.input ? problem : `${problem}: a typed array cannot grow, so the writes past its end would be lost`,
+    );
   }
+  if (!p.input) return undefined;
   const n = need > 0 ? need : a.length;
   // A typed array holds numbers by construction; anything else is checked element by element.
-  if (input && !ArrayBuffer.isView(a)) {
-    for (let i = 0; i < n; i++) {
-      if (typeof a[i] !== "number") fail(fn, title, `${name}[${i}] must be a number, got ${describeValue(a[i])}`);
-    }
-  }
+  if (!typed) checkElements(w, self, name, a, 0, n);
   if (!scan) return undefined;
   for (let i = 0; i < n; i++) {
     const v = a[i] as number;
     if (nonFinite(v)) return { value: v, where: `argument \`${name}\`[${i}]` };
   }
   return undefined;
+}
+
+/**
+ * forEach's array: the vectors that stride, offset and count select (as gl-matrix computes
+ * them: a falsy stride is the vector size, a falsy count all of the array) must lie inside
+ * it and hold numbers; the rest of the array is not read.
+ */
+function checkStrided(
+  w: Wrapper,
+  self: unknown,
+  p: ParsedParam,
+  x: unknown,
+  args: readonly unknown[],
+  at: number,
+): void {
+  if (!isArrayLike(x)) fail(w, self, `${p.name} must be an array, got ${describeValue(x)}`);
+  const size = p.need;
+  const stride = Number(args[at + 1]) || size;
+  const offset = Number(args[at + 2]) || 0;
+  const count = Number(args[at + 3]) || 0;
+  const end = count ? Math.min(count * stride + offset, x.length) : x.length;
+  const typed = ArrayBuffer.isView(x);
+  // stride ≥ 1 here (a negative or fractional one loops as production does, up to the end)
+  for (let i = offset; i < end && stride > 0; i += stride) {
+    if (i + size > x.length) {
+      fail(
+        w,
+        self,
+        `${p.name} has ${x.length} elements: the vector at ${i} reads ${p.name}[${i}] … ${p.name}[${i + size - 1}], past its end (stride ${stride}, offset ${offset}, count ${count})`,
+      );
+    }
+    if (!typed) checkElements(w, self, p.name, x, i, i + size);
+  }
 }
 
 /** The first NaN or ±Infinity in an array result (its first `n` elements; all for n = 0). */
@@ -317,7 +520,7 @@ function scanResult(a: ArrayLike<unknown>, n: number, name: string): Found | und
 interface ParsedParam {
   name: string;
   optional: boolean;
-  /** "number", "string", "function", "object", "any", "array", "typed", "boolean" */
+  /** "number", "string", "function", "object", "any", "array", "strided", "typed", "boolean", "rest" */
   type: string;
   /** array: the kind's name ("mat4", "numbers", "f32") */
   kind: string;
@@ -326,7 +529,10 @@ interface ParsedParam {
   out: boolean;
   /** read by the function, scanned for NaN before the call */
   input: boolean;
+  /** number: null allowed (perspective's far) */
   nullable: boolean;
+  /** number: null, undefined, false and 0 allowed (forEach's stride, offset, count) */
+  falsy: boolean;
   f32: boolean;
   /** string: the allowed values, if listed; typed: the typed-array names */
   choices: readonly string[] | undefined;
@@ -343,6 +549,7 @@ function parse([name, kind, optional]: Param): ParsedParam {
     out: false,
     input: true,
     nullable: false,
+    falsy: false,
     f32: false,
     choices: undefined,
     fields: [],
@@ -355,9 +562,17 @@ function parse([name, kind, optional]: Param): ParsedParam {
     p.f32 = base === "f32";
     p.out = kind.startsWith("out:") || kind === "numbers";
     p.input = !kind.startsWith("out:");
-  } else if (kind === "number|null") {
+  } else if (kind.startsWith("strided:")) {
+    p.type = "strided";
+    p.need = Number(kind.slice(8));
+    p.out = true;
+  } else if (kind === "number|null" || kind === "number|falsy") {
     p.type = "number";
     p.nullable = true;
+    p.falsy = kind === "number|falsy";
+  } else if (kind === "rest:number") {
+    p.type = "rest";
+    p.optional = true;
   } else if (kind.startsWith("string")) {
     p.type = "string";
     p.choices = kind.length > 6 ? kind.slice(7).split("|") : undefined;
@@ -373,128 +588,365 @@ function parse([name, kind, optional]: Param): ParsedParam {
   return p;
 }
 
-/** Wraps one production function; `title` is `ns.name(p, q)` for the messages. */
-function wrap(production: AnyFunction, title: string, entry: Entry): AnyFunction {
+/** Checks every argument against the parameters; returns the first NaN or ±Infinity among the inputs. */
+function checkArguments(
+  w: Wrapper,
+  self: unknown,
+  params: readonly ParsedParam[],
+  required: number,
+  args: readonly unknown[],
+): Found | undefined {
+  let inputNaN: Found | undefined;
+  for (let i = 0; i < params.length; i++) {
+    const p = params[i] as ParsedParam;
+    const x = args[i];
+    if (p.type === "rest") {
+      for (let k = i; k < args.length; k++) checkNumber(w, self, `${p.name}[${k - i}]`, args[k]);
+      break;
+    }
+    if (x === undefined && (p.optional || p.falsy || p.type === "any")) continue;
+    if (x === undefined) {
+      fail(w, self, `${p.name} is missing (${args.length} arguments given, ${required} needed)`);
+    }
+    let found: Found | undefined;
+    if (p.type === "array") {
+      found = checkArray(w, self, p, x, inputNaN === undefined);
+    } else if (p.type === "strided") {
+      checkStrided(w, self, p, x, args, i);
+    } else if (p.type === "number") {
+      if (x === null && p.nullable) continue;
+      if (p.falsy && !x) continue;
+      checkNumber(w, self, p.name, x);
+      if (typeof x === "number" && nonFinite(x)) found = { value: x, where: `argument \`${p.name}\`` };
+    } else if (p.type === "string") {
+      if (typeof x !== "string" || (p.choices && !p.choices.includes(x))) {
+        const expected = p.choices ? `one of ${p.choices.map((c) => `"${c}"`).join(", ")}` : "a string";
+        fail(w, self, `${p.name} must be ${expected}, got ${describeValue(x)}`);
+      }
+    } else if (p.type === "typed") {
+      const names = p.choices as readonly string[];
+      const constructors = globalThis as unknown as Record<string, abstract new () => unknown>;
+      if (!names.some((n) => typeof constructors[n] === "function" && x instanceof constructors[n])) {
+        fail(w, self, `${p.name} must be a ${names.join(" or ")}, got ${describeValue(x)}`);
+      }
+    } else if (p.type === "boolean") {
+      if (typeof x !== "boolean") suspicious(w, self, `${p.name} is ${describeValue(x)}, not true or false`);
+    } else if (p.type === "function") {
+      if (typeof x !== "function") fail(w, self, `${p.name} must be a function, got ${describeValue(x)}`);
+    } else if (p.type === "object") {
+      if (typeof x !== "object" || x === null) fail(w, self, `${p.name} must be an object, got ${describeValue(x)}`);
+      for (const field of p.fields) {
+        const v = (x as Record<string, unknown>)[field];
+        checkNumber(w, self, `${p.name}.${field}`, v);
+        if (found === undefined && typeof v === "number" && nonFinite(v))
+          found = { value: v, where: `argument \`${p.name}\`.${field}` };
+      }
+    }
+    if (inputNaN === undefined) inputNaN = found;
+  }
+  return inputNaN;
+}
+
+/** Runs the domain checks registered under the names the call was made by (after the generic checks). */
+function checkDomain(w: Wrapper, self: unknown, args: readonly unknown[]): void {
+  const owner = ownerOf(w.owners, self);
+  for (const o of owner ? [owner] : w.owners) {
+    for (const key of o.keys) {
+      for (const check of domainChecks.get(key) ?? []) {
+        const problem = check(args);
+        if (problem !== undefined) fail(w, self, problem);
+      }
+    }
+  }
+}
+
+/**
+ * Adds the domain checks of one src/development/domain/*.ts file (the generated
+ * development modules register every file there); several files may check one name.
+ * @param checks the file's `domainChecks`, by public name (`"vec3.projectNO"`)
+ */
+export function registerDomainChecks(checks: DomainChecks): void {
+  for (const [key, check] of Object.entries(checks)) {
+    const list = domainChecks.get(key);
+    if (list === undefined) domainChecks.set(key, [check]);
+    else if (!list.includes(check)) list.push(check);
+  }
+}
+
+/** Production prototypes of the classes, to their development prototypes (see {@link adopt}). */
+const adoptable = new Map<object, object>();
+
+/**
+ * Gives a new instance that a production class method made (`Mat4.create()`, `clone`, a
+ * swizzle) the development class's prototype, so that its methods are checked too. Its
+ * elements, length and buffer are untouched.
+ */
+function adopt(result: unknown): void {
+  if (typeof result === "object" && result !== null) {
+    const dev = adoptable.get(Object.getPrototypeOf(result));
+    if (dev !== undefined) Object.setPrototypeOf(result, dev);
+  }
+}
+
+/** Wraps one production function (or method, as `this` passes through) in the checks of its entry. */
+function wrap(production: AnyFunction, entry: Entry, owners: Owner[]): Wrapper {
   const params = entry[0].map(parse);
-  const required = params.filter((p) => !p.optional).length;
+  const required = params.filter((p) => !p.optional && !p.falsy && p.type !== "any").length;
   const reportNull = entry[1] === 1;
+  const syncs = production.name === "EnableSwizzles";
+  const w: Wrapper = { checked: production, owners };
   // A rest parameter (Function.length is set below): a plain array, cheaper than `arguments`.
   const checked = function (this: unknown, ...args: unknown[]): unknown {
-    let inputNaN: Found | undefined;
-    for (let i = 0; i < params.length; i++) {
-      const p = params[i] as ParsedParam;
-      const x = args[i];
-      if (x === undefined && (p.optional || p.type === "any")) continue;
-      if (i >= args.length || x === undefined) {
-        fail(checked, title, `${p.name} is missing (${args.length} arguments given, ${required} needed)`);
-      }
-      let found: Found | undefined;
-      if (p.type === "array") {
-        found = checkArray(
-          checked,
-          title,
-          p.name,
-          x,
-          p.need,
-          p.kind,
-          p.f32,
-          p.input,
-          p.input && inputNaN === undefined,
-        );
-      } else if (p.type === "number") {
-        if (typeof x !== "number" && !(p.nullable && x === null)) {
-          fail(checked, title, `${p.name} must be a number, got ${describeValue(x)}`);
-        }
-        if (typeof x === "number" && nonFinite(x)) found = { value: x, where: `argument \`${p.name}\`` };
-      } else if (p.type === "string") {
-        if (typeof x !== "string" || (p.choices && !p.choices.includes(x))) {
-          const expected = p.choices ? `one of ${p.choices.map((c) => `"${c}"`).join(", ")}` : "a string";
-          fail(checked, title, `${p.name} must be ${expected}, got ${describeValue(x)}`);
-        }
-      } else if (p.type === "typed") {
-        const names = p.choices as readonly string[];
-        const constructors = globalThis as unknown as Record<string, abstract new () => unknown>;
-        if (!names.some((n) => typeof constructors[n] === "function" && x instanceof constructors[n])) {
-          fail(checked, title, `${p.name} must be a ${names.join(" or ")}, got ${describeValue(x)}`);
-        }
-      } else if (p.type === "boolean") {
-        if (typeof x !== "boolean") fail(checked, title, `${p.name} must be true or false, got ${describeValue(x)}`);
-      } else if (p.type === "function") {
-        if (typeof x !== "function") fail(checked, title, `${p.name} must be a function, got ${describeValue(x)}`);
-      } else if (p.type === "object") {
-        if (typeof x !== "object" || x === null)
-          fail(checked, title, `${p.name} must be an object, got ${describeValue(x)}`);
-        for (const field of p.fields) {
-          const v = (x as Record<string, unknown>)[field];
-          if (typeof v !== "number")
-            fail(checked, title, `${p.name}.${field} must be a number, got ${describeValue(v)}`);
-          if (found === undefined && nonFinite(v)) found = { value: v, where: `argument \`${p.name}\`.${field}` };
-        }
-      }
-      if (inputNaN === undefined) inputNaN = found;
-    }
+    const inputNaN = checkArguments(w, this, params, required, args);
+    if (domainChecks.size > 0) checkDomain(w, this, args);
     const result = production.apply(this, args);
+    if (syncs) syncAccessors();
     // The result: every array the function wrote, and a returned number or new array.
     let bad: Found | undefined;
     if (typeof result === "number") {
       if (nonFinite(result)) bad = { value: result, where: "the result" };
     } else if (result === null) {
-      if (reportNull && options().reportNull) report(checked, title, "returned null");
+      if (reportNull && options().reportNull) report(w, this, "returned null", options().nonFinite ?? "warn", "null");
       return result;
-    } else if (typeof result === "object" && !args.includes(result) && isArrayLike(result)) {
-      bad = scanResult(result, 0, "the result");
+    } else if (typeof result === "object" && result !== this && !args.includes(result)) {
+      if (adoptable.size > 0) adopt(result);
+      if (isArrayLike(result)) bad = scanResult(result, 0, "the result");
     }
     for (let i = 0; i < params.length && bad === undefined; i++) {
       const p = params[i] as ParsedParam;
-      if (p.out && args[i] !== undefined) bad = scanResult(args[i] as ArrayLike<unknown>, p.need, p.name);
+      if (p.out && isArrayLike(args[i])) bad = scanResult(args[i] as ArrayLike<unknown>, p.need, p.name);
     }
     if (bad !== undefined) {
       const value = String(bad.value);
       report(
-        checked,
-        title,
+        w,
+        this,
         inputNaN
           ? `${inputNaN.value} in ${inputNaN.where}, so ${bad.where} is ${value}`
           : `${bad.where} is ${value} from finite arguments`,
+        options().nonFinite ?? "warn",
+        "nonFinite",
       );
     }
     return result;
   };
   Object.defineProperty(checked, "length", { value: production.length });
   Object.defineProperty(checked, "name", { value: production.name });
-  return checked;
+  w.checked = checked;
+  return w;
+}
+
+/** The title of a function exported as `name` by `owner` (a module or class): named by the function it stands for. */
+function ownName(owner: Record<string, unknown>, fn: AnyFunction, name: string): string {
+  // An alias is named by the function it stands for (mat4.multiply, not mat4.mul), except
+  // that perspectiveNO and orthoNO go by gl-matrix's documented names perspective and ortho.
+  let own = owner[fn.name] === fn ? fn.name : name;
+  if (own.endsWith("NO") && owner[own.slice(0, -2)] === fn) own = own.slice(0, -2);
+  return own;
+}
+
+/** The checked function of `fn`, registered under one more owner (one wrapper per production function). */
+function checkedOnce(fn: AnyFunction, entry: Entry, owner: Owner): AnyFunction {
+  let known = checkedOf.get(fn);
+  if (known === undefined) {
+    const w = wrap(fn, entry, [owner]);
+    known = { checked: w.checked, owners: w.owners };
+    checkedOf.set(fn, known);
+  } else {
+    const same = known.owners.find((o) => o.self === owner.self && o.title === owner.title);
+    if (same) {
+      for (const key of owner.keys) if (!same.keys.includes(key)) same.keys.push(key);
+    } else known.owners.push(owner);
+  }
+  return known.checked;
 }
 
 /**
  * The checked version of each function of a production namespace that the table lists,
  * by export name. A function already wrapped under another name (an alias, or a function
  * shared with another namespace such as quat.normalize = vec4.normalize) gets the same
- * checked function, so aliases stay identical.
+ * checked function, so aliases stay identical; its reports name the namespace the call
+ * came through (`this`: `self`), or every namespace that shares it where `this` does not say.
  * @param namespace the namespace's name in messages (`mat4`, `glMatrix`, …)
  * @param production the production module
  * @param table each function's parameters, from the declarations
+ * @param self the development module's own namespace object (`this` in `vec4.fromValues(…)`)
+ * @param domains the domain checks of src/development/domain/*.ts (registered once each)
  * @returns the checked functions, by name
  */
 export function checkedFunctions(
   namespace: string,
   production: Record<string, unknown>,
   table: Record<string, Entry>,
+  self?: object,
+  domains: readonly DomainChecks[] = [],
 ): Record<string, AnyFunction> {
+  for (const d of domains) registerDomainChecks(d);
   const out: Record<string, AnyFunction> = {};
   for (const [name, entry] of Object.entries(table)) {
     const fn = production[name];
     if (typeof fn !== "function") throw new Error(`glmx development build: ${namespace}.${name} is not a function`);
-    let checked = checkedOf.get(fn as AnyFunction);
-    if (checked === undefined) {
-      // An alias is named by the function it stands for (mat4.multiply, not mat4.mul), except
-      // that perspectiveNO and orthoNO go by gl-matrix's documented names perspective and ortho.
-      let own = production[fn.name] === fn ? fn.name : name;
-      if (own.endsWith("NO") && production[own.slice(0, -2)] === fn) own = own.slice(0, -2);
-      const title = `${namespace}.${own}(${entry[0].map((p) => p[0]).join(", ")})`;
-      checked = wrap(fn as AnyFunction, title, entry);
-      checkedOf.set(fn as AnyFunction, checked);
+    const own = ownName(production, fn as AnyFunction, name);
+    const title = `${namespace}.${own}(${entry[0].map((p) => p[0]).join(", ")})`;
+    const keys = Object.keys(table)
+      .filter((n) => production[n] === fn)
+      .map((n) => `${namespace}.${n}`);
+    out[name] = checkedOnce(fn as AnyFunction, entry, { self, title, keys, classes: false });
+  }
+  return out;
+}
+
+// --- classes ---
+
+/** Production class → development class, so that `Mat4` and its alias `mat4` stay one class. */
+const classOf = new Map<AnyFunction, AnyFunction>();
+
+/** Each development class's production prototype (to copy accessors added later, the swizzles). */
+const prototypes: Array<[production: object, development: object]> = [];
+
+/**
+ * Gives each development prototype the accessors its production prototype gained since
+ * (EnableSwizzles adds them at run time), returning adopted instances.
+ */
+function syncAccessors(): void {
+  for (const [prod, dev] of prototypes) {
+    for (const key of Object.getOwnPropertyNames(prod)) {
+      if (Object.getOwnPropertyDescriptor(dev, key) !== undefined) continue;
+      const d = Object.getOwnPropertyDescriptor(prod, key);
+      const get = d?.get;
+      if (get === undefined || d?.set !== undefined) continue;
+      Object.defineProperty(dev, key, {
+        configurable: true,
+        get(this: unknown) {
+          const result = get.call(this);
+          adopt(result);
+          return result;
+        },
+      });
     }
-    out[name] = checked;
+  }
+}
+
+/**
+ * Checks a constructor's arguments as the classes read them: none (the default), one number
+ * (a fill value), one array of at least `need` numbers (copied), an ArrayBuffer (viewed),
+ * `need` numbers (the values), or a buffer and a byte offset (`x, y` for a Vec2). Other
+ * counts give the default in production and gl-matrix 4: warned, as probably a mistake.
+ */
+function checkConstruct(w: Wrapper, kind: string, need: number, values: readonly unknown[]): void {
+  const n = values.length;
+  const name = CLASS_NAMES[kind] ?? kind;
+  const first = values[0];
+  const buffer =
+    first instanceof ArrayBuffer || (typeof SharedArrayBuffer === "function" && first instanceof SharedArrayBuffer);
+  if (n === need || (n === 2 && need === 2 && typeof first !== "object")) {
+    for (let i = 0; i < n; i++) checkNumber(w, undefined, `values[${i}]`, values[i]);
+  } else if (n === 1 || n === 2) {
+    if (n === 1 && (typeof first !== "object" || first === null)) {
+      checkNumber(w, undefined, "values[0]", first);
+    } else if (!buffer) {
+      if (!isArrayLike(first)) {
+        fail(
+          w,
+          undefined,
+          `values[0] must be a number, an array of ${need} numbers or an ArrayBuffer, got ${describeValue(first)}`,
+        );
+      }
+      if (first.length < need) fail(w, undefined, lengthProblem("values[0]", first.length, kind, need, true));
+      if (!ArrayBuffer.isView(first)) checkElements(w, undefined, "values[0]", first, 0, need);
+    }
+    if (n === 2 && !buffer && need !== 2) checkNumber(w, undefined, "values[1]", values[1]);
+  } else if (n !== 0) {
+    suspicious(w, undefined, `${n} arguments: a ${name} takes none, 1, 2 or ${need}, so these give the default`);
+  }
+}
+
+/** One development class over a production class: the same class, checked (see {@link checkedClasses}). */
+function checkedClass(exportName: string, production: AnyFunction, entry: ClassEntry): AnyFunction {
+  const known = classOf.get(production);
+  if (known !== undefined) return known;
+  const name = entry.name || exportName;
+  const need = LENGTHS[entry.kind] ?? 0;
+  const base = production as unknown as new (...values: unknown[]) => object;
+  const w: Wrapper = {
+    checked: production,
+    owners: [{ self: undefined, title: `new ${name}(...values)`, keys: [], classes: true }],
+  };
+  const Development = class extends base {
+    constructor(...values: unknown[]) {
+      checkConstruct(w, entry.kind, need, values);
+      super(...values);
+    }
+  };
+  w.checked = Development as unknown as AnyFunction;
+  Object.defineProperty(Development, "name", { value: name });
+  const statics = production as unknown as Record<string, unknown>;
+  for (const [key, e] of Object.entries(entry.statics)) {
+    const fn = statics[key];
+    if (typeof fn !== "function") continue;
+    const title = `${name}.${ownName(statics, fn as AnyFunction, key)}(${e[0].map((p) => p[0]).join(", ")})`;
+    const checked = checkedOnce(fn as AnyFunction, e, {
+      self: Development,
+      title,
+      keys: [`${name}.${key}`],
+      classes: true,
+    });
+    Object.defineProperty(Development, key, { value: checked, writable: true, configurable: true });
+  }
+  const proto = production.prototype as Record<string, unknown>;
+  for (const [key, e] of Object.entries(entry.methods)) {
+    const fn = proto[key];
+    if (typeof fn !== "function") continue;
+    const title = `${name}#${key}(${e[0].map((p) => p[0]).join(", ")})`;
+    const { checked } = wrap(fn as AnyFunction, e, [
+      { self: undefined, title, keys: [`${name}#${key}`], classes: true },
+    ]);
+    Object.defineProperty(Development.prototype, key, { value: checked, writable: true, configurable: true });
+  }
+  for (const [key, e] of Object.entries(entry.setters)) {
+    const d = Object.getOwnPropertyDescriptor(proto, key);
+    if (d?.set === undefined) continue;
+    const param = e[0][0]?.[0] ?? "value";
+    const { checked } = wrap(d.set as AnyFunction, e, [
+      { self: undefined, title: `${name}#${key} = ${param}`, keys: [`${name}#${key}`], classes: true },
+    ]);
+    Object.defineProperty(Development.prototype, key, {
+      get: d.get,
+      set: checked as (v: unknown) => void,
+      configurable: true,
+      enumerable: d.enumerable ?? false,
+    });
+  }
+  adoptable.set(production.prototype, Development.prototype);
+  prototypes.push([production.prototype, Development.prototype]);
+  classOf.set(production, Development as unknown as AnyFunction);
+  syncAccessors();
+  return Development as unknown as AnyFunction;
+}
+
+/**
+ * The development version of each class that a production module exports (gl-matrix 4's
+ * classes): a subclass whose constructor, static methods, instance methods and setters
+ * check their arguments by the table, under the same rule as the functions, and that
+ * otherwise is the production class (the same bits, `this` returned, species, statics
+ * such as BYTE_LENGTH inherited). Instances the production statics create (`Mat4.create()`)
+ * get the development prototype. An alias (`mat4` for `Mat4`) gets the same class.
+ * @param production the production module
+ * @param table each class export's entry, by export name
+ * @param domains the domain checks of src/development/domain/*.ts (registered once each)
+ * @returns the development classes, by export name
+ */
+export function checkedClasses(
+  production: Record<string, unknown>,
+  table: Record<string, ClassEntry>,
+  domains: readonly DomainChecks[] = [],
+): Record<string, AnyFunction> {
+  for (const d of domains) registerDomainChecks(d);
+  const out: Record<string, AnyFunction> = {};
+  for (const [name, entry] of Object.entries(table)) {
+    const cls = production[name];
+    if (typeof cls !== "function") throw new Error(`glmx development build: class ${name} is not a function`);
+    out[name] = checkedClass(name, cls as AnyFunction, entry);
   }
   return out;
 }
