@@ -1,9 +1,10 @@
 /**
  * The development build (dist/…/development/, docs/debugging.md), as built: its exports
- * mirror production's, with every function checked; the signature table covers every
- * export; each export rejects three bad calls by name; valid calls give the production
+ * mirror production's, with every function and class checked; the signature table covers
+ * every export; each export rejects three bad calls by name; valid calls give the production
  * bits on the oracle's inputs; NaN and ±Infinity results are reported once per call site,
- * at the right file:line.
+ * at the right file:line. test/development-rule.test.ts holds the rule (what throws, what
+ * warns, what passes) over every export and idiom; test/development-classes.test.ts the classes.
  */
 import { execFileSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
@@ -70,7 +71,8 @@ function everyExport() {
       name,
       entry,
       prod: production[m]![name] as AnyFunction,
-      dev: development[m]![name] as AnyFunction,
+      // called through its namespace, as users call it (reports name the namespace called through)
+      dev: ((...args: unknown[]) => (development[m] as Record<string, AnyFunction>)[name]!(...args)) as AnyFunction,
     })),
   );
 }
@@ -84,9 +86,9 @@ function validArgument(kind: string, name = ""): unknown {
   if (name === "type") return Float32Array; // setMatrixArrayType
   const base = baseKind(kind);
   if (base in NEEDS) return new Float64Array(NEEDS[base]!).fill(0.5);
-  if (base === "numbers") return new Float64Array(9).fill(0.5);
+  if (base === "numbers" || base.startsWith("strided:")) return new Float64Array(9).fill(0.5);
   if (base === "f32") return new Float32Array(12).fill(0.5);
-  if (kind === "number" || kind === "number|null") return 1;
+  if (kind === "number" || kind === "number|null" || kind === "number|falsy") return 1;
   if (kind.startsWith("string:")) return kind.slice(7).split("|")[0];
   if (kind === "string") return "xyz";
   if (kind === "function") return () => undefined;
@@ -144,6 +146,10 @@ describe("development build: exports and signature table", () => {
           );
         } else if (typeof value === "object" && value !== null && Object.getPrototypeOf(value) === null) {
           expect(typeof devValue, `${m}.${name} is a namespace`).toBe("object"); // module namespaces
+        } else if (typeof value === "function" && /^class\b/.test(Function.prototype.toString.call(value))) {
+          // a class: its checked subclass (test/development-classes.test.ts)
+          expect(Object.getPrototypeOf(devValue), `${m}.${name} extends the production class`).toBe(value);
+          expect((devValue as AnyFunction).name).toBe(value.name.replace(/^_/, ""));
         } else {
           expect(devValue, `${m}.${name} passes through`).toBe(value);
         }
@@ -152,18 +158,24 @@ describe("development build: exports and signature table", () => {
     expect(functions).toBeGreaterThan(390);
   });
 
-  it("has a table entry for every function the production modules export (a new export without one fails)", () => {
+  it("has a table entry for every function and class the production modules export (a new export without one fails)", () => {
+    const classTable: Record<string, Record<string, unknown>> = JSON.parse(
+      readFileSync(join(dist, "esm/development/classes.json"), "utf8"),
+    );
     const missing: string[] = [];
-    const classes: string[] = [];
+    let classes = 0;
     for (const m of Object.keys(production)) {
       for (const [name, value] of Object.entries(production[m]!)) {
         if (typeof value !== "function" || name in (table[m] ?? {})) continue;
-        // classes pass through unchecked (docs/debugging.md)
-        if (/^class\b/.test(Function.prototype.toString.call(value))) classes.push(`${m}.${name}`);
-        else missing.push(`${m}.${name}`);
+        if (/^class\b/.test(Function.prototype.toString.call(value))) {
+          classes++;
+          // the class's entry, under its own name or the class it aliases (mat4 → Mat4)
+          const own = Object.values(classTable[m] ?? {}).some((e) => (e as { name: string }).name === value.name.replace(/^_/, ""));
+          if (!own) missing.push(`${m}.${name}`);
+        } else missing.push(`${m}.${name}`);
       }
     }
-    if (classes.length > 0) console.log(`development build: classes not checked: ${classes.join(", ")}`);
+    expect(classes).toBeGreaterThanOrEqual(36); // 9 classes, capitalized and lowercase, f32 and f64
     // the two values that are functions but not glmx's: the array constructor and Math.random
     expect(missing).toEqual(["common.ARRAY_TYPE", "common.RANDOM"]);
   });
@@ -183,7 +195,7 @@ describe("development build: exports and signature table", () => {
     const byProd = new Map<unknown, unknown>();
     let shared = 0;
     for (const [ns, mod] of Object.entries(prodRoot)) {
-      // The namespaces of functions; the classes (Mat4, …) pass through unchecked (docs/debugging.md).
+      // The namespaces of functions (the classes: test/development-classes.test.ts).
       if (/^[A-Z]/.test(ns)) continue;
       for (const [name, fn] of Object.entries(mod)) {
         if (typeof fn !== "function") continue;
@@ -229,7 +241,7 @@ describe("development build: three bad calls for every export", () => {
     expect(message).toContain(`at ${THIS_FILE}:`);
   }
 
-  it("throws a TypeError naming function and parameter for a too-short array, a missing argument, a string for a number", () => {
+  it("throws a TypeError naming function and parameter for a too-short array, a missing argument, a non-numeric string for a number", () => {
     options.glmxDevelopment = { nonFinite: "silent" };
     const applied = { short: 0, missing: 0, string: 0 };
     const none: string[] = [];
@@ -257,7 +269,7 @@ describe("development build: three bad calls for every export", () => {
         applied.string++;
         const bad = args.slice();
         const at = numeric >= 0 ? numeric : element;
-        bad[at] = numeric >= 0 ? "1" : ["1", ...Array.from(args[at] as Float64Array).slice(1)];
+        bad[at] = numeric >= 0 ? "one" : ["one", ...Array.from(args[at] as Float64Array).slice(1)];
         const expected = numeric >= 0 ? `${params[at]![0]} must be a number` : `${params[at]![0]}[0] must be a number`;
         expectNamed(() => dev(...bad), prod, m, name, expected);
       }
@@ -274,8 +286,8 @@ describe("development build: three bad calls for every export", () => {
 
   it("names a plain array holding a non-number, and a non-array, by element", () => {
     const vec3 = (development.index as Record<string, Module>).vec3 as Record<string, AnyFunction>;
-    expect(() => vec3.add!(vec3.create!(), [1, 2, "3"], [1, 2, 3])).toThrow(
-      /^glmx: vec3\.add\(out, a, b\): a\[2\] must be a number, got the string "3", at test\/development\.test\.ts:\d+$/,
+    expect(() => vec3.add!(vec3.create!(), [1, 2, "three"], [1, 2, 3])).toThrow(
+      /^glmx: vec3\.add\(out, a, b\): a\[2\] must be a number, got the string "three", at test\/development\.test\.ts:\d+$/,
     );
     expect(() => vec3.add!(vec3.create!(), { 0: 1 }, [1, 2, 3])).toThrow(/a must be an array or typed array of 3/);
   });
@@ -306,8 +318,8 @@ describe("development build: three bad calls for every export", () => {
     expect(Array.from(viaDev as Float32Array)).toEqual(Array.from(viaProd as Float32Array));
     expect(devVec3.length!(eye)).toBe(prodVec3.length!(eye));
     const holdingString = new Collection(3, [1, 2, 3]);
-    (holdingString as unknown as unknown[])[1] = "2";
-    expect(() => devVec3.length!(holdingString)).toThrow(/a\[1\] must be a number, got the string "2"/);
+    (holdingString as unknown as unknown[])[1] = "two";
+    expect(() => devVec3.length!(holdingString)).toThrow(/a\[1\] must be a number, got the string "two"/);
   });
 });
 

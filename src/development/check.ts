@@ -691,7 +691,11 @@ function adopt(result: unknown): void {
 /** Wraps one production function (or method, as `this` passes through) in the checks of its entry. */
 function wrap(production: AnyFunction, entry: Entry, owners: Owner[]): Wrapper {
   const params = entry[0].map(parse);
-  const required = params.filter((p) => !p.optional && !p.falsy && p.type !== "any").length;
+  // the arguments a call needs: up to the last required parameter (forEach's fn is its fifth)
+  let required = 0;
+  params.forEach((p, i) => {
+    if (!p.optional && p.type !== "any") required = i + 1;
+  });
   const reportNull = entry[1] === 1;
   const syncs = production.name === "EnableSwizzles";
   const w: Wrapper = { checked: production, owners };
