@@ -91,6 +91,8 @@ function kindOf(param, where) {
     if (s && s.flags & ts.SymbolFlags.TypeParameter) {
       const constraint = s.declarations[0].constraint;
       if (constraint === undefined) return "any";
+      // `TD extends ReadonlyMat2` (mat2.LDU's D): neither read nor written, handed back as given
+      if (ts.isTypeReferenceNode(constraint) && /^Readonly[A-Z]/.test(constraint.typeName.getText())) return "any";
       node = constraint;
       generic = true;
     }

@@ -1,26 +1,23 @@
 /**
  * The development build (dist/…/development/, docs/debugging.md), as built: its exports
  * mirror production's, with every function and class checked; the signature table covers
- * every export; each export rejects three bad calls by name; valid calls give the production
- * bits on the oracle's inputs; NaN and ±Infinity results are reported once per call site,
- * at the right file:line. test/development-rule.test.ts holds the rule (what throws, what
- * warns, what passes) over every export and idiom; test/development-classes.test.ts the classes.
+ * every export; each export rejects three bad calls by name; NaN and ±Infinity results are
+ * reported once per call site, at the right file:line. test/development-rule.test.ts holds
+ * the rule (what throws, what warns, what passes) and runs the oracle's inputs and every
+ * out idiom through both builds; test/development-classes.test.ts checks the classes.
  */
 import { execFileSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import vm from "node:vm";
-import fc from "fast-check";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
-import { ARRAY_SIZES, argumentsFor, type Kind, MODES } from "./harness/kinds.js";
-import { type AnyFunction, type Container, runCase } from "./harness/oracle.js";
+import { ARRAY_SIZES } from "./harness/kinds.js";
+import type { AnyFunction } from "./harness/oracle.js";
 
 const repo = fileURLToPath(new URL("..", import.meta.url));
 const dist = join(repo, "dist");
 const THIS_FILE = "test/development.test.ts";
-/** Oracle cases per export and mode (GLMX_RUNS overrides). */
-const RUNS = Number(process.env.GLMX_RUNS ?? 25);
 
 /** One parameter of the table: name, kind, 1 if optional (see src/development/check.ts). */
 type Param = [string, string, 1?];
@@ -170,7 +167,9 @@ describe("development build: exports and signature table", () => {
         if (/^class\b/.test(Function.prototype.toString.call(value))) {
           classes++;
           // the class's entry, under its own name or the class it aliases (mat4 → Mat4)
-          const own = Object.values(classTable[m] ?? {}).some((e) => (e as { name: string }).name === value.name.replace(/^_/, ""));
+          const own = Object.values(classTable[m] ?? {}).some(
+            (e) => (e as { name: string }).name === value.name.replace(/^_/, ""),
+          );
           if (!own) missing.push(`${m}.${name}`);
         } else missing.push(`${m}.${name}`);
       }
@@ -321,73 +320,6 @@ describe("development build: three bad calls for every export", () => {
     (holdingString as unknown as unknown[])[1] = "two";
     expect(() => devVec3.length!(holdingString)).toThrow(/a\[1\] must be a number, got the string "two"/);
   });
-});
-
-describe("development build: valid calls give the production bits", () => {
-  /** The oracle's kind for a table kind, or undefined where the oracle has none. */
-  function oracleKind(kind: string): Kind | undefined {
-    if (baseKind(kind) in NEEDS) return kind as Kind;
-    if (kind === "number") return "number";
-    if (kind === "number|null") return "positive";
-    if (kind === "string:xyz|xzy|yxz|yzx|zxy|zyx") return "order";
-    return undefined;
-  }
-  const containers: Container[] = ["Float32Array", "Float64Array", "Array"];
-
-  for (const m of Object.keys(table).filter((m) => Object.keys(table[m]!).length > 0)) {
-    it(`${m}: the oracle's inputs through the development and the production function`, () => {
-      options.glmxDevelopment = { nonFinite: "silent" };
-      let cases = 0;
-      const other: string[] = [];
-      for (const [name, entry] of Object.entries(table[m]!)) {
-        const prod = production[m]![name] as AnyFunction;
-        const dev = development[m]![name] as AnyFunction;
-        const kinds = entry[0].map((p) => oracleKind(p[1]));
-        if (name === "random" || kinds.includes(undefined)) {
-          other.push(name);
-          continue;
-        }
-        const sig = { args: kinds as Kind[] };
-        // out aliasing each input of its length, as the oracle runs it
-        const aliases: Array<[number, number] | undefined> = [undefined];
-        sig.args.forEach((o, oi) => {
-          if (!o.startsWith("out:")) return;
-          sig.args.forEach((k, ki) => {
-            if (!k.startsWith("out:") && NEEDS[k] !== undefined && NEEDS[k] === NEEDS[baseKind(o)])
-              aliases.push([oi, ki]);
-          });
-        });
-        for (const mode of MODES) {
-          fc.assert(
-            fc.property(argumentsFor(sig.args, mode), (values) => {
-              for (const container of containers) {
-                for (const alias of aliases) {
-                  expect(runCase(dev, prod, sig, values, container, alias), `${m}.${name}`).toBe("identical");
-                  cases++;
-                }
-              }
-            }),
-            { numRuns: RUNS },
-          );
-        }
-      }
-      expect(cases).toBeGreaterThan(0);
-      // the rest (forEach, batch, perspectiveFromFieldOfView, random, setMatrixArrayType, …): the same call on copies
-      for (const name of other) {
-        if (name === "random" || name === "setMatrixArrayType" || name === "setBackend") continue;
-        const entry = table[m]![name]!;
-        const args = () => entry[0].map((p) => validArgument(p[1], p[0]));
-        const a = args();
-        const b = args();
-        const ours = (development[m]![name] as AnyFunction)(...a);
-        const theirs = (production[m]![name] as AnyFunction)(...b);
-        expect(JSON.stringify(Array.from(a, (x) => (ArrayBuffer.isView(x) ? Array.from(x as Float32Array) : x)))).toBe(
-          JSON.stringify(Array.from(b, (x) => (ArrayBuffer.isView(x) ? Array.from(x as Float32Array) : x))),
-        );
-        expect(typeof ours).toBe(typeof theirs);
-      }
-    });
-  }
 });
 
 describe("development build: NaN and Infinity results", () => {
