@@ -843,7 +843,7 @@ function checkConstruct(w: Wrapper, kind: string, need: number, values: readonly
   const first = values[0];
   const buffer =
     first instanceof ArrayBuffer || (typeof SharedArrayBuffer === "function" && first instanceof SharedArrayBuffer);
-  if (n === need || (n === 2 && need === 2 && typeof first !== "object")) {
+  if (n === need && (need !== 2 || typeof first !== "object")) {
     for (let i = 0; i < n; i++) checkNumber(w, undefined, `values[${i}]`, values[i]);
   } else if (n === 1 || n === 2) {
     if (n === 1 && (typeof first !== "object" || first === null)) {
