@@ -192,13 +192,17 @@ describe("Vite", () => {
   });
 });
 
-/** webpack in the given mode, as a CommonJS library for Node; the bundle's code. */
-function withWebpack(mode: "development" | "production"): Promise<string> {
-  const outDir = join(app, `dist-webpack-${mode}`);
+/** webpack's devtools: its development default ("eval"), and those that give a source map. */
+type Devtool = "eval" | "eval-source-map" | "source-map" | "cheap-module-source-map";
+
+/** webpack in the given mode (and devtool), as a CommonJS library for Node; the bundle's code. */
+function withWebpack(mode: "development" | "production", devtool?: Devtool): Promise<string> {
+  const outDir = join(app, `dist-webpack-${mode}${devtool ? `-${devtool}` : ""}`);
   return new Promise((resolve, reject) => {
     webpack(
       {
         mode,
+        ...(devtool ? { devtool } : {}),
         context: app,
         entry: "./src/scene.js",
         target: "node",
@@ -215,6 +219,14 @@ function withWebpack(mode: "development" | "production"): Promise<string> {
 const runBundle = (mode: string) =>
   (createRequire(import.meta.url)(join(app, `dist-webpack-${mode}`, "main.cjs")) as { run(): string }).run();
 
+/** The bundle's result in a fresh Node, with `node --enable-source-maps` if `maps`. */
+const runBundleInNode = (folder: string, maps: boolean) =>
+  execFileSync(
+    process.execPath,
+    [...(maps ? ["--enable-source-maps"] : []), "-e", `console.log(require("./${folder}/main.cjs").run())`],
+    { cwd: app, encoding: "utf8" },
+  ).trim();
+
 describe("webpack", () => {
   it("development mode: the development build, whose TypeError names src/scene.js (the line of webpack's rewritten module)", async () => {
     const code = await withWebpack("development");
@@ -226,6 +238,62 @@ describe("webpack", () => {
     const [, line] = /^(?:.*), at src\/scene\.js:(\d+)$/.exec(result) ?? [];
     expect(result.replace(/:\d+$/, `:${SCENE_LINE}`)).toBe(EXPECTED("src/scene.js"));
     expect(Number(line)).toBeGreaterThanOrEqual(SCENE_LINE);
+  });
+
+  it("development mode: with a source-mapped devtool, Node (--enable-source-maps) names the caller's own line", async () => {
+    const lines: string[] = [];
+    for (const devtool of ["eval-source-map", "source-map", "cheap-module-source-map"] as const) {
+      await withWebpack("development", devtool);
+      const result = runBundleInNode(`dist-webpack-development-${devtool}`, true);
+      lines.push(`${devtool}: ${result.replace(/^.*, at /, "")}`);
+      expect(result, devtool).toBe(EXPECTED("src/scene.js"));
+    }
+    // the default "eval" has no source map: the line of webpack's rewritten module, maps or not
+    await withWebpack("development", "eval");
+    const evalLine = runBundleInNode("dist-webpack-development-eval", true);
+    lines.push(`eval: ${evalLine.replace(/^.*, at /, "")}`);
+    expect(evalLine).not.toBe(EXPECTED("src/scene.js"));
+    console.log(`webpack development, node --enable-source-maps: ${lines.join("; ")}`);
+  });
+
+  it("development mode, devtool source-map, in Chromium: glmx maps the bundle's line through webpack's source map", async () => {
+    const outDir = join(app, "dist-webpack-web");
+    writeFileSync(
+      join(app, "src/page.js"),
+      `import { run } from "./scene.js";\ndocument.body.dataset.result = run();\n`,
+    );
+    await new Promise<void>((resolve, reject) => {
+      webpack(
+        {
+          mode: "development",
+          devtool: "source-map",
+          context: app,
+          entry: "./src/page.js",
+          target: "web",
+          output: { path: outDir, filename: "main.js" },
+        },
+        (error, stats) =>
+          error || stats?.hasErrors() ? reject(error ?? new Error(stats?.toString("errors-only"))) : resolve(),
+      );
+    });
+    writeFileSync(
+      join(outDir, "index.html"),
+      `<!doctype html><html><body><script src="main.js"></script></body></html>`,
+    );
+    const server = await preview({
+      root: app,
+      configFile: false,
+      logLevel: "silent",
+      build: { outDir },
+      preview: { host: "127.0.0.1", port: 0, strictPort: false },
+    });
+    try {
+      const result = await pageResult(server.resolvedUrls!.local[0]!);
+      console.log(`webpack development, devtool source-map (Chromium): ${result}`);
+      expect(result).toBe(EXPECTED("src/scene.js"));
+    } finally {
+      await server.close();
+    }
   });
 
   it("production mode: the production build, without any check code", async () => {

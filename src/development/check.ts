@@ -184,15 +184,22 @@ function frameLocation(line: string): { file: string; line: number; column: numb
   return m ? { file: m[1] as string, line: Number(m[2]), column: Number(m[3]) } : undefined;
 }
 
-/** A frame of glmx itself: this file, the dist/ folder around it, or an installed glmx. */
-function insideGlmx(file: string): boolean {
+/** The folder of glmx's dist/ as this module's file names it, or undefined where a bundler put this module into a bundle. */
+let distFolder: string | undefined;
+
+/**
+ * A frame of glmx itself: this file, the dist/ folder around it, or an installed glmx.
+ * `below`: the stack starts below the checked function (V8), so this file's frames there
+ * are the caller's where a bundle holds this module and the caller's code in one file.
+ */
+function insideGlmx(file: string, below: boolean): boolean {
   if (ownFile === undefined) {
     const first = (new Error().stack ?? "").split("\n").find((l) => frameLocation(l) !== undefined);
     ownFile = first ? frameLocation(first)?.file : "";
+    distFolder = /^(.*[\\/])development[\\/]check\.js(\?.*)?$/.exec(ownFile ?? "")?.[1];
   }
-  if (file === ownFile) return true;
-  const dist = /^(.*[\\/])development[\\/]check\.js$/.exec(ownFile ?? "");
-  if (dist && file.startsWith(dist[1] as string)) return true;
+  if (file === ownFile) return !below || distFolder !== undefined;
+  if (distFolder !== undefined && file.startsWith(distFolder)) return true;
   return /[\\/]node_modules[\\/]glmx[\\/]|[\\/]glmx[\\/]dist[\\/]/.test(file);
 }
 
@@ -207,19 +214,25 @@ function shorten(file: string): string {
   return f;
 }
 
-// --- source maps: a browser's stack names the line of the code it runs, and a dev server
-// such as Vite's serves TypeScript compiled, its lines moved (types and blank lines gone) ---
+// --- source maps: a browser's stack names the line of the code it runs: a dev server such
+// as Vite's serves TypeScript compiled, its lines moved (types and blank lines gone), and a
+// bundle (webpack's "source-map" devtools) holds many modules in one file ---
 
-/** Each served file's decoded mappings (by generated line: [column, original line] pairs), or null. */
-const mappingsOf = new Map<string, Array<Array<[number, number]>> | null>();
+/** One source map: by generated line, [generated column, source index, original line] segments; its sources, resolved. */
+interface SourceMap {
+  lines: Array<Array<[number, number, number]>>;
+  sources: string[];
+}
+/** Each served file's source map, or null where it has none (fetched once per file). */
+const mapOf = new Map<string, SourceMap | null>();
 const BASE64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
-/** The source map's `mappings` (base64 VLQ), as generated column → original line, per generated line. */
-function decodeMappings(mappings: string): Array<Array<[number, number]>> {
-  const lines: Array<Array<[number, number]>> = [];
+/** The source map's `mappings` (base64 VLQ), as [generated column, source, original line] per generated line. */
+function decodeMappings(mappings: string): Array<Array<[number, number, number]>> {
+  const lines: Array<Array<[number, number, number]>> = [];
   const fields = [0, 0, 0, 0, 0]; // column, source, original line, original column, name
   for (const lineText of mappings.split(";")) {
-    const segments: Array<[number, number]> = [];
+    const segments: Array<[number, number, number]> = [];
     fields[0] = 0; // the generated column restarts on each line; the other fields run on
     for (const segment of lineText.split(",")) {
       if (segment === "") continue;
@@ -238,42 +251,65 @@ function decodeMappings(mappings: string): Array<Array<[number, number]>> {
         value = 0;
         shift = 0;
       }
-      if (field >= 4) segments.push([fields[0] as number, fields[2] as number]);
+      if (field >= 4) segments.push([fields[0] as number, fields[1] as number, fields[2] as number]);
     }
     lines.push(segments);
   }
   return lines;
 }
 
-/**
- * The original line of a position in an http(s) module whose source map is inline (a data:
- * URL, as Vite's dev server serves every transformed module), fetched once per module by a
- * synchronous request; undefined elsewhere (Node maps stacks itself where asked to).
- */
-function originalLine(file: string, line: number, column: number): number | undefined {
-  if (!/^https?:/.test(file) || typeof XMLHttpRequest !== "function") return undefined;
-  let mappings = mappingsOf.get(file);
-  if (mappings === undefined) {
-    mappings = null;
+/** A synchronous GET (the report is synchronous); undefined where it fails. */
+function fetchText(url: string): string | undefined {
+  const request = new XMLHttpRequest();
+  request.open("GET", url, false);
+  request.send();
+  return request.status >= 200 && request.status < 300 ? request.responseText : undefined;
+}
+
+/** The source map of a served file: inline (a data: URL, as Vite serves modules) or beside it (`main.js.map`). */
+function loadMap(file: string): SourceMap | null {
+  const text = fetchText(file);
+  const url = text && /\/\/[#@] sourceMappingURL=(\S+)\s*$/.exec(text)?.[1];
+  if (!url) return null;
+  const inline = /^data:application\/json;(?:charset=utf-8;)?base64,([A-Za-z0-9+/=]+)$/.exec(url);
+  const mapUrl = inline ? file : new URL(url, file).href;
+  const json = inline ? atob(inline[1] as string) : fetchText(mapUrl);
+  if (json === undefined) return null;
+  const map = JSON.parse(json) as { mappings: string; sources?: string[]; sourceRoot?: string };
+  const sources = (map.sources ?? []).map((s) => {
+    if (/^[a-z][\w+.-]*:/i.test(s)) return s; // webpack://app/./src/scene.js
     try {
-      const request = new XMLHttpRequest();
-      request.open("GET", file, false);
-      request.send();
-      const inline =
-        /\/\/# sourceMappingURL=data:application\/json;(?:charset=utf-8;)?base64,([A-Za-z0-9+/=]+)\s*$/.exec(
-          request.responseText,
-        );
-      if (inline) mappings = decodeMappings(JSON.parse(atob(inline[1] as string)).mappings);
+      return new URL((map.sourceRoot ?? "") + s, mapUrl).href;
+    } catch {
+      return s;
+    }
+  });
+  return { lines: decodeMappings(map.mappings), sources };
+}
+
+/**
+ * The original position of a position in an http(s) file with a source map, fetched once
+ * per file by a synchronous request: the line, and the source file where the map has more
+ * than one (a bundle); undefined elsewhere (Node maps stacks itself where asked to:
+ * `--enable-source-maps`).
+ */
+function originalPosition(file: string, line: number, column: number): { file?: string; line: number } | undefined {
+  if (!/^https?:/.test(file) || typeof XMLHttpRequest !== "function") return undefined;
+  let map = mapOf.get(file);
+  if (map === undefined) {
+    map = null;
+    try {
+      map = loadMap(file);
     } catch {
       // no map: the served line stands
     }
-    mappingsOf.set(file, mappings);
+    mapOf.set(file, map);
   }
-  const segments = mappings?.[line - 1];
-  if (!segments || segments.length === 0) return undefined;
-  let best = segments[0] as [number, number];
+  const segments = map?.lines[line - 1];
+  if (!map || !segments || segments.length === 0) return undefined;
+  let best = segments[0] as [number, number, number];
   for (const segment of segments) if (segment[0] <= column - 1) best = segment;
-  return best[1] + 1;
+  return { file: map.sources.length > 1 ? map.sources[best[1]] : undefined, line: best[2] + 1 };
 }
 
 /** V8's extensions of Error (Chrome, Node, Deno); other engines lack them. */
@@ -293,14 +329,17 @@ function callSite(fn: AnyFunction): string | undefined {
   const limit = V8Error.stackTraceLimit;
   try {
     V8Error.stackTraceLimit = 50;
-    if (typeof V8Error.captureStackTrace === "function") V8Error.captureStackTrace(holder, fn);
+    const below = typeof V8Error.captureStackTrace === "function";
+    if (below) V8Error.captureStackTrace?.(holder, fn);
     else holder.stack = new Error().stack;
     // read here, inside try: a user's prepareStackTrace runs now, and may throw
     const stack = String(holder.stack ?? "");
     for (const line of stack.split("\n")) {
       const at = frameLocation(line);
-      if (at && !insideGlmx(at.file))
-        return `${shorten(at.file)}:${originalLine(at.file, at.line, at.column) ?? at.line}`;
+      if (at && !insideGlmx(at.file, below)) {
+        const original = originalPosition(at.file, at.line, at.column);
+        return `${shorten(original?.file ?? at.file)}:${original?.line ?? at.line}`;
+      }
     }
     return undefined;
   } catch {
