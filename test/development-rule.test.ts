@@ -172,6 +172,32 @@ function oracleKind(kind: string): Kind | undefined {
 
 const totals = { oracle: new Tally(), idioms: new Tally(), issue: new Tally() };
 
+/** A fixed valid argument of a table kind (for the exports the oracle has no kinds for). */
+function fixedArgument(kind: string, name: string): unknown {
+  const base = baseKind(kind);
+  const fill = (a: Float32Array | Float64Array) => a.map((_, i) => 0.5 + 0.25 * i - 0.0625 * i * i);
+  if (base in NEEDS) return fill(new Float64Array(NEEDS[base]!));
+  if (base === "numbers" || base.startsWith("strided:")) return fill(new Float64Array(12));
+  if (base === "f32") return fill(new Float32Array(48));
+  if (kind === "number|falsy") return 0;
+  if (kind === "number" || kind === "number|null") return name === "count" ? 2 : 1;
+  if (kind.startsWith("string:")) return kind.slice(7).split("|")[0];
+  if (kind === "function") return (out: number[], a: number[]) => out.fill(a[0]! * 2, 0, 1);
+  if (kind.startsWith("object:"))
+    return Object.fromEntries(
+      kind
+        .slice(7)
+        .split(",")
+        .map((f) => [f, 30]),
+    );
+  if (kind === "object") return {};
+  if (kind.startsWith("typed:")) {
+    const type = kind.slice(6).split("|")[0]!;
+    return new (globalThis as unknown as Record<string, new (n: number) => unknown>)[type]!(4);
+  }
+  return undefined;
+}
+
 describe("the rule over every export: the oracle's inputs through both builds", () => {
   const skipped: string[] = [];
   for (const m of Object.keys(table).filter((m) => Object.keys(table[m]!).length > 0)) {
@@ -217,17 +243,37 @@ describe("the rule over every export: the oracle's inputs through both builds", 
     });
   }
 
+  it("runs the exports the oracle has no kinds for on fixed valid arguments, with the same outcome", () => {
+    quiet();
+    let calls = 0;
+    for (const n of skipped) {
+      const [m, name] = [n.slice(0, n.lastIndexOf(".")), n.slice(n.lastIndexOf(".") + 1)];
+      if (/^(random|setMatrixArrayType|setBackend)$/.test(name)) continue; // Math.random; global state
+      const entry = table[m]![name]!;
+      const make = () => entry[0].map(([pname, kind]) => fixedArgument(kind, pname));
+      totals.oracle.compare(
+        n,
+        run(production[m]![name] as AnyFunction, production[m], make()),
+        run(development[m]![name] as AnyFunction, development[m], make()),
+      );
+      calls++;
+    }
+    expect(calls).toBeGreaterThan(40);
+  });
+
   it("covers every export but those whose parameters the oracle has no kinds for (run by the idioms and the named tests)", () => {
     // forEach (a callback), batch (Float32Array buffers), the Euler sequences, random, the
-    // array-type setter, perspectiveFromFieldOfView: the idiom calls and the tests below run them
+    // array-type setter, perspectiveFromFieldOfView, mat2.LDU (its D passes unchecked, as "any"):
+    // the idiom calls and the tests below run them
     const unexpected = skipped.filter(
       (n) =>
         !n.startsWith("batch.") &&
-        !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|\w*Euler\w*|\w*Padded\w*|EnableSwizzles)$/.test(
+        !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|\w*Euler\w*|\w*Padded\w*|EnableSwizzles|LDU)$/.test(
           n,
         ),
     );
     expect(unexpected).toEqual([]);
+    expect(totals.oracle.calls).toBeGreaterThan(0); // run after the oracle's tests, not alone
     console.log(`oracle: no kinds for ${skipped.length} exports: ${skipped.join(", ")}`);
     console.log(`oracle through both builds: ${totals.oracle.summary()}`);
     expect(totals.oracle.devOnly).toEqual({}); // valid inputs, NaN and Infinity included: never a throw
