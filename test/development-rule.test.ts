@@ -100,7 +100,7 @@ const devThrow = (e: unknown): e is TypeError => e instanceof TypeError && e.mes
 const REASONS: Array<[string, RegExp]> = [
   ["typed-array out too short", /: a typed array cannot grow/],
   ["input array too short", / has \d+ elements(, a \w+ needs|: the vector at)/],
-  ["not an array", / must be (an array|a Float32Array)/],
+  ["not an array", / must be an array/],
   ["non-numeric element or value", / must be a number, got/],
   ["required argument missing", / is missing \(/],
 ];

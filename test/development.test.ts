@@ -415,8 +415,14 @@ describe("development build: the script-tag files", () => {
       { filename: "page.js" },
     );
     expect(page).toBe("glmx: mat4.multiply(out, a, b): b has 9 elements, a mat4 needs 16 (a mat3?), at page.js:1");
-    expect(() => glMatrix.batch!.transformPoints!(new Float32Array(3), [1, 2, 3], glMatrix.mat4!.create!())).toThrow(
-      /batch\.transformPoints\(out, points, m(, count)?\): points must be a Float32Array/,
+    // a plain array of points computes in production too; a non-number in it does not
+    expect(
+      Array.from(
+        glMatrix.batch!.transformPoints!(new Float32Array(3), [1, 2, 3], glMatrix.mat4!.create!()) as Float32Array,
+      ),
+    ).toEqual([1, 2, 3]);
+    expect(() => glMatrix.batch!.transformPoints!(new Float32Array(3), [1, 2, "z"], glMatrix.mat4!.create!())).toThrow(
+      /batch\.transformPoints\(out, points, m(, count)?\): points\[2\] must be a number, got the string "z"/,
     );
   });
 });

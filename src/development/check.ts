@@ -29,7 +29,8 @@
  *   … for one it writes; `"strided:3"` for forEach's array of vectors of 3 (the elements
  *   its stride, offset and count select are read and written); `"numbers"` / `"in:numbers"`
  *   for an array of numbers of any length written and read / only read; `"f32"` /
- *   `"out:f32"` for a Float32Array of any length (batch);
+ *   `"out:f32"` for a buffer declared Float32Array (batch), of any length: production reads
+ *   any array of numbers there, so any array passes (its elements checked if plain);
  * - `"typed:Uint8Array|Uint16Array"` for one of those typed arrays (any length);
  * - `"object:p,q"` for an object whose properties p, q are numbers, `"object"` for any
  *   object; `"boolean"`; `"rest:number"` for a rest parameter of numbers.
@@ -482,10 +483,9 @@ function checkNumber(w: Wrapper, self: unknown, name: string, x: unknown): void 
  */
 function checkArray(w: Wrapper, self: unknown, p: ParsedParam, x: unknown, scan: boolean): Found | undefined {
   const { name, need, kind } = p;
-  if (p.f32 ? !(x instanceof Float32Array) : !isArrayLike(x)) {
-    const what = p.f32
-      ? "a Float32Array"
-      : need > 0
+  if (!isArrayLike(x)) {
+    const what =
+      need > 0
         ? `an array or typed array of ${need} numbers (a ${classStyle(w, self) ? (CLASS_NAMES[kind] ?? kind) : kind})`
         : "an array";
     fail(w, self, `${name} must be ${what}, got ${describeValue(x)}`);
@@ -572,7 +572,6 @@ interface ParsedParam {
   nullable: boolean;
   /** number: null, undefined, false and 0 allowed (forEach's stride, offset, count) */
   falsy: boolean;
-  f32: boolean;
   /** string: the allowed values, if listed; typed: the typed-array names */
   choices: readonly string[] | undefined;
   fields: readonly string[];
@@ -589,7 +588,6 @@ function parse([name, kind, optional]: Param): ParsedParam {
     input: true,
     nullable: false,
     falsy: false,
-    f32: false,
     choices: undefined,
     fields: [],
   };
@@ -598,7 +596,6 @@ function parse([name, kind, optional]: Param): ParsedParam {
     p.type = "array";
     p.kind = base;
     p.need = LENGTHS[base] ?? 0;
-    p.f32 = base === "f32";
     p.out = kind.startsWith("out:") || kind === "numbers";
     p.input = !kind.startsWith("out:");
   } else if (kind.startsWith("strided:")) {

@@ -30,7 +30,7 @@ attempt("scale", () => Array.from(mat4.scale([], mat4.fromTranslation([], [1, 2,
 attempt("forEach", () => vec3.forEach([1, 2, 3, 4, 5, 6], null, null, null, (o, a) => vec3.scale(o, a, 2)));
 attempt("namespace", () => vec4.fromValues(1, 2, 3));
 attempt("shared", () => quat.fromValues(1, 2, 3));
-attempt("batch", () => batch.transformPoints(new Float32Array(3), [1, 2, 3], mat4.create()));
+attempt("batch", () => batch.transformPoints(new Float32Array(3), [1, 2, "z"], mat4.create()));
 attempt("nan", () => Array.from(mat4.perspective(mat4.create(), 0, 1, 0.1, 100)));
 attempt("keys", () => Object.keys(glMatrix).sort().map((ns) => ns + ": " + Object.keys(glMatrix[ns]).sort().join(",")));
 document.body.dataset.results = JSON.stringify(results);
@@ -114,7 +114,7 @@ describe("the script-tag development files in a page (Chromium)", () => {
       `TypeError: glmx: quat.fromValues(x, y, z, w): w is missing (3 arguments given, 4 needed), at page.js:${LINES.shared}`,
     );
     expect(dev.results.batch).toMatch(
-      /^TypeError: glmx: batch\.transformPoints\(out, points, m(, count)?\): points must be a Float32Array, got an array of 3, at page\.js:10$/,
+      /^TypeError: glmx: batch\.transformPoints\(out, points, m(, count)?\): points\[2\] must be a number, got the string "z", at page\.js:10$/,
     );
     expect(typeof prod.results.mistake).toBe("object"); // production computes on, unchecked
     // a NaN result: the production values, and one warning naming the page's line
