@@ -249,6 +249,21 @@ describe("development classes: every member, valid and invalid", () => {
     });
   }
 
+  it("reports a NaN or Infinity that an instance method writes into this, once per call site", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const { Mat4 } = development["classes/index"] as Record<
+      string,
+      new () => { perspectiveNO(...a: number[]): unknown }
+    >;
+    const m = new Mat4!();
+    expect(m.perspectiveNO(0, 1, 0.1, 100)).toBe(m);
+    expect(warn.mock.calls.map((c) => c[0])).toEqual([
+      expect.stringMatching(
+        /^glmx: Mat4#perspectiveNO\(fovy, aspect, near, far\): this\[0\] is Infinity from finite arguments, at test\/development-classes\.test\.ts:\d+$/,
+      ),
+    ]);
+  });
+
   it("the issue's example: Mat4#multiply with a Float32Array of 9", () => {
     const { Mat4 } = development["classes/index"] as Record<string, new () => { multiply(b: unknown): unknown }>;
     const call = () => new Mat4!().multiply(new Float32Array(9)); /* site-m */

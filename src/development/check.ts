@@ -756,6 +756,9 @@ function wrap(production: AnyFunction, entry: Entry, owners: Owner[]): Wrapper {
       const p = params[i] as ParsedParam;
       if (p.out && isArrayLike(args[i])) bad = scanResult(args[i] as ArrayLike<unknown>, p.need, p.name);
     }
+    // a class's instance method writes `this` (a typed array; a namespace object is none)
+    if (bad === undefined && ArrayBuffer.isView(this))
+      bad = scanResult(this as unknown as ArrayLike<unknown>, 0, "this");
     if (bad !== undefined) {
       const value = String(bad.value);
       report(
