@@ -376,7 +376,11 @@ writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.string
 const publicNames = new Set(
   [...modules].flatMap(([m, d]) => [
     ...Object.keys(d.functions).map((f) => `${nameOf(m)}.${f}`),
-    ...Object.values(d.classes).flatMap(() => []),
+    // a class's members as checkedClasses keys them: Mat4.multiply, Mat4#multiply (methods and setters)
+    ...Object.values(d.classes).flatMap((c) => [
+      ...Object.keys(c.statics).map((k) => `${c.name}.${k}`),
+      ...[...Object.keys(c.methods), ...Object.keys(c.setters)].map((k) => `${c.name}#${k}`),
+    ]),
   ]),
 );
 for (const f of domainFiles) {
