@@ -401,15 +401,20 @@ const devRoot = join(dist, "esm", "development");
 const scriptTag = { bundle: true, format: "iife", target: "es2020", platform: "browser", logLevel: "warning" };
 const banner = `/*! ${pkg.name} ${pkg.version} development build | ${pkg.license} */`;
 const devEntries = scriptTagEntries(await scriptTagKeys(root, join(dist, "esm")), (module) => `./${module}.js`);
+// glMatrix.vec4 is an object of its own, not the module: reports name the namespace called through.
+const aliased = (entry) =>
+  `${entry}import { aliasNamespace } from "./check.js";\n${[...entry.matchAll(/^import \* as (\w+)_ from/gm)]
+    .map(([, ns]) => `aliasNamespace(glMatrix.${ns}, ${ns}_);`)
+    .join("\n")}\n`;
 await build({
   ...scriptTag,
-  stdin: { contents: devEntries.core, resolveDir: devRoot },
+  stdin: { contents: aliased(devEntries.core), resolveDir: devRoot },
   banner: { js: banner },
   outfile: join(dist, "glmx.development.js"),
 });
 await build({
   ...scriptTag,
-  stdin: { contents: devEntries.extensions, resolveDir: devRoot },
+  stdin: { contents: aliased(devEntries.extensions), resolveDir: devRoot },
   banner: {
     js: `${banner}\n"use strict";\n${requireCore("glmx-extensions.development.js", "the extensions", "glmx.development.js")}`,
   },

@@ -359,9 +359,18 @@ interface Wrapper {
   owners: Owner[];
 }
 
-/** The owner a call was made through: `this` is its namespace object or class (or the only owner). */
+/** Objects that hold a namespace's functions under another identity (the script-tag files' `glMatrix.vec4`), by the namespace they stand for. */
+const namespaceAliases = new WeakMap<object, object>();
+
+/** Calls made through `alias`, an object holding a namespace's checked functions, report as calls through `namespace`. */
+export function aliasNamespace(alias: object, namespace: object): void {
+  namespaceAliases.set(alias, namespace);
+}
+
+/** The owner a call was made through: `this` is its namespace object (or an alias of it) or class (or the only owner). */
 function ownerOf(owners: readonly Owner[], self: unknown): Owner | undefined {
-  for (const o of owners) if (o.self === self) return o;
+  const through = (typeof self === "object" && self !== null && namespaceAliases.get(self)) || self;
+  for (const o of owners) if (o.self === through) return o;
   return owners.length === 1 ? owners[0] : undefined;
 }
 

@@ -1,8 +1,9 @@
 /**
- * The script-tag development files (dist/glmx.development.js, dist/glmx-batch.development.js,
+ * The script-tag development files (dist/glmx.development.js, glmx-extensions.development.js,
+ * glmx-batch.development.js,
  * docs/debugging.md) in a real page in the pinned headless Chromium, served from localhost
- * beside a page script: they define the same global `glMatrix` as glmx.min.js and
- * glmx-batch.min.js, compute the production bits, pass the `[]` out idiom and forEach's null
+ * beside a page script: they define the same global `glMatrix` as glmx.min.js,
+ * glmx-extensions.min.js and glmx-batch.min.js, compute the production bits, pass the `[]` out idiom and forEach's null
  * arguments silently, and report a mistake with the page's file:line and the namespace used.
  */
 import { execFileSync } from "node:child_process";
@@ -32,6 +33,7 @@ attempt("namespace", () => vec4.fromValues(1, 2, 3));
 attempt("shared", () => quat.fromValues(1, 2, 3));
 attempt("batch", () => batch.transformPoints(new Float32Array(3), [1, 2, "z"], mat4.create()));
 attempt("nan", () => Array.from(mat4.perspective(mat4.create(), 0, 1, 0.1, 100)));
+attempt("extension", () => Array.from(mat4.fromRotationAboutLine([], [0, 0, 0], [1, 0, 0], 1)));
 attempt("keys", () => Object.keys(glMatrix).sort().map((ns) => ns + ": " + Object.keys(glMatrix[ns]).sort().join(",")));
 document.body.dataset.results = JSON.stringify(results);
 `;
@@ -46,8 +48,8 @@ beforeAll(async () => {
     const url = new URL(request.url ?? "/", "http://localhost");
     const scripts =
       url.searchParams.get("build") === "production"
-        ? ["glmx.min.js", "glmx-batch.min.js"]
-        : ["glmx.development.js", "glmx-batch.development.js"];
+        ? ["glmx.min.js", "glmx-extensions.min.js", "glmx-batch.min.js"]
+        : ["glmx.development.js", "glmx-extensions.development.js", "glmx-batch.development.js"];
     if (url.pathname === "/") {
       response.writeHead(200, { "content-type": "text/html" });
       response.end(
@@ -100,7 +102,8 @@ describe("the script-tag development files in a page (Chromium)", () => {
     );
     expect(dev.results.keys).toEqual(prod.results.keys);
     // working code: the same results, silently
-    for (const name of ["idiom", "scale", "forEach"]) expect(dev.results[name], name).toEqual(prod.results[name]);
+    for (const name of ["idiom", "scale", "forEach", "extension"])
+      expect(dev.results[name], name).toEqual(prod.results[name]);
     expect(dev.results.idiom).toHaveLength(4);
     expect(dev.results.forEach).toEqual([2, 4, 6, 8, 10, 12]);
     // mistakes: named, with the namespace the page used, at the page's line
