@@ -455,7 +455,8 @@ function differentialCases(namespaces: Record<string, Record<string, unknown>>, 
                   .map((k) => [k, String(random() * 80)]),
               ),
             ];
-          expect(["number", "number|null"], `kind ${kind} of ${ns}.${fn}(${name})`).toContain(kind);
+          // "any": a parameter the function neither reads nor writes (mat2.LDU's D)
+          expect(["number", "number|null", "any"], `kind ${kind} of ${ns}.${fn}(${name})`).toContain(kind);
           return ["num", number()];
         });
         cases.push([ns, fn, args]);
