@@ -790,3 +790,4 @@ export function setAxes<T extends quat>(
 
 // Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
 export * from "./extensions/quat.js";
+export * from "./extensions/interpolation.js";

@@ -1,6 +1,7 @@
 import fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterEach, describe, expect, it, vi } from "vitest";
+import * as interpolation from "../src/extensions/interpolation.js";
 import * as quatExtensions from "../src/extensions/quat.js";
 import * as quat from "../src/quat.js";
 import * as vec4 from "../src/vec4.js";
@@ -83,7 +84,14 @@ const signatures: Signatures = {
 };
 
 writeSummaryAfterAll("quat");
-describeNamespace("quat", quat, gl.quat, signatures, ["random"], Object.keys(quatExtensions));
+describeNamespace(
+  "quat",
+  quat,
+  gl.quat,
+  signatures,
+  ["random"],
+  [...Object.keys(quatExtensions), ...Object.keys(interpolation)],
+);
 
 const glRandom = gl.glMatrix.RANDOM;
 const glm = gl.glMatrix as { RANDOM: () => number };
