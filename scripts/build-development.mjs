@@ -249,7 +249,10 @@ if (unchecked.length > 0) console.warn(`build-development: no check for ${unchec
 // (the global `glMatrix` with every root namespace but batch) and glmx-batch.development.js
 // (adds `glMatrix.batch`); unminified, so that stack frames read well.
 const devRoot = join(dist, "esm", "development");
-const rootNamespaces = Object.keys(modules.get("index")?.namespaces ?? {}).filter((n) => n !== "batch");
+// animation is not in the script-tag files either (scripts/build.mjs lists gl-matrix's namespaces)
+const rootNamespaces = Object.keys(modules.get("index")?.namespaces ?? {}).filter(
+  (n) => n !== "batch" && n !== "animation",
+);
 const scriptTag = { bundle: true, format: "iife", target: "es2020", platform: "browser", logLevel: "warning" };
 const banner = `/*! ${pkg.name} ${pkg.version} development build | ${pkg.license} */`;
 await build({

@@ -103,7 +103,7 @@ const isArrayType = (type) =>
 function outLength(type, ns) {
   if (type in LENGTH) return LENGTH[type];
   if (type in READONLY) return LENGTH[READONLY[type]];
-  if (type === "IndexedCollection") return 2 * LENGTH[ns];
+  if (type === "IndexedCollection") return 2 * (LENGTH[ns] ?? 6); // animation.sampleScalars: any length
   if (type === "Float32Array") return 12;
   throw new Error(`gen-type-tests: no length for out type ${type} (${ns})`);
 }
@@ -117,6 +117,8 @@ function input(p, ns) {
   if (p.type === "JointIndices") return "new Uint8Array(4)";
   if (p.type === "FieldOfView") return "FOV";
   if (p.type === "EulerSequence") return '"XYZ"';
+  if (p.type === "ArrayLike<number>") return "new Float32Array(12)"; // keyframe times and values
+  if (p.type === "Interpolation") return '"LINEAR"';
   if (p.type === "unknown" || p.type === "any" || p.type.startsWith("NonNullable<")) return "undefined";
   if (p.fn) return `${ns}.normalize`;
   throw new Error(`gen-type-tests: no argument for ${ns} parameter ${p.name}: ${p.type}`);
@@ -189,7 +191,9 @@ function use(declared, ns, params) {
   const copyNs = shape in LENGTH ? shape : ns;
   const copy =
     shape === "IndexedCollection"
-      ? `${ns}.forEach(${r}, 0, 0, 0, ${ns}.normalize, undefined)`
+      ? glmx.get(ns)?.has("forEach")
+        ? `${ns}.forEach(${r}, 0, 0, 0, ${ns}.normalize, undefined)`
+        : `Array.from(${r})` // animation.sampleScalars: an array of any length
       : shape === "Float32Array"
         ? `batch.transformPoints(${r}, ${r}, R_MAT4)`
         : `${copyNs}.copy(${r}, ${r})`;
@@ -293,7 +297,7 @@ function outTypesFile() {
     ...preamble("glmx").map((l) =>
       l.replace(
         "{ mat2, mat2d, mat3, mat4, quat, quat2, type ReadonlyMat2,",
-        "{ batch, mat2, mat2d, mat3, mat4, quat, quat2,",
+        "{ animation, batch, mat2, mat2d, mat3, mat4, quat, quat2,",
       ),
     ),
     "/** A user's subclass of Float32Array, told apart from Float32Array by its brand. */",
@@ -306,7 +310,9 @@ function outTypesFile() {
     for (const kept of KEPT) lines.push(...keptBlock(f, kept));
     if (f.glSig) continue;
     const outType = f.params.find((p) => p.generic).type;
-    const declared = `${glType(outType) ?? outType}${f.nullable ? " | null" : ""}`;
+    // an IndexedCollection out outside the vector namespaces (animation.sampleScalars) is declared as what it is
+    const shown = outType === "IndexedCollection" && !glmx.get(f.ns)?.has("forEach") ? "ArrayLike<number>" : outType;
+    const declared = `${glType(outType) ?? shown}${f.nullable ? " | null" : ""}`;
     for (const idiom of IDIOMS) {
       if (idiom[2](outType, 1, () => "v") === null) continue;
       lines.push(...block(f.ns, f.name, f.params, idiom, declared, f.count));

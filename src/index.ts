@@ -30,6 +30,7 @@ type vec2 = T.vec2;
 type vec3 = T.vec3;
 type vec4 = T.vec4;
 
+export * as animation from "./animation.js";
 // gl-matrix 4's classes, by their capitalized names only: the lowercase ones here are 3.x's
 // namespaces (glmx/classes has the lowercase aliases). Unused, they bundle to nothing.
 export { EnableSwizzles, Mat2, Mat2d, Mat3, Mat4, Quat, Quat2, Vec2, Vec3, Vec4 } from "./classes/index.js";

@@ -29,7 +29,7 @@ export function differenceOfProducts(a: number, b: number, c: number, d: number)
 }
 
 /** The rounding error `a·b − fl(a·b)`, exactly (Dekker). */
-function productError(a: number, b: number, p: number): number {
+export function productError(a: number, b: number, p: number): number {
   const sa = 134217729 * a;
   const ah = sa - (sa - a);
   const al = a - ah;

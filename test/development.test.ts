@@ -359,7 +359,8 @@ describe("development build: valid calls give the production bits", () => {
           );
         }
       }
-      expect(cases).toBeGreaterThan(0);
+      // every module with a function the oracle can feed ran it (glmx/animation has none: keyframe arrays)
+      if (other.length < Object.keys(table[m]!).length) expect(cases).toBeGreaterThan(0);
       // the rest (forEach, batch, perspectiveFromFieldOfView, random, setMatrixArrayType, …): the same call on copies
       for (const name of other) {
         if (name === "random" || name === "setMatrixArrayType" || name === "setBackend") continue;

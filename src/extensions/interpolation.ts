@@ -5,14 +5,8 @@
  * `acos`, which loses half the digits of small angles.
  * @module
  */
+import { slerpComponents } from "../animation/keyframes.js";
 import type { Out, quat, ReadonlyQuat } from "../types.js";
-
-/**
- * Below this angle (rad) the slerp weights `sin((1−t)θ)/sin θ` and `sin(tθ)/sin θ` equal
- * `1 − t` and `t` to within θ²/6 < 2^-56 relative (0.1 ulp), so they are taken as such:
- * the same value, no threshold jump, and no 0/0 at θ = 0.
- */
-const LINEAR_BELOW = 1e-8;
 
 /**
  * Spherical linear interpolation from `a` (t = 0) to `b` (t = 1) along the shorter arc,
@@ -45,76 +39,6 @@ const LINEAR_BELOW = 1e-8;
  * @group Animation
  */
 export function slerpAccurate<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Out<T, quat> {
-  const ax = a[0];
-  const ay = a[1];
-  const az = a[2];
-  const aw = a[3];
-  let bx = b[0];
-  let by = b[1];
-  let bz = b[2];
-  let bw = b[3];
-  let d = ax * bx + ay * by + az * bz + aw * bw;
-  if (d < 1e-12 && d > -1e-12) d = dotDoubled(ax, ay, az, aw, bx, by, bz, bw);
-  if (d < 0) {
-    d = -d;
-    bx = -bx;
-    by = -by;
-    bz = -bz;
-    bw = -bw;
-  }
-  const m0 = ax * by - ay * bx;
-  const m1 = ax * bz - az * bx;
-  const m2 = ax * bw - aw * bx;
-  const m3 = ay * bz - az * by;
-  const m4 = ay * bw - aw * by;
-  const m5 = az * bw - aw * bz;
-  const theta = Math.atan2(Math.sqrt(m0 * m0 + m1 * m1 + m2 * m2 + m3 * m3 + m4 * m4 + m5 * m5), d);
-  let s0: number;
-  let s1: number;
-  if (theta < LINEAR_BELOW) {
-    s0 = 1 - t;
-    s1 = t;
-  } else {
-    const sin = Math.sin(theta);
-    s0 = Math.sin((1 - t) * theta) / sin;
-    s1 = Math.sin(t * theta) / sin;
-  }
-  out[0] = s0 * ax + s1 * bx;
-  out[1] = s0 * ay + s1 * by;
-  out[2] = s0 * az + s1 * bz;
-  out[3] = s0 * aw + s1 * bw;
+  slerpComponents(out, 0, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], t);
   return out;
-}
-
-/** `a·b` in doubled precision (Ogita–Rump–Oishi Dot2: Dekker's two-product, compensated sum). */
-function dotDoubled(
-  ax: number,
-  ay: number,
-  az: number,
-  aw: number,
-  bx: number,
-  by: number,
-  bz: number,
-  bw: number,
-): number {
-  let s = 0;
-  let c = 0;
-  const terms = [ax, bx, ay, by, az, bz, aw, bw];
-  for (let i = 0; i < 8; i += 2) {
-    const x = terms[i] as number;
-    const y = terms[i + 1] as number;
-    const p = x * y;
-    const sx = 134217729 * x;
-    const xh = sx - (sx - x);
-    const xl = x - xh;
-    const sy = 134217729 * y;
-    const yh = sy - (sy - y);
-    const yl = y - yh;
-    const pe = xh * yh - p + xh * yl + xl * yh + xl * yl;
-    const sum = s + p;
-    const z = sum - s;
-    c += s - (sum - z) + (p - z) + pe;
-    s = sum;
-  }
-  return s + c;
 }

@@ -4,7 +4,7 @@
 // biome-ignore-all lint: generated code
 // biome-ignore-all format: generated code
 
-import { batch, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
+import { animation, batch, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
 
 /** Keeps every result used (noUnusedLocals). */
 declare function sink(...values: unknown[]): void;
@@ -25,6 +25,243 @@ class Vec extends Float32Array {
   readonly brand = "Vec";
 }
 
+/** animation.sampleVec3: out is a Float32Array, and so is the result. */
+export function animation_sampleVec3_keeps_f32(): void {
+  const r = animation.sampleVec3(new Float32Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** animation.sampleVec3: out is a Float64Array, and so is the result. */
+export function animation_sampleVec3_keeps_f64(): void {
+  const r = animation.sampleVec3(new Float64Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** animation.sampleVec3: out is a subclass of Float32Array, and so is the result. */
+export function animation_sampleVec3_keeps_subclass(): void {
+  const r = animation.sampleVec3(new Vec(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** animation.sampleVec3: out is []. */
+export function animation_sampleVec3_empty(): void {
+  const r = animation.sampleVec3([], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is an array literal. */
+export function animation_sampleVec3_literal(): void {
+  const r = animation.sampleVec3([0, 0, 0], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is new Array(n). */
+export function animation_sampleVec3_newArray(): void {
+  const r = animation.sampleVec3(new Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is a number[] variable. */
+export function animation_sampleVec3_numbers(): void {
+  const out0: number[] = [];
+  const r = animation.sampleVec3(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is an any[] variable. */
+export function animation_sampleVec3_anys(): void {
+  const out0: any[] = [];
+  const r = animation.sampleVec3(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is a Float32Array. */
+export function animation_sampleVec3_f32(): void {
+  const r = animation.sampleVec3(new Float32Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is a Float64Array. */
+export function animation_sampleVec3_f64(): void {
+  const r = animation.sampleVec3(new Float64Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is gl-matrix's type. */
+export function animation_sampleVec3_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = animation.sampleVec3(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleVec3: out is a create() result. */
+export function animation_sampleVec3_create(): void {
+  const r = animation.sampleVec3(vec3.create(), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[2];
+  const declared: vec3 = r;
+  sink(x, vec3.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is a Float32Array, and so is the result. */
+export function animation_sampleQuat_keeps_f32(): void {
+  const r = animation.sampleQuat(new Float32Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** animation.sampleQuat: out is a Float64Array, and so is the result. */
+export function animation_sampleQuat_keeps_f64(): void {
+  const r = animation.sampleQuat(new Float64Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** animation.sampleQuat: out is a subclass of Float32Array, and so is the result. */
+export function animation_sampleQuat_keeps_subclass(): void {
+  const r = animation.sampleQuat(new Vec(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** animation.sampleQuat: out is []. */
+export function animation_sampleQuat_empty(): void {
+  const r = animation.sampleQuat([], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is an array literal. */
+export function animation_sampleQuat_literal(): void {
+  const r = animation.sampleQuat([0, 0, 0, 0], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is new Array(n). */
+export function animation_sampleQuat_newArray(): void {
+  const r = animation.sampleQuat(new Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is a number[] variable. */
+export function animation_sampleQuat_numbers(): void {
+  const out0: number[] = [];
+  const r = animation.sampleQuat(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is an any[] variable. */
+export function animation_sampleQuat_anys(): void {
+  const out0: any[] = [];
+  const r = animation.sampleQuat(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is a Float32Array. */
+export function animation_sampleQuat_f32(): void {
+  const r = animation.sampleQuat(new Float32Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is a Float64Array. */
+export function animation_sampleQuat_f64(): void {
+  const r = animation.sampleQuat(new Float64Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is gl-matrix's type. */
+export function animation_sampleQuat_glType(): void {
+  const out0: quat = quat.create();
+  const r = animation.sampleQuat(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleQuat: out is a create() result. */
+export function animation_sampleQuat_create(): void {
+  const r = animation.sampleQuat(quat.create(), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** animation.sampleScalars: out is a Float32Array, and so is the result. */
+export function animation_sampleScalars_keeps_f32(): void {
+  const r = animation.sampleScalars(new Float32Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** animation.sampleScalars: out is a Float64Array, and so is the result. */
+export function animation_sampleScalars_keeps_f64(): void {
+  const r = animation.sampleScalars(new Float64Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** animation.sampleScalars: out is a subclass of Float32Array, and so is the result. */
+export function animation_sampleScalars_keeps_subclass(): void {
+  const r = animation.sampleScalars(new Vec(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const kept: Vec = r;
+  sink(kept);
+}
+/** animation.sampleScalars: out is []. */
+export function animation_sampleScalars_empty(): void {
+  const r = animation.sampleScalars([], new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** animation.sampleScalars: out is an array literal. */
+export function animation_sampleScalars_literal(): void {
+  const r = animation.sampleScalars([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** animation.sampleScalars: out is new Array(n). */
+export function animation_sampleScalars_newArray(): void {
+  const r = animation.sampleScalars(new Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** animation.sampleScalars: out is a number[] variable. */
+export function animation_sampleScalars_numbers(): void {
+  const out0: number[] = [];
+  const r = animation.sampleScalars(out0, new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** animation.sampleScalars: out is an any[] variable. */
+export function animation_sampleScalars_anys(): void {
+  const out0: any[] = [];
+  const r = animation.sampleScalars(out0, new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** animation.sampleScalars: out is a Float32Array. */
+export function animation_sampleScalars_f32(): void {
+  const r = animation.sampleScalars(new Float32Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** animation.sampleScalars: out is a Float64Array. */
+export function animation_sampleScalars_f64(): void {
+  const r = animation.sampleScalars(new Float64Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const x: number = r[11];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
 /** batch.composeMatrices: out is a Float32Array, and so is the result. */
 export function batch_composeMatrices_keeps_f32(): void {
   const r = batch.composeMatrices(new Float32Array(12), new Float32Array(12), new Float32Array(12), new Float32Array(12));
