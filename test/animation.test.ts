@@ -196,7 +196,7 @@ function ulps64OfScale(x: number, q: Rational, scale: number): number {
   return err / 2 ** (Math.floor(Math.log2(scale)) - 52);
 }
 
-export const accuracy: Record<string, { f32: number; f64: number }> = {};
+const accuracy: Record<string, { f32: number; f64: number }> = {};
 
 describe("against exact references (BigInt rationals)", () => {
   for (const mode of ["LINEAR", "CUBICSPLINE"] as const) {
@@ -370,7 +370,7 @@ describe("containers", () => {
   });
 });
 
-export const agreement: Record<string, number> = {};
+const agreement: Record<string, number> = {};
 
 /** Rewrites unit keyframes so that each is within 0.06 rad (rotation angle) of the one before. */
 function closeRotations(values: Float32Array): void {

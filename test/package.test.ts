@@ -32,7 +32,20 @@ const require = createRequire(import.meta.url);
 const tsc = require.resolve("typescript/bin/tsc");
 
 /** The subpaths of the exports map besides "." and "./package.json". */
-const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4", "batch", "animation"];
+const SUBPATHS = [
+  "common",
+  "mat2",
+  "mat2d",
+  "mat3",
+  "mat4",
+  "quat",
+  "quat2",
+  "vec2",
+  "vec3",
+  "vec4",
+  "batch",
+  "animation",
+];
 /** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
 const CLASS_SUBPATHS = ["classes", "f64", "f64/classes"];
 const ALL_SUBPATHS = [...SUBPATHS, ...CLASS_SUBPATHS];
