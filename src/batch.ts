@@ -53,6 +53,16 @@
  */
 
 export {
+  addPoseLayer,
+  blendPoses,
+  type ClipChannel,
+  createClipCursors,
+  type PackedClip,
+  packClip,
+  sampleClip,
+  sampleClipInstances,
+} from "./batch/animation.js";
+export {
   allocate,
   allocateGroup,
   type Backend,

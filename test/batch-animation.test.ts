@@ -1,0 +1,305 @@
+/**
+ * glmx/batch's animation kernels (src/batch/animation.ts): a packed clip sampled at one time and
+ * for a crowd, channel by channel bit for bit `animation.sampleVec3` / `sampleQuat` into
+ * Float32Arrays (on both backends: they are JavaScript on both); cursors; buffers never written
+ * past; K-pose blends against a float64 reference and three.js's AnimationMixer; the additive layer.
+ */
+import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack } from "three";
+import { afterEach, describe, expect, it } from "vitest";
+import * as animation from "../src/animation.js";
+import * as batch from "../src/batch.js";
+import { sameBits, ulp32 } from "./harness/bits.js";
+import { seeded } from "./harness/seeded.js";
+
+const rand = seeded(4242);
+const MODES = ["STEP", "LINEAR", "CUBICSPLINE"] as const;
+const PATHS = ["translation", "rotation", "scale"] as const;
+
+function unitQuat(): number[] {
+  const q = [rand() - 0.5, rand() - 0.5, rand() - 0.5, rand() - 0.5];
+  const n = Math.hypot(...q);
+  return q.map((x) => x / n);
+}
+
+/** A random clip: `nodes` nodes, each with 3 channels of random interpolation and keyframe count. */
+function randomClip(nodes: number): batch.ClipChannel[] {
+  const channels: batch.ClipChannel[] = [];
+  for (let node = 0; node < nodes; node++) {
+    for (const path of PATHS) {
+      const interpolation = MODES[Math.floor(rand() * 3)]!;
+      const n = 1 + Math.floor(rand() * 8);
+      const times = new Float32Array(n);
+      let t = rand();
+      for (let k = 0; k < n; k++) {
+        times[k] = t;
+        t = Math.fround(t + 0.05 + rand());
+      }
+      const width = path === "rotation" ? 4 : 3;
+      const per = interpolation === "CUBICSPLINE" ? 3 : 1;
+      const values = new Float32Array(n * per * width);
+      for (let k = 0; k < n * per; k++) {
+        values.set(path === "rotation" ? unitQuat() : [rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1], k * width);
+      }
+      channels.push({ target: node, path, times, values, interpolation });
+    }
+  }
+  return channels;
+}
+
+/** What the channels give one by one through glmx/animation, into node `offset + target`. */
+function expected(
+  channels: batch.ClipChannel[],
+  t: number,
+  r: Float32Array,
+  tr: Float32Array,
+  s: Float32Array,
+  offset = 0,
+) {
+  for (const c of channels) {
+    const j = offset + c.target;
+    if (c.path === "rotation")
+      animation.sampleQuat(r.subarray(4 * j, 4 * j + 4), c.times, c.values, t, c.interpolation);
+    else
+      animation.sampleVec3(
+        (c.path === "translation" ? tr : s).subarray(3 * j, 3 * j + 3),
+        c.times,
+        c.values,
+        t,
+        c.interpolation,
+      );
+  }
+}
+
+afterEach(() => batch.setBackend("auto"));
+
+describe("batch.sampleClip / sampleClipInstances", () => {
+  for (const backend of ["js", "wasm"] as const) {
+    it(`${backend}: each channel bit for bit as glmx/animation, with and without cursors, forward and seeking`, () => {
+      if (backend === "wasm" && !batch.hasWasmSimd()) return;
+      batch.setBackend(backend);
+      const channels = randomClip(20);
+      const clip = batch.packClip(channels);
+      expect(clip.channels).toBe(60);
+      expect(clip.nodes).toBe(20);
+      const cursors = batch.createClipCursors(clip);
+      const make = () => [new Float32Array(80), new Float32Array(60), new Float32Array(60)] as const;
+      for (let f = 0; f < 300; f++) {
+        const t = f < 200 ? clip.start - 0.5 + (f / 200) * (clip.end - clip.start + 1) : rand() * 10;
+        const [r, tr, s] = make();
+        const [r2, tr2, s2] = make();
+        const [r3, tr3, s3] = make();
+        batch.sampleClip(clip, t, r, tr, s, cursors);
+        batch.sampleClip(clip, t, r2, tr2, s2);
+        expected(channels, t, r3, tr3, s3);
+        expect(sameBits(r, r3) && sameBits(tr, tr3) && sameBits(s, s3), `t = ${t}`).toBe(true);
+        expect(sameBits(r2, r3) && sameBits(tr2, tr3) && sameBits(s2, s3)).toBe(true);
+      }
+    });
+  }
+  it("a crowd: instance i at times[i] into nodes i·nodes…, as sampleClip at that offset; cursors per instance", () => {
+    const channels = randomClip(7);
+    const clip = batch.packClip(channels);
+    const instances = 13;
+    const nodes = 9; // more nodes per instance than the clip drives: the others keep their values
+    const times = new Float32Array(instances).map(() => rand() * 8);
+    const cursors = batch.createClipCursors(clip, instances);
+    const r = new Float32Array(4 * nodes * instances).fill(0.25);
+    const tr = new Float32Array(3 * nodes * instances).fill(0.5);
+    const s = new Float32Array(3 * nodes * instances).fill(2);
+    const [r2, tr2, s2] = [r.slice(), tr.slice(), s.slice()];
+    for (let frame = 0; frame < 20; frame++) {
+      for (let i = 0; i < instances; i++) times[i] = times[i]! + 1 / 30;
+      batch.sampleClipInstances(clip, times, nodes, r, tr, s, cursors);
+      for (let i = 0; i < instances; i++) expected(channels, times[i]!, r2, tr2, s2, i * nodes);
+      expect(sameBits(r, r2) && sameBits(tr, tr2) && sameBits(s, s2)).toBe(true);
+    }
+    expect(r[4 * 8]).toBe(0.25); // node 8 of instance 0: no channel
+  });
+  it("never writes past a buffer: targets that do not fit are skipped, instances cut to what fits", () => {
+    const clip = batch.packClip(randomClip(5));
+    const r = new Float32Array(4 * 3 + 2);
+    const tr = new Float32Array(3 * 5);
+    const s = new Float32Array(3 * 2);
+    const guard = (a: Float32Array, from: number) => Array.from(a.subarray(from));
+    r.fill(9);
+    s.fill(9);
+    batch.sampleClip(clip, 0.5, r, tr, s);
+    expect(guard(r, 12)).toEqual([9, 9]);
+    const crowd = new Float32Array(4 * 5 * 2 + 3).fill(9);
+    batch.sampleClipInstances(
+      clip,
+      new Float32Array([0.1, 0.2, 0.3]),
+      5,
+      crowd,
+      new Float32Array(45),
+      new Float32Array(45),
+    );
+    expect(guard(crowd, 40)).toEqual([9, 9, 9]);
+    // fewer nodes per instance than the clip needs: nothing
+    const none = new Float32Array(40).fill(9);
+    batch.sampleClipInstances(clip, new Float32Array([0.1]), 4, none, new Float32Array(45), new Float32Array(45));
+    expect(none.every((x) => x === 9)).toBe(true);
+  });
+  it("packClip leaves out empty channels and unknown paths, takes unknown interpolations as LINEAR", () => {
+    const clip = batch.packClip([
+      { target: 0, path: "rotation", times: [], values: [], interpolation: "LINEAR" },
+      { target: 1, path: "weights" as "scale", times: [0, 1], values: [0, 1], interpolation: "LINEAR" },
+      {
+        target: 2,
+        path: "translation",
+        times: [0, 1],
+        values: [0, 0, 0, 2, 4, 6],
+        interpolation: "linear" as "LINEAR",
+      },
+    ]);
+    expect(clip.channels).toBe(1);
+    const tr = new Float32Array(9);
+    batch.sampleClip(clip, 0.5, new Float32Array(12), tr, new Float32Array(9));
+    expect(Array.from(tr.subarray(6))).toEqual([1, 2, 3]);
+  });
+});
+
+/** The float64 reference blend: sign-aligned weighted sum, normalized; T and S weighted means. */
+function referenceBlend(q: number[][], w: number[]): number[] {
+  const sum = [0, 0, 0, 0];
+  for (let k = 0; k < q.length; k++) {
+    const d = q[0]!.reduce((s, x, i) => s + x * q[k]![i]!, 0);
+    for (let i = 0; i < 4; i++) sum[i] = sum[i]! + (d < 0 ? -w[k]! : w[k]!) * q[k]![i]!;
+  }
+  const n = Math.hypot(...sum);
+  return sum.map((x) => x / n);
+}
+
+describe("batch.blendPoses", () => {
+  it("K = 1…4 poses: within 1 ulp32 of the float64 reference; weights need not sum to 1", () => {
+    for (let rep = 0; rep < 200; rep++) {
+      const K = 1 + (rep % 4);
+      const count = 5;
+      const r = new Float32Array(4 * K * count);
+      const t = new Float32Array(3 * K * count).map(() => rand() * 4 - 2);
+      const s = new Float32Array(3 * K * count).map(() => rand() + 0.5);
+      for (let j = 0; j < K * count; j++) r.set(unitQuat(), 4 * j);
+      const w = new Float32Array(K).map(() => rand() * 2);
+      const [or, ot, os] = [new Float32Array(4 * count), new Float32Array(3 * count), new Float32Array(3 * count)];
+      batch.blendPoses(or, ot, os, r, t, s, w);
+      const total = Array.from(w).reduce((a, b) => a + b, 0);
+      for (let i = 0; i < count; i++) {
+        const qs = Array.from({ length: K }, (_, k) =>
+          Array.from(r.subarray(4 * (k * count + i), 4 * (k * count + i) + 4)),
+        );
+        const want = referenceBlend(qs, Array.from(w));
+        for (let c = 0; c < 4; c++)
+          expect(Math.abs(or[4 * i + c]! - want[c]!)).toBeLessThanOrEqual(ulp32(want[c]!) + 1e-15);
+        for (let c = 0; c < 3; c++) {
+          let tw = 0;
+          let sw = 0;
+          for (let k = 0; k < K; k++) {
+            tw += w[k]! * t[3 * (k * count + i) + c]!;
+            sw += w[k]! * s[3 * (k * count + i) + c]!;
+          }
+          expect(Math.abs(ot[3 * i + c]! - tw / total)).toBeLessThanOrEqual(ulp32(tw / total) + 1e-15);
+          expect(Math.abs(os[3 * i + c]! - sw / total)).toBeLessThanOrEqual(ulp32(sw / total) + 1e-15);
+        }
+      }
+    }
+  });
+  it("sign-aligns: q and −q blend to ±q, never to zero; zero total weight gives the first pose", () => {
+    const q = unitQuat();
+    const r = new Float32Array([...q, ...q.map((x) => -x)]);
+    const out = new Float32Array(4);
+    batch.blendPoses(
+      out,
+      new Float32Array(3),
+      new Float32Array(3),
+      r,
+      new Float32Array(6),
+      new Float32Array(6),
+      new Float32Array([0.5, 0.5]),
+    );
+    for (let i = 0; i < 4; i++) expect(Math.abs(out[i]! - q[i]!)).toBeLessThanOrEqual(ulp32(q[i]!));
+    const t = new Float32Array([1, 2, 3, 7, 8, 9]);
+    const ot = new Float32Array(3);
+    batch.blendPoses(out, ot, new Float32Array(3), r, t, t, new Float32Array([0, 0]));
+    expect(Array.from(ot)).toEqual([1, 2, 3]);
+  });
+  it("a crossfade agrees with three.js's AnimationMixer (two actions, weights 1 − α and α) to O(θ³)", () => {
+    // three blends rotations by slerp toward each action in turn, glmx by the normalized sum:
+    // the same for α ∈ {0, 1}, and within θ³/16 radians between, for keyframes θ apart.
+    let worst = 0;
+    for (let rep = 0; rep < 50; rep++) {
+      const a = unitQuat();
+      const b = unitQuat();
+      const alpha = rand();
+      const root = new Object3D();
+      root.name = "bone";
+      const mixer = new AnimationMixer(root);
+      const clipA = new AnimationClip("a", 1, [new QuaternionKeyframeTrack("bone.quaternion", [0], a)]);
+      const clipB = new AnimationClip("b", 1, [new QuaternionKeyframeTrack("bone.quaternion", [0], b)]);
+      mixer
+        .clipAction(clipA)
+        .setEffectiveWeight(1 - alpha)
+        .play();
+      mixer.clipAction(clipB).setEffectiveWeight(alpha).play();
+      mixer.update(0);
+      const theirs = root.quaternion.toArray();
+      const out = new Float32Array(4);
+      batch.blendPoses(
+        out,
+        new Float32Array(3),
+        new Float32Array(3),
+        new Float32Array([...a, ...b]),
+        new Float32Array(6),
+        new Float32Array(6),
+        new Float32Array([1 - alpha, alpha]),
+      );
+      const dot = Math.abs(theirs.reduce((s, x, i) => s + x * out[i]!, 0));
+      const angle = 2 * Math.acos(Math.min(1, dot));
+      const ab = Math.abs(a.reduce((s, x, i) => s + x * b[i]!, 0));
+      const theta = 2 * Math.acos(Math.min(1, ab));
+      expect(angle).toBeLessThanOrEqual(theta ** 3 / 16 + 1e-6);
+      worst = Math.max(worst, angle);
+    }
+    console.log(`crossfade vs three.js AnimationMixer: worst angle ${worst.toExponential(2)} rad`);
+  });
+});
+
+describe("batch.addPoseLayer", () => {
+  it("weight 0 leaves the pose bit for bit; weight 1 is q·Δq, t + Δt, s·Δs; between, within 1 ulp32 of the float64 formula", () => {
+    const count = 8;
+    const r = new Float32Array(4 * count);
+    const dr = new Float32Array(4 * count);
+    for (let i = 0; i < count; i++) {
+      r.set(unitQuat(), 4 * i);
+      dr.set(unitQuat(), 4 * i);
+    }
+    const t = new Float32Array(3 * count).map(() => rand());
+    const s = new Float32Array(3 * count).map(() => rand() + 0.5);
+    const dt = new Float32Array(3 * count).map(() => rand());
+    const ds = new Float32Array(3 * count).map(() => rand() + 0.5);
+    const [r0, t0, s0] = [r.slice(), t.slice(), s.slice()];
+    batch.addPoseLayer(r0, t0, s0, dr, dt, ds, 0);
+    expect(sameBits(r0, r) && sameBits(t0, t) && sameBits(s0, s)).toBe(true);
+    for (const w of [1, 0.3]) {
+      const [r1, t1, s1] = [r.slice(), t.slice(), s.slice()];
+      batch.addPoseLayer(r1, t1, s1, dr, dt, ds, w);
+      for (let i = 0; i < count; i++) {
+        const d = Array.from(dr.subarray(4 * i, 4 * i + 4)).map((x) => (dr[4 * i + 3]! < 0 ? -x : x) * w);
+        d[3] = d[3]! + (1 - w);
+        const n = Math.hypot(...d);
+        const [dx, dy, dz, dw] = d.map((x) => x / n) as [number, number, number, number];
+        const [ax, ay, az, aw] = Array.from(r.subarray(4 * i, 4 * i + 4)) as [number, number, number, number];
+        const want = [
+          ax * dw + aw * dx + ay * dz - az * dy,
+          ay * dw + aw * dy + az * dx - ax * dz,
+          az * dw + aw * dz + ax * dy - ay * dx,
+          aw * dw - ax * dx - ay * dy - az * dz,
+        ];
+        for (let c = 0; c < 4; c++) expect(Math.abs(r1[4 * i + c]! - want[c]!)).toBeLessThanOrEqual(ulp32(want[c]!));
+        for (let c = 0; c < 3; c++) {
+          expect(t1[3 * i + c]).toBe(Math.fround(t[3 * i + c]! + w * dt[3 * i + c]!));
+          expect(s1[3 * i + c]).toBe(Math.fround(s[3 * i + c]! * (1 + w * (ds[3 * i + c]! - 1))));
+        }
+      }
+    }
+  });
+});
