@@ -5715,6 +5715,90 @@ export function quat_normalize_keeps_subclass(): void {
   const kept: Vec = r;
   sink(kept);
 }
+/** quat.slerpAccurate: out is a Float32Array, and so is the result. */
+export function quat_slerpAccurate_keeps_f32(): void {
+  const r = quat.slerpAccurate(new Float32Array(4), R_QUAT, R_QUAT, 1);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** quat.slerpAccurate: out is a Float64Array, and so is the result. */
+export function quat_slerpAccurate_keeps_f64(): void {
+  const r = quat.slerpAccurate(new Float64Array(4), R_QUAT, R_QUAT, 1);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** quat.slerpAccurate: out is a subclass of Float32Array, and so is the result. */
+export function quat_slerpAccurate_keeps_subclass(): void {
+  const r = quat.slerpAccurate(new Vec(4), R_QUAT, R_QUAT, 1);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** quat.slerpAccurate: out is []. */
+export function quat_slerpAccurate_empty(): void {
+  const r = quat.slerpAccurate([], R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is an array literal. */
+export function quat_slerpAccurate_literal(): void {
+  const r = quat.slerpAccurate([0, 0, 0, 0], R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is new Array(n). */
+export function quat_slerpAccurate_newArray(): void {
+  const r = quat.slerpAccurate(new Array(4), R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is a number[] variable. */
+export function quat_slerpAccurate_numbers(): void {
+  const out0: number[] = [];
+  const r = quat.slerpAccurate(out0, R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is an any[] variable. */
+export function quat_slerpAccurate_anys(): void {
+  const out0: any[] = [];
+  const r = quat.slerpAccurate(out0, R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is a Float32Array. */
+export function quat_slerpAccurate_f32(): void {
+  const r = quat.slerpAccurate(new Float32Array(4), R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is a Float64Array. */
+export function quat_slerpAccurate_f64(): void {
+  const r = quat.slerpAccurate(new Float64Array(4), R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is gl-matrix's type. */
+export function quat_slerpAccurate_glType(): void {
+  const out0: quat = quat.create();
+  const r = quat.slerpAccurate(out0, R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
+/** quat.slerpAccurate: out is a create() result. */
+export function quat_slerpAccurate_create(): void {
+  const r = quat.slerpAccurate(quat.create(), R_QUAT, R_QUAT, 1);
+  const x: number = r[3];
+  const declared: quat = r;
+  sink(x, quat.copy(r, r), declared);
+}
 /** quat.fromRotationAboutLine: out is a Float32Array, and so is the result. */
 export function quat_fromRotationAboutLine_keeps_f32(): void {
   const r = quat.fromRotationAboutLine(new Float32Array(4), R_VEC3, R_VEC3, 1);
@@ -6386,90 +6470,6 @@ export function quat_getEulerAngles_create(): void {
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is a Float32Array, and so is the result. */
-export function quat_slerpAccurate_keeps_f32(): void {
-  const r = quat.slerpAccurate(new Float32Array(4), R_QUAT, R_QUAT, 1);
-  const kept: Float32Array = r;
-  sink(kept);
-}
-/** quat.slerpAccurate: out is a Float64Array, and so is the result. */
-export function quat_slerpAccurate_keeps_f64(): void {
-  const r = quat.slerpAccurate(new Float64Array(4), R_QUAT, R_QUAT, 1);
-  const kept: Float64Array = r;
-  sink(kept);
-}
-/** quat.slerpAccurate: out is a subclass of Float32Array, and so is the result. */
-export function quat_slerpAccurate_keeps_subclass(): void {
-  const r = quat.slerpAccurate(new Vec(4), R_QUAT, R_QUAT, 1);
-  const kept: Vec = r;
-  sink(kept);
-}
-/** quat.slerpAccurate: out is []. */
-export function quat_slerpAccurate_empty(): void {
-  const r = quat.slerpAccurate([], R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is an array literal. */
-export function quat_slerpAccurate_literal(): void {
-  const r = quat.slerpAccurate([0, 0, 0, 0], R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is new Array(n). */
-export function quat_slerpAccurate_newArray(): void {
-  const r = quat.slerpAccurate(new Array(4), R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is a number[] variable. */
-export function quat_slerpAccurate_numbers(): void {
-  const out0: number[] = [];
-  const r = quat.slerpAccurate(out0, R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is an any[] variable. */
-export function quat_slerpAccurate_anys(): void {
-  const out0: any[] = [];
-  const r = quat.slerpAccurate(out0, R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is a Float32Array. */
-export function quat_slerpAccurate_f32(): void {
-  const r = quat.slerpAccurate(new Float32Array(4), R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is a Float64Array. */
-export function quat_slerpAccurate_f64(): void {
-  const r = quat.slerpAccurate(new Float64Array(4), R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is gl-matrix's type. */
-export function quat_slerpAccurate_glType(): void {
-  const out0: quat = quat.create();
-  const r = quat.slerpAccurate(out0, R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
-}
-/** quat.slerpAccurate: out is a create() result. */
-export function quat_slerpAccurate_create(): void {
-  const r = quat.slerpAccurate(quat.create(), R_QUAT, R_QUAT, 1);
-  const x: number = r[3];
-  const declared: quat = r;
-  sink(x, quat.copy(r, r), declared);
 }
 /** quat2.fromRotationTranslation: out is a Float32Array, and so is the result. */
 export function quat2_fromRotationTranslation_keeps_f32(): void {
