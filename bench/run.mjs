@@ -27,6 +27,8 @@ const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7);
 const onlyRe = only === undefined ? null : new RegExp(only);
 /** --classes: only the class API's rows (bench/classes.mjs), printed, nothing written. */
 if (process.argv.includes("--classes")) await (await import("./classes.mjs")).runClassesBench({ quick, exit: true });
+if (process.argv.includes("--animation"))
+  await (await import("./animation.mjs")).runAnimationBench({ quick, exit: true });
 const ROUNDS = quick ? 2 : 9;
 /** Minimum measuring time per (function, library, round), ns. */
 const CPU_TIME = quick ? 6e6 : 20e6;
