@@ -47,7 +47,7 @@ async function buildGlb(): Promise<Uint8Array> {
     restWorld.push(j === 0 ? local : gl.mat4.multiply(gl.mat4.create(), restWorld[parentOf(j)]!, local));
   }
   const ibm = new Float32Array(16 * JOINTS);
-  for (const [j, w] of restWorld.entries()) ibm.set(gl.mat4.invert(gl.mat4.create(), w), 16 * j);
+  for (const [j, w] of restWorld.entries()) ibm.set(gl.mat4.invert(gl.mat4.create(), w)!, 16 * j);
   const skin = doc.createSkin("skin").setSkeleton(nodes[0]!).setInverseBindMatrices(f32("MAT4", ibm));
   for (const n of nodes) skin.addJoint(n);
   const V = 30;

@@ -55,23 +55,29 @@ export function findInterval(times: Numbers, start: number, n: number, t: number
 const LINEAR_BELOW = 1e-8;
 
 /**
- * The accurate slerp (see `quat.slerpAccurate`) of a and b, written to `out[o…o+3]`: θ from the
+ * The accurate slerp (see `quat.slerpAccurate`) of `a[ai…ai+3]` and `b[bi…bi+3]`, written to
+ * `out[o…o+3]` (all read before any write, so out may alias either): θ from the
  * 4D wedge's minors and atan2, the shorter arc by the sign of a·b (recomputed in doubled
  * precision within 1e-12 of zero), weights 1 − t and t below θ = 1e-8.
  */
 export function slerpComponents(
   out: Writable,
   o: number,
-  ax: number,
-  ay: number,
-  az: number,
-  aw: number,
-  bx: number,
-  by: number,
-  bz: number,
-  bw: number,
+  a: Numbers,
+  ai: number,
+  b: Numbers,
+  bi: number,
   t: number,
 ): void {
+  // read here, not passed in: a call that is not inlined would box each double argument
+  const ax = a[ai] as number;
+  const ay = a[ai + 1] as number;
+  const az = a[ai + 2] as number;
+  const aw = a[ai + 3] as number;
+  let bx = b[bi] as number;
+  let by = b[bi + 1] as number;
+  let bz = b[bi + 2] as number;
+  let bw = b[bi + 3] as number;
   let d = ax * bx + ay * by + az * bz + aw * bw;
   if (d < 1e-12 && d > -1e-12) d = dotDoubled(ax, ay, az, aw, bx, by, bz, bw);
   if (d < 0) {
@@ -178,19 +184,7 @@ export function sampleChannel(
       const b = a + stride;
       if (cubic) hermite(out, o, values, a, b, width, u, td, rotation);
       else if (rotation) {
-        slerpComponents(
-          out,
-          o,
-          values[a] as number,
-          values[a + 1] as number,
-          values[a + 2] as number,
-          values[a + 3] as number,
-          values[b] as number,
-          values[b + 1] as number,
-          values[b + 2] as number,
-          values[b + 3] as number,
-          u,
-        );
+        slerpComponents(out, o, values, a, values, b, u);
       } else {
         const u0 = 1 - u;
         for (let i = 0; i < width; i++) out[o + i] = (values[a + i] as number) * u0 + (values[b + i] as number) * u;

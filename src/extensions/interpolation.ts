@@ -39,6 +39,6 @@ import type { Out, quat, ReadonlyQuat } from "../types.js";
  * @group Animation
  */
 export function slerpAccurate<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Out<T, quat> {
-  slerpComponents(out, 0, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], t);
+  slerpComponents(out, 0, a, 0, b, 0, t);
   return out;
 }
