@@ -8,6 +8,7 @@ import * as mat4 from "../../../src/mat4.js";
 import * as quat from "../../../src/quat.js";
 import type { mat4 as Mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 as Vec3 } from "../../../src/types.js";
 import * as vec3 from "../../../src/vec3.js";
+import { mountAnimationStep } from "./animation.js";
 import { drawDepthView } from "./depth-view.js";
 import { drawSpeedPlot } from "./plot.js";
 import { createRenderer } from "./renderer.js";
@@ -746,3 +747,5 @@ ui.depthBox.addEventListener("toggle", () => requestFrame(compose(state.steps)))
 state.selected = state.steps.length ? 0 : -1;
 renderSteps();
 update();
+
+mountAnimationStep();
