@@ -1,6 +1,6 @@
 /**
  * The playground's animation step (docs/playground/src/animation.ts) in the pinned headless
- * Chromium: it mounts below the playground, draws its keyframe paths and the skinned crowd,
+ * Chromium: opened from the header's "Keyframe animation" button, it draws its keyframe paths and the skinned crowd,
  * times the batch pipeline on both backends, and slerp's angular speed is constant where
  * nlerp's is not. Saves test-results/playground-animation.png.
  */
@@ -47,7 +47,8 @@ describe("playground: the animation step", () => {
     page.on("pageerror", (e) => errors.push(String(e)));
     await page.goto(`${server.url}playground/`);
     const section = page.locator("#animation-step");
-    await section.scrollIntoViewIfNeeded();
+    expect(await section.isHidden()).toBe(true); // closed, it covers nothing of the playground
+    await page.click("#animation-open");
     await page.waitForFunction(
       () => Number(document.getElementById("animation-step")?.dataset.frames) > 40,
       undefined,

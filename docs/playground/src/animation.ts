@@ -297,13 +297,27 @@ function drawFigure(ctx: CanvasRenderingContext2D, f: Figure): void {
   }
 }
 
-/** Builds the section, starts its animation, and keeps timings and speeds in data attributes. */
+/**
+ * Adds a "Keyframe animation" button to the header that opens the step as an overlay (hidden,
+ * it takes no space and no clicks, and does not animate); keeps timings and speeds in data
+ * attributes of the section.
+ */
 export function mountAnimationStep(): void {
   const section = document.createElement("section");
   section.id = "animation-step";
   section.className = "panel animation-step";
-  section.style.margin = "16px";
+  section.hidden = true;
+  section.setAttribute("role", "dialog");
+  section.setAttribute("aria-label", "Keyframe animation");
+  Object.assign(section.style, {
+    position: "fixed",
+    inset: "56px 24px 24px",
+    overflow: "auto",
+    zIndex: "10",
+    boxShadow: "0 8px 40px rgb(0 0 0 / 25%)",
+  });
   section.innerHTML = `
+    <button type="button" id="animation-close" style="float:right">Close</button>
     <h2>Keyframes: lerp, nlerp, slerp, cubic</h2>
     <p>The lecture's reason for quaternions is animation: generating the orientations between
     keyframes. Three keyframes (squares) and the nose of the rotated body under four rules:
@@ -321,7 +335,12 @@ export function mountAnimationStep(): void {
     <p id="anim-timing">A crowd of ${CROWD} skinned figures (${BONES} bones, ${2 * RINGS} vertices each), one
     batch pipeline per frame: <code>sampleClipInstances → worldMatricesFromTRS → multiplyMatrices → skinPoints</code>.
     <strong id="anim-ms"></strong></p>`;
-  (document.querySelector("main") ?? document.body).after(section);
+  document.body.append(section);
+  const open = document.createElement("button");
+  open.type = "button";
+  open.id = "animation-open";
+  open.textContent = "Keyframe animation";
+  (document.querySelector("header nav") ?? document.body).append(open);
   const slider = section.querySelector<HTMLInputElement>("#anim-t")!;
   const output = section.querySelector<HTMLOutputElement>("#anim-t-out")!;
   const sphere = section.querySelector<HTMLCanvasElement>("#anim-sphere")!.getContext("2d")!;
@@ -370,7 +389,14 @@ export function mountAnimationStep(): void {
       timing.querySelector("#anim-ms")!.textContent = ` Time per frame: ${text}.`;
     }
     section.dataset.frames = String(frames);
-    requestAnimationFrame(tick);
+    if (!section.hidden) requestAnimationFrame(tick);
   };
-  requestAnimationFrame(tick);
+  open.addEventListener("click", () => {
+    section.hidden = false;
+    last = performance.now();
+    requestAnimationFrame(tick);
+  });
+  section.querySelector("#animation-close")!.addEventListener("click", () => {
+    section.hidden = true;
+  });
 }
