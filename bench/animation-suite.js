@@ -122,8 +122,15 @@ export const cases = {
       mixers.push({ mixer, root });
     }
     const clip = glmxClip(data);
+    const lerpClip = batch.packClip(
+      data.bones.flatMap((b, j) => [
+        { target: j, path: "translation", times: data.times, values: b.t, interpolation: "LINEAR" },
+        { target: j, path: "scale", times: data.times, values: b.s, interpolation: "LINEAR" },
+      ]),
+    );
     const times = phase.slice();
     const cursors = batch.createClipCursors(clip, N);
+    const lerpCursors = batch.createClipCursors(lerpClip, N);
     const R = new Float32Array(4 * BONES * N);
     const T = new Float32Array(3 * BONES * N);
     const S = new Float32Array(3 * BONES * N);
@@ -146,6 +153,13 @@ export const cases = {
               sink += Math.sin((1 - u) * theta) / Math.sin(theta) + Math.sin(u * theta);
             }
             return sink;
+          },
+        ],
+        // and the JS sampler's own floor: the same call on the translation and scale channels alone
+        "floor: sampleClipInstances without the rotation channels": [
+          () => {
+            batch.sampleClipInstances(lerpClip, times, BONES, R, T, S, lerpCursors);
+            return T[7 * 3 * BONES];
           },
         ],
         "glmx batch.sampleClipInstances": [
