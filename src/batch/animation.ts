@@ -45,12 +45,17 @@ export interface ClipChannel {
  * keyframe count, first value).
  */
 export interface PackedClip {
+  /** How many channels were packed. */
   readonly channels: number;
+  /** 6 integers per channel: target, path, interpolation, first time, keyframe count, first value. */
   readonly header: Int32Array;
+  /** Every channel's keyframe times, one channel after another. */
   readonly times: Float32Array;
+  /** Every channel's keyframe values, one channel after another. */
   readonly values: Float32Array;
-  /** The first and the last keyframe time over all channels (seconds). */
+  /** The first keyframe time over all channels (seconds). */
   readonly start: number;
+  /** The last keyframe time over all channels (seconds). */
   readonly end: number;
   /** One more than the largest target: the nodes a pose of this clip needs. */
   readonly nodes: number;
