@@ -7,6 +7,7 @@
 import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack } from "three";
 import { afterEach, describe, expect, it } from "vitest";
 import * as animation from "../src/animation.js";
+import * as batchAnimation from "../src/batch/animation.js";
 import * as batch from "../src/batch.js";
 import { sameBits, ulp32 } from "./harness/bits.js";
 import { seeded } from "./harness/seeded.js";
@@ -71,6 +72,15 @@ function expected(
 }
 
 afterEach(() => batch.setBackend("auto"));
+
+describe("exports", () => {
+  it("src/batch/animation.ts exports exactly the functions tested here, all re-exported by glmx/batch", () => {
+    const tested = ["addPoseLayer", "blendPoses", "createClipCursors", "packClip", "sampleClip", "sampleClipInstances"];
+    expect(Object.keys(batchAnimation).sort()).toEqual(tested);
+    for (const name of tested)
+      expect((batch as Record<string, unknown>)[name], name).toBe((batchAnimation as Record<string, unknown>)[name]);
+  });
+});
 
 describe("batch.sampleClip / sampleClipInstances", () => {
   for (const backend of ["js", "wasm"] as const) {
@@ -202,6 +212,24 @@ describe("batch.blendPoses", () => {
         }
       }
     }
+  });
+  it("in place into the first pose's buffers gives the same bits as into separate ones", () => {
+    const K = 3;
+    const count = 6;
+    const r = new Float32Array(4 * K * count);
+    for (let j = 0; j < K * count; j++) r.set(unitQuat(), 4 * j);
+    const t = new Float32Array(3 * K * count).map(() => rand());
+    const s = new Float32Array(3 * K * count).map(() => rand() + 0.5);
+    const w = new Float32Array([0.2, 0.5, 0.3]);
+    const [or, ot, os] = [new Float32Array(4 * count), new Float32Array(3 * count), new Float32Array(3 * count)];
+    batch.blendPoses(or, ot, os, r, t, s, w);
+    const [r2, t2, s2] = [r.slice(), t.slice(), s.slice()];
+    batch.blendPoses(r2, t2, s2, r2, t2, s2, w, count);
+    expect(
+      sameBits(r2.subarray(0, 4 * count), or) &&
+        sameBits(t2.subarray(0, 3 * count), ot) &&
+        sameBits(s2.subarray(0, 3 * count), os),
+    ).toBe(true);
   });
   it("sign-aligns: q and −q blend to ±q, never to zero; zero total weight gives the first pose", () => {
     const q = unitQuat();
