@@ -447,8 +447,29 @@ describe("development domain checks (src/development/domain/animation.ts)", () =
       "animation.sampleQuat",
       "animation.sampleScalars",
       "animation.sampleVec3",
+      "batch.packClip",
     ]);
   });
+  it("batch.packClip: each channel as the samplers, plus its path and target", () => {
+    const pack = domainChecks["batch.packClip"]!;
+    const good = {
+      target: 2,
+      path: "rotation",
+      times: [0, 1],
+      values: [0, 0, 0, 1, 0, 0, 0, 1],
+      interpolation: "LINEAR",
+    };
+    expect(pack([[good, { ...good, path: "scale", values: [1, 1, 1, 2, 2, 2] }]])).toBeUndefined();
+    expect(pack([[good, { ...good, times: [0, 0] }]])).toBe(
+      "channels[1]: times[1] = 0 is not after times[0] = 0: keyframe times must be strictly increasing",
+    );
+    expect(pack([[{ ...good, path: "weights" }]])).toBe(
+      'channels[0].path = "weights" is not "translation", "rotation" or "scale"',
+    );
+    expect(pack([[{ ...good, target: -1 }]])).toBe("channels[0].target = -1 is not a node index (an integer ≥ 0)");
+    expect(pack([[{ ...good, interpolation: "CUBIC" }]])).toMatch(/^channels\[0\]: interpolation "CUBIC" is not/);
+  });
+
   it("accept what production samples meaningfully", () => {
     for (const mode of MODES) {
       for (const [check, width, args] of [

@@ -155,7 +155,7 @@ export function sampleClip(
  * hold fewer; everything else as in {@link sampleClip}.
  * @param clip the packed clip
  * @param times each instance's time (seconds)
- * @param nodes nodes per instance (at least `clip.nodes`)
+ * @param nodes nodes per instance (at least `clip.nodes`; fewer writes nothing)
  * @param rotations the receiving quaternions, 4 floats per node
  * @param translations the receiving vec3s
  * @param scales the receiving vec3s

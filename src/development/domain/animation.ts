@@ -1,5 +1,5 @@
 /**
- * Domain checks of `glmx/animation` for the development build (the convention of issue 19:
+ * Domain checks of `glmx/animation` (and of `batch.packClip`, which takes the same channels) for the development build (the convention of issue 19:
  * keyed by public name, each returns a message or undefined). They reject only what production
  * samples meaninglessly: no keyframes, times that do not strictly increase (the interval search
  * assumes order), a `values` whose length does not match the times (production silently uses
@@ -40,6 +40,27 @@ function channel(times: unknown, values: unknown, width: number, interpolation: 
 export const domainChecks: Readonly<Record<string, (args: readonly unknown[]) => string | undefined>> = {
   "animation.sampleVec3": (args) => channel(args[1], args[2], 3, args[4]),
   "animation.sampleQuat": (args) => channel(args[1], args[2], 4, args[4]),
+  "batch.packClip": (args) => {
+    const channels = args[0] as ArrayLike<{
+      target?: unknown;
+      path?: unknown;
+      times?: unknown;
+      values?: unknown;
+      interpolation?: unknown;
+    }>;
+    for (let i = 0; i < channels.length; i++) {
+      const c = channels[i]!;
+      const width = c.path === "rotation" ? 4 : c.path === "translation" || c.path === "scale" ? 3 : 0;
+      if (width === 0)
+        return `channels[${i}].path = ${JSON.stringify(c.path)} is not "translation", "rotation" or "scale"`;
+      if (typeof c.target !== "number" || !Number.isInteger(c.target) || c.target < 0) {
+        return `channels[${i}].target = ${String(c.target)} is not a node index (an integer ≥ 0)`;
+      }
+      const message = channel(c.times, c.values, width, c.interpolation);
+      if (message !== undefined) return `channels[${i}]: ${message}`;
+    }
+    return undefined;
+  },
   "animation.sampleScalars": (args) => {
     const width = args[3];
     if (typeof width !== "number" || !Number.isInteger(width) || width < 1) {
