@@ -29,9 +29,9 @@ export const CORE_NAMESPACES = {
   vec4: "vec4",
 };
 /** Namespaces beyond gl-matrix's that glmx-extensions.min.js adds whole: name → module of src/. */
-// A new entry point's namespace goes in with one line, e.g. `animation: "animation",`. (One that
-// imports batch would bundle batch's modules a second time: give batch's global the same treatment first.)
-export const EXTENSION_NAMESPACES = {};
+// A new entry point's namespace goes in with one line. (One that imports batch would bundle
+// batch's modules a second time: give batch's global the same treatment first.)
+export const EXTENSION_NAMESPACES = { animation: "animation" };
 
 const target = "es2020";
 
