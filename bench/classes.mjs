@@ -1,17 +1,23 @@
-// The class API's bench: `npm run bench -- --classes` (bench/run.mjs hands over to this file).
+// The class API's bench: `node bench/classes.mjs [--quick] [--isolated]` (or `npm run bench -- --classes`,
+// which bench/run.mjs hands over to this file).
 //
-// The same operations three ways, in place on seeded pools of 4096 inputs cycled by a ring
-// index, a component of each result summed into a sink: glmx/classes instance methods
-// (`a.multiply(b)`), glmx's functions (`mat4.multiply(a, a, b)`), and three.js 0.187's
-// Matrix4/Vector3/Quaternion (`a.multiply(b)`). Rotations and unit quaternions keep the
-// in-place results bounded. Each library runs in its own Node process (the class methods
-// call the same functions with Mat4s that the function rows call with Float32Arrays: in one
-// process each would see both and slow the other), once per round, in an order that rotates;
-// each figure is the median over the rounds.
+// The same operations four ways, in place on seeded pools of 4096 inputs cycled by a ring
+// index, a component of each result summed into a sink: glmx/classes methods (`a.multiply(b)`),
+// glmx's functions (`mat4.multiply(a, a, b)`), gl-matrix 4.0.0-beta.2's classes (the
+// `gl-matrix-4` devDependency) and three.js 0.187's Matrix4/Vector3/Quaternion. Rotations and
+// unit quaternions keep the in-place results bounded.
+//
+// All four run in one Node process, warmed up together before the first measurement, as in an
+// app that mixes classes and functions: what one library's inputs do to the type feedback of
+// code another shares is then part of the figures. Each operation is timed in short samples
+// (about 0.2 ms each) that alternate between the libraries, in an order that rotates, so that
+// all see the same machine; the figure is the 10th percentile of each one's samples (QUANTILE).
+// `--isolated` runs each library in its own process instead (the figures without the
+// interaction, for comparison).
 
 import { spawnSync } from "node:child_process";
 import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
-import { cpus, tmpdir } from "node:os";
+import { cpus, loadavg, tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
 import { build } from "esbuild";
@@ -19,15 +25,21 @@ import { build } from "esbuild";
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const INNER = 64;
 const POOL = 4096;
+const LIBS = ["glmx class", "glmx function", "beta.2 class", "three"];
+/**
+ * The figure: a low quantile of the samples. Other jobs on a shared machine only ever add time
+ * to a sample, so the low tail is what the code costs; the median moves with the load.
+ */
+const QUANTILE = 0.1;
 
-/** The suite, bundled by esbuild: glmx from src/, three from node_modules. */
+/** The suite, bundled by esbuild: glmx from src/, gl-matrix-4 and three from node_modules. */
 const SOURCE = `
 import { Mat4, Quat, Vec3 } from ${JSON.stringify(join(root, "src/classes/index.ts"))};
 import * as mat4 from ${JSON.stringify(join(root, "src/mat4.ts"))};
 import * as quat from ${JSON.stringify(join(root, "src/quat.ts"))};
 import * as vec3 from ${JSON.stringify(join(root, "src/vec3.ts"))};
+import { Mat4 as BetaMat4, Quat as BetaQuat, Vec3 as BetaVec3 } from "gl-matrix-4";
 import { Matrix4, Quaternion, Vector3 } from "three";
-import { measure } from "mitata";
 
 let seed = 12345;
 const random = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
@@ -44,114 +56,192 @@ const rotation = (q, i) => mat4.fromRotationTranslation(new Float32Array(16), q,
 const rotations = quats.map(rotation);
 
 const pool = (make) => Array.from({ length: N }, (_, i) => make(i));
+const other = (i, k) => (i * k + 3) & M;
 const classMats = pool((i) => new Mat4(rotations[i]));
-const classMats2 = pool((i) => new Mat4(rotations[(i * 7 + 3) & M]));
+const classMats2 = pool((i) => new Mat4(rotations[other(i, 7)]));
 const fnMats = pool((i) => new Float32Array(rotations[i]));
-const fnMats2 = pool((i) => new Float32Array(rotations[(i * 7 + 3) & M]));
+const fnMats2 = pool((i) => new Float32Array(rotations[other(i, 7)]));
+const betaMats = pool((i) => new BetaMat4(rotations[i]));
+const betaMats2 = pool((i) => new BetaMat4(rotations[other(i, 7)]));
 const threeMats = pool((i) => new Matrix4().fromArray(rotations[i]));
-const threeMats2 = pool((i) => new Matrix4().fromArray(rotations[(i * 7 + 3) & M]));
+const threeMats2 = pool((i) => new Matrix4().fromArray(rotations[other(i, 7)]));
 const classQuats = pool((i) => new Quat(quats[i]));
-const classQuats2 = pool((i) => new Quat(quats[(i * 5 + 1) & M]));
+const classQuats2 = pool((i) => new Quat(quats[other(i, 5)]));
 const fnQuats = pool((i) => new Float32Array(quats[i]));
-const fnQuats2 = pool((i) => new Float32Array(quats[(i * 5 + 1) & M]));
+const fnQuats2 = pool((i) => new Float32Array(quats[other(i, 5)]));
+const betaQuats = pool((i) => new BetaQuat(quats[i]));
+const betaQuats2 = pool((i) => new BetaQuat(quats[other(i, 5)]));
 const threeQuats = pool((i) => new Quaternion().fromArray(quats[i]));
-const threeQuats2 = pool((i) => new Quaternion().fromArray(quats[(i * 5 + 1) & M]));
+const threeQuats2 = pool((i) => new Quaternion().fromArray(quats[other(i, 5)]));
 const classVecs = pool((i) => new Vec3(points[i]));
-const classVecs2 = pool((i) => new Vec3(points[(i * 3 + 2) & M]));
+const classVecs2 = pool((i) => new Vec3(points[other(i, 3)]));
 const fnVecs = pool((i) => new Float32Array(points[i]));
-const fnVecs2 = pool((i) => new Float32Array(points[(i * 3 + 2) & M]));
+const fnVecs2 = pool((i) => new Float32Array(points[other(i, 3)]));
+const betaVecs = pool((i) => new BetaVec3(points[i]));
+const betaVecs2 = pool((i) => new BetaVec3(points[other(i, 3)]));
 const threeVecs = pool((i) => new Vector3().fromArray(points[i]));
-const threeVecs2 = pool((i) => new Vector3().fromArray(points[(i * 3 + 2) & M]));
+const threeVecs2 = pool((i) => new Vector3().fromArray(points[other(i, 3)]));
 const classOut = new Quat();
 const fnOut = new Float32Array(4);
+const betaOut = new BetaQuat();
 const threeOut = new Quaternion();
 
 let ring = 0;
 let ACC = 0;
 export const sink = () => ACC;
-/** One timed unit: INNER operations on consecutive pool entries. */
-const loop = (op) => () => {
+// One timed unit: INNER operations on consecutive pool entries. Each loop is its own function
+// (written out, not made by a shared helper), so that each call site sees one callee.
+`;
+
+/** The rows: operation → library → the expression one iteration computes (from pool index `i`). */
+const CASES = [
+  [
+    "mat4 multiply",
+    {
+      "glmx class": "classMats[i].multiply(classMats2[i])[12]",
+      "glmx function": "mat4.multiply(fnMats[i], fnMats[i], fnMats2[i])[12]",
+      "beta.2 class": "betaMats[i].multiply(betaMats2[i])[12]",
+      three: "threeMats[i].multiply(threeMats2[i]).elements[12]",
+    },
+  ],
+  [
+    "mat4 invert",
+    {
+      "glmx class": "classMats[i].invert()[12]",
+      "glmx function": "mat4.invert(fnMats[i], fnMats[i])[12]",
+      "beta.2 class": "betaMats[i].invert()[12]",
+      three: "threeMats[i].invert().elements[12]",
+    },
+  ],
+  [
+    "mat4 rotateY (three has no in-place rotate)",
+    {
+      "glmx class": "classMats[i].rotateY(0.01)[0]",
+      "glmx function": "mat4.rotateY(fnMats[i], fnMats[i], 0.01)[0]",
+      "beta.2 class": "betaMats[i].rotateY(0.01)[0]",
+    },
+  ],
+  [
+    "vec3 transformMat4 · applyMatrix4",
+    {
+      "glmx class": "Vec3.transformMat4(classVecs2[i], classVecs[i], classMats[i])[0]",
+      "glmx function": "vec3.transformMat4(fnVecs2[i], fnVecs[i], fnMats[i])[0]",
+      "beta.2 class": "BetaVec3.transformMat4(betaVecs2[i], betaVecs[i], betaMats[i])[0]",
+      three: "threeVecs2[i].copy(threeVecs[i]).applyMatrix4(threeMats[i]).x",
+    },
+  ],
+  [
+    "vec3 add, scale, normalize (chained)",
+    {
+      "glmx class": "classVecs[i].add(classVecs2[i]).scale(0.5).normalize()[0]",
+      "glmx function":
+        "vec3.normalize(fnVecs[i], vec3.scale(fnVecs[i], vec3.add(fnVecs[i], fnVecs[i], fnVecs2[i]), 0.5))[0]",
+      "beta.2 class": "betaVecs[i].add(betaVecs2[i]).scale(0.5).normalize()[0]",
+      three: "threeVecs[i].add(threeVecs2[i]).multiplyScalar(0.5).normalize().x",
+    },
+  ],
+  [
+    "vec3 transformQuat · applyQuaternion",
+    {
+      "glmx class": "Vec3.transformQuat(classVecs2[i], classVecs[i], classQuats[i])[0]",
+      "glmx function": "vec3.transformQuat(fnVecs2[i], fnVecs[i], fnQuats[i])[0]",
+      "beta.2 class": "BetaVec3.transformQuat(betaVecs2[i], betaVecs[i], betaQuats[i])[0]",
+      three: "threeVecs2[i].copy(threeVecs[i]).applyQuaternion(threeQuats[i]).x",
+    },
+  ],
+  [
+    "quat multiply",
+    {
+      "glmx class": "classQuats[i].multiply(classQuats2[i])[3]",
+      "glmx function": "quat.multiply(fnQuats[i], fnQuats[i], fnQuats2[i])[3]",
+      "beta.2 class": "betaQuats[i].multiply(betaQuats2[i])[3]",
+      three: "threeQuats[i].multiply(threeQuats2[i]).w",
+    },
+  ],
+  [
+    "quat slerp · slerpQuaternions",
+    {
+      "glmx class": "Quat.slerp(classOut, classQuats[i], classQuats2[i], 0.3)[3]",
+      "glmx function": "quat.slerp(fnOut, fnQuats[i], fnQuats2[i], 0.3)[3]",
+      "beta.2 class": "BetaQuat.slerp(betaOut, betaQuats[i], betaQuats2[i], 0.3)[3]",
+      three: "threeOut.slerpQuaternions(threeQuats[i], threeQuats2[i], 0.3).w",
+    },
+  ],
+];
+
+/** The loops, one function each, and the runner the child process executes. */
+function suiteSource() {
+  const L = [SOURCE];
+  const table = [];
+  CASES.forEach(([name, libs], c) => {
+    const entries = [];
+    LIBS.forEach((lib, l) => {
+      const expr = libs[lib];
+      if (expr === undefined) return;
+      L.push(`function loop_${c}_${l}() {
   let r = ring;
   let acc = 0;
   for (let k = 0; k < ${INNER}; k++) {
-    acc += op(r);
+    const i = r;
+    acc += ${expr};
     r = (r + 1) & M;
   }
   ring = r;
   ACC += acc;
-};
-
-export const cases = [
-  ["mat4 multiply", {
-    "glmx class": loop((i) => classMats[i].multiply(classMats2[i])[12]),
-    "glmx function": loop((i) => mat4.multiply(fnMats[i], fnMats[i], fnMats2[i])[12]),
-    three: loop((i) => threeMats[i].multiply(threeMats2[i]).elements[12]),
-  }],
-  ["mat4 invert", {
-    "glmx class": loop((i) => classMats[i].invert()[12]),
-    "glmx function": loop((i) => mat4.invert(fnMats[i], fnMats[i])[12]),
-    three: loop((i) => threeMats[i].invert().elements[12]),
-  }],
-  ["mat4 rotateY (three has no in-place rotate)", {
-    "glmx class": loop((i) => classMats[i].rotateY(0.01)[0]),
-    "glmx function": loop((i) => mat4.rotateY(fnMats[i], fnMats[i], 0.01)[0]),
-  }],
-  ["vec3 transformMat4 · applyMatrix4", {
-    "glmx class": loop((i) => Vec3.transformMat4(classVecs2[i], classVecs[i], classMats[i])[0]),
-    "glmx function": loop((i) => vec3.transformMat4(fnVecs2[i], fnVecs[i], fnMats[i])[0]),
-    three: loop((i) => threeVecs2[i].copy(threeVecs[i]).applyMatrix4(threeMats[i]).x),
-  }],
-  ["vec3 add, scale, normalize (chained)", {
-    "glmx class": loop((i) => classVecs[i].add(classVecs2[i]).scale(0.5).normalize()[0]),
-    "glmx function": loop((i) => {
-      const v = fnVecs[i];
-      return vec3.normalize(v, vec3.scale(v, vec3.add(v, v, fnVecs2[i]), 0.5))[0];
-    }),
-    three: loop((i) => threeVecs[i].add(threeVecs2[i]).multiplyScalar(0.5).normalize().x),
-  }],
-  ["vec3 transformQuat · applyQuaternion", {
-    "glmx class": loop((i) => Vec3.transformQuat(classVecs2[i], classVecs[i], classQuats[i])[0]),
-    "glmx function": loop((i) => vec3.transformQuat(fnVecs2[i], fnVecs[i], fnQuats[i])[0]),
-    three: loop((i) => threeVecs2[i].copy(threeVecs[i]).applyQuaternion(threeQuats[i]).x),
-  }],
-  ["quat multiply", {
-    "glmx class": loop((i) => classQuats[i].multiply(classQuats2[i])[3]),
-    "glmx function": loop((i) => quat.multiply(fnQuats[i], fnQuats[i], fnQuats2[i])[3]),
-    three: loop((i) => threeQuats[i].multiply(threeQuats2[i]).w),
-  }],
-  ["quat slerp · slerpQuaternions", {
-    "glmx class": loop((i) => Quat.slerp(classOut, classQuats[i], classQuats2[i], 0.3)[3]),
-    "glmx function": loop((i) => quat.slerp(fnOut, fnQuats[i], fnQuats2[i], 0.3)[3]),
-    three: loop((i) => threeOut.slerpQuaternions(threeQuats[i], threeQuats2[i], 0.3).w),
-  }],
-];
-
-// Child process: node suite.mjs <library> <min_cpu_time>: prints { case: ns/op } as JSON.
-const [lib, cpuTime] = process.argv.slice(2);
-const opts = { min_cpu_time: Number(cpuTime), batch_samples: 128, batch_unroll: 1, min_samples: 8, warmup_samples: 2 };
+}`);
+      entries.push(`${JSON.stringify(lib)}: loop_${c}_${l}`);
+    });
+    table.push(`  [${JSON.stringify(name)}, { ${entries.join(", ")} }],`);
+  });
+  L.push(`export const cases = [\n${table.join("\n")}\n];`);
+  L.push(`
+// Child process: node suite.mjs <samples> <sample_ms> <library|all>: prints { case: { library: [ns/op per sample] } }.
+const [samples, sampleMs, only] = process.argv.slice(2);
+const libs = ${JSON.stringify(LIBS)}.filter((l) => only === "all" || l === only);
+// Warm-up: every loop in turn, so that each function's type feedback holds all that reaches it.
+for (let w = 0; w < 500; w++) for (const [, fns] of cases) for (const l of libs) fns[l]?.();
 const result = {};
 for (const [name, fns] of cases) {
-  const fn = fns[lib];
-  if (!fn) continue;
-  for (let i = 0; i < 300; i++) fn();
-  result[name] = (await measure(fn, opts)).p50 / ${INNER};
+  const present = libs.filter((l) => fns[l]);
+  // Calls per sample: about sampleMs of work each.
+  const calls = {};
+  for (const l of present) {
+    const t = performance.now();
+    for (let i = 0; i < 200; i++) fns[l]();
+    calls[l] = Math.max(1, Math.round((Number(sampleMs) * 200) / (performance.now() - t)));
+  }
+  result[name] = {};
+  for (let s = 0; s < Number(samples); s++) {
+    for (let j = 0; j < present.length; j++) {
+      const lib = present[(j + s) % present.length];
+      const fn = fns[lib];
+      const n = calls[lib];
+      const t = performance.now();
+      for (let i = 0; i < n; i++) fn();
+      (result[name][lib] ??= []).push(((performance.now() - t) * 1e6) / (n * ${INNER}));
+    }
+  }
 }
-if (sink() === 0) throw new Error("results not consumed");
+if (!Number.isFinite(sink()) || sink() === 0) throw new Error("results not consumed (or not finite)");
 console.log(JSON.stringify(result));
-`;
+`);
+  return L.join("\n");
+}
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
+/** The q-quantile of xs (nearest rank). */
+const quantile = (xs, q) => [...xs].sort((a, b) => a - b)[Math.round(q * (xs.length - 1))];
 
 /** Runs the class rows and prints them; returns them, or with `exit` ends the process (bench/run.mjs --classes). */
-export async function runClassesBench({ quick = false, exit = false } = {}) {
-  const rounds = quick ? 3 : 7;
-  const cpuTime = quick ? 5e6 : 15e6;
+export async function runClassesBench({
+  quick = false,
+  exit = false,
+  isolated = process.argv.includes("--isolated"),
+} = {}) {
+  const samples = quick ? 60 : 400;
+  const sampleMs = 0.2;
   const dir = mkdtempSync(join(tmpdir(), "glmx-bench-classes-"));
   const suite = join(dir, "suite.mjs");
-  writeFileSync(join(dir, "entry.mjs"), SOURCE);
+  writeFileSync(join(dir, "entry.mjs"), suiteSource());
   await build({
     entryPoints: [join(dir, "entry.mjs")],
     bundle: true,
@@ -160,41 +250,43 @@ export async function runClassesBench({ quick = false, exit = false } = {}) {
     target: "es2022",
     outfile: suite,
     nodePaths: [join(root, "node_modules")],
-    external: ["bun:*"], // mitata's Bun-only import, never reached in Node
     logLevel: "warning",
   });
-  const libs = ["glmx class", "glmx function", "three"];
-  const samples = {};
-  for (let round = 0; round < rounds; round++) {
-    for (let j = 0; j < libs.length; j++) {
-      const lib = libs[(j + round) % libs.length];
-      const r = spawnSync(process.execPath, [suite, lib, String(cpuTime)], { encoding: "utf8" });
-      if (r.status !== 0) throw new Error(`bench/classes: ${lib}: ${r.stderr}`);
-      for (const [name, ns] of Object.entries(JSON.parse(r.stdout))) {
-        samples[name] ??= {};
-        samples[name][lib] ??= [];
-        samples[name][lib].push(ns);
-      }
+  const load = [loadavg()];
+  const collected = {};
+  for (const only of isolated ? LIBS : ["all"]) {
+    const r = spawnSync(process.execPath, [...process.execArgv, suite, String(samples), String(sampleMs), only], {
+      encoding: "utf8",
+    });
+    if (r.status !== 0) throw new Error(`bench/classes: ${only}: ${r.stderr}`);
+    for (const [name, byLib] of Object.entries(JSON.parse(r.stdout))) {
+      collected[name] ??= {};
+      Object.assign(collected[name], byLib);
     }
   }
-  const rows = Object.entries(samples).map(([name, s]) => {
-    const ns = Object.fromEntries(libs.map((l) => [l, s[l] ? median(s[l]) : null]));
+  load.push(loadavg());
+  const rows = Object.entries(collected).map(([name, s]) => {
+    const ns = Object.fromEntries(LIBS.map((l) => [l, s[l] ? quantile(s[l], QUANTILE) : null]));
+    const per = (a, b) => (ns[a] === null || ns[b] === null ? null : ns[a] / ns[b]);
     return {
       name,
       ns,
-      classPerFunction: ns["glmx class"] / ns["glmx function"],
-      threePerClass: ns.three ? ns.three / ns["glmx class"] : null,
+      classPerFunction: per("glmx class", "glmx function"),
+      classPerBeta: per("glmx class", "beta.2 class"),
+      threePerClass: per("three", "glmx class"),
     };
   });
   const f = (x, d = 1) => (x === null ? "—" : x.toFixed(d));
   const w = Math.max(...rows.map((r) => r.name.length));
   console.log(
-    `\nclasses: ns/op, median of ${rounds} rounds (${cpus()[0]?.model ?? "?"} × ${cpus().length}, Node ${process.version})`,
+    `\nclasses: ns/op, the ${QUANTILE * 100}th percentile of ${samples} interleaved samples, ${isolated ? "each library in its own process" : "all in one process"} (${cpus()[0]?.model ?? "?"} × ${cpus().length}, Node ${process.version}; load average before ${load[0].map((x) => x.toFixed(2)).join(" ")}, after ${load[1].map((x) => x.toFixed(2)).join(" ")})`,
   );
-  console.log(`${"operation".padEnd(w)}  ${libs.map((l) => l.padStart(13)).join(" ")}  class/function  three/class`);
+  console.log(
+    `${"operation".padEnd(w)}  ${LIBS.map((l) => l.padStart(13)).join(" ")}  class/function  class/beta.2  three/class`,
+  );
   for (const r of rows) {
     console.log(
-      `${r.name.padEnd(w)}  ${libs.map((l) => f(r.ns[l]).padStart(13)).join(" ")}  ${f(r.classPerFunction, 2).padStart(13)}×  ${f(r.threePerClass, 2).padStart(10)}×`,
+      `${r.name.padEnd(w)}  ${LIBS.map((l) => f(r.ns[l]).padStart(13)).join(" ")}  ${f(r.classPerFunction, 2).padStart(13)}×  ${f(r.classPerBeta, 2).padStart(11)}×  ${f(r.threePerClass, 2).padStart(10)}×`,
     );
   }
   rmSync(dir, { recursive: true, force: true });

@@ -38,6 +38,7 @@ function filesEndingWith(dir, ext) {
 }
 
 await (await import("./gen-f64.mjs")).generateF64({ check: true }); // src/f64 must match its float32 sources
+await (await import("./gen-class-kernels.mjs")).generateClassKernels({ check: true }); // the classes' copies of the functions
 rmSync(dist, { recursive: true, force: true });
 const entryPoints = sources(src);
 const common = { entryPoints, outbase: src, bundle: false, target, platform: "neutral", logLevel: "warning" };

@@ -164,6 +164,8 @@ function classes(name) {
   let text = readFileSync(join(src, "classes", `${name}.ts`), "utf8");
   text = text.replaceAll("Float32Array", "Float64Array").replaceAll("float32", "float64");
   text = text.replace(" * @module classes", " * @module f64/classes");
+  // The kernels (src/classes/kernels, float32 code as the functions) are shared with the float32 classes.
+  text = text.replaceAll('from "./kernels/', 'from "../../classes/kernels/');
   text = text.replace(
     "`glmx/f64/classes` has the same classes over Float64Array.",
     "These are `glmx/classes` over Float64Array.",
@@ -194,7 +196,7 @@ function generate() {
 }
 
 /** Formats one file's text with Biome (stdin, the repository's config), applying safe fixes. */
-function format(path, text) {
+export function format(path, text) {
   const biome = createRequire(import.meta.url).resolve("@biomejs/biome/bin/biome");
   return new Promise((resolve, reject) => {
     const child = spawn(process.execPath, [biome, "check", "--write", `--stdin-file-path=${path}`], { cwd: root });

@@ -9,6 +9,15 @@ import * as gl from "gl-matrix";
 import * as beta from "gl-matrix-4";
 import { describe, expect, it } from "vitest";
 import * as classes from "../src/classes/index.js";
+import * as kernelMat2 from "../src/classes/kernels/mat2.js";
+import * as kernelMat2d from "../src/classes/kernels/mat2d.js";
+import * as kernelMat3 from "../src/classes/kernels/mat3.js";
+import * as kernelMat4 from "../src/classes/kernels/mat4.js";
+import * as kernelQuat from "../src/classes/kernels/quat.js";
+import * as kernelQuat2 from "../src/classes/kernels/quat2.js";
+import * as kernelVec2 from "../src/classes/kernels/vec2.js";
+import * as kernelVec3 from "../src/classes/kernels/vec3.js";
+import * as kernelVec4 from "../src/classes/kernels/vec4.js";
 import * as root from "../src/index.js";
 import * as mat2ns from "../src/mat2.js";
 import * as mat2dns from "../src/mat2d.js";
@@ -145,26 +154,31 @@ describe("classes: the surface of gl-matrix 4 beta.2", () => {
     }
     expect(root.mat4).not.toBe(classes.mat4);
   });
-  it("has every gl-matrix 3.4.4 function as a static, glmx's function itself except where the class makes its own", () => {
+  it("has every gl-matrix 3.4.4 function as a static: the classes' copy of glmx's function, except where the class makes its own", () => {
     // Statics written in the class: they return class instances, format as beta.2, or take beta.2's parameter types.
     const own = ["create", "clone", "fromValues", "fromRotationTranslationValues", "str", "length", "set", "fromEuler"];
     const namespaces = {
-      mat2: mat2ns,
-      mat2d: mat2dns,
-      mat3: mat3ns,
-      mat4,
-      quat: quatns,
-      quat2: quat2ns,
-      vec2: vec2ns,
-      vec3: vec3ns,
-      vec4: vec4ns,
+      mat2: [mat2ns, kernelMat2],
+      mat2d: [mat2dns, kernelMat2d],
+      mat3: [mat3ns, kernelMat3],
+      mat4: [mat4, kernelMat4],
+      quat: [quatns, kernelQuat],
+      quat2: [quat2ns, kernelQuat2],
+      vec2: [vec2ns, kernelVec2],
+      vec3: [vec3ns, kernelVec3],
+      vec4: [vec4ns, kernelVec4],
     };
     for (const name of CLASS_NAMES) {
       const ns = name.toLowerCase() as keyof typeof namespaces;
+      const [functions, kernels] = namespaces[ns] as unknown as [Namespace, Namespace];
       const cls = ours[name] as Namespace;
       for (const fn of Object.keys(g3[ns] as Namespace)) {
         expect(typeof cls[fn], `${name}.${fn}`).toBe("function");
-        if (!own.includes(fn)) expect(cls[fn], `${name}.${fn}`).toBe((namespaces[ns] as unknown as Namespace)[fn]);
+        if (own.includes(fn)) continue;
+        // A separate function object with the same code (scripts/gen-class-kernels.mjs; the bits are compared below).
+        expect(cls[fn], `${name}.${fn}`).toBe(kernels[fn]);
+        expect(cls[fn], `${name}.${fn}`).not.toBe(functions[fn]);
+        expect(String(cls[fn]), `${name}.${fn}`).toBe(String(functions[fn]));
       }
     }
   });

@@ -1,5 +1,5 @@
-import * as mat2 from "../mat2.js";
 import type { mat2 as Mat2Like, Out, ReadonlyMat2, ReadonlyVec2 } from "../types.js";
+import * as mat2 from "./kernels/mat2.js";
 
 /** The identity, copied by the constructor with no arguments. */
 const IDENTITY = [1, 0, 0, 1];

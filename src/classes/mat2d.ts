@@ -1,5 +1,5 @@
-import * as mat2d from "../mat2d.js";
 import type { mat2d as Mat2dLike, Out, ReadonlyMat2d, ReadonlyVec2 } from "../types.js";
+import * as mat2d from "./kernels/mat2d.js";
 
 /** The identity, copied by the constructor with no arguments. */
 const IDENTITY = [1, 0, 0, 1, 0, 0];

@@ -1,6 +1,6 @@
 import { cofactorColumns } from "../internal.js";
-import * as mat3 from "../mat3.js";
 import type { mat3 as Mat3Like, Out, ReadonlyMat3, ReadonlyMat4, ReadonlyVec2 } from "../types.js";
+import * as mat3 from "./kernels/mat3.js";
 
 /** The identity, copied by the constructor with no arguments. */
 const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];

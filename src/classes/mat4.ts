@@ -1,7 +1,7 @@
 import { cofactorColumns } from "../internal.js";
-import * as mat3 from "../mat3.js";
-import * as mat4 from "../mat4.js";
 import type { mat4 as Mat4Like, Out, ReadonlyMat4, ReadonlyVec3 } from "../types.js";
+import * as mat3 from "./kernels/mat3.js";
+import * as mat4 from "./kernels/mat4.js";
 
 /** normalFromMat4's float64 3×3, created on first use: one rounding, at the store into `out`. */
 let normal3: Float64Array | undefined;

@@ -1,5 +1,5 @@
-import * as quat from "../quat.js";
 import type { Out, quat as QuatLike, ReadonlyQuat } from "../types.js";
+import * as quat from "./kernels/quat.js";
 
 /**
  * A quaternion `[x, y, z, w]`, as gl-matrix 4's `Quat` class: a Float32Array of 4 with static methods

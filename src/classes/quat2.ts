@@ -1,5 +1,5 @@
-import * as quat2 from "../quat2.js";
 import type { ReadonlyQuat2 } from "../types.js";
+import * as quat2 from "./kernels/quat2.js";
 
 /**
  * A dual quaternion `[x, y, z, w, dx, dy, dz, dw]`, as gl-matrix 4's `Quat2` class: a Float32Array of 8 with static methods

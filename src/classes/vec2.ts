@@ -1,5 +1,5 @@
 import type { Out, ReadonlyVec2, vec2 as Vec2Like } from "../types.js";
-import * as vec2 from "../vec2.js";
+import * as vec2 from "./kernels/vec2.js";
 
 /**
  * A 2D vector, as gl-matrix 4's `Vec2` class: a Float32Array of 2 with static methods

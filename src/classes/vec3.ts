@@ -1,5 +1,5 @@
 import type { Out, ReadonlyVec3, vec3 as Vec3Like } from "../types.js";
-import * as vec3 from "../vec3.js";
+import * as vec3 from "./kernels/vec3.js";
 
 /**
  * A 3D vector, as gl-matrix 4's `Vec3` class: a Float32Array of 3 with static methods

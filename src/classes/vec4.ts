@@ -1,5 +1,5 @@
 import type { Out, ReadonlyVec4, vec4 as Vec4Like } from "../types.js";
-import * as vec4 from "../vec4.js";
+import * as vec4 from "./kernels/vec4.js";
 
 /**
  * A 4D vector, as gl-matrix 4's `Vec4` class: a Float32Array of 4 with static methods
