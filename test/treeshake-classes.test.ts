@@ -112,6 +112,27 @@ describe("the class API's bundle cost (min+gz bytes)", () => {
       expect(Math.abs(root - sub), bundler).toBeLessThanOrEqual(32);
     }
   });
+  it("an app with both Mat4 and the mat4 functions pays little for the classes' copy of the functions (gzip finds it)", async () => {
+    const both = `import { Mat4, mat4 } from "glmx";
+export const a = new Mat4().multiply(new Mat4());
+export const b = mat4.multiply(mat4.create(), mat4.create(), mat4.create());
+`;
+    const functions = `import { mat4 } from "glmx";
+export const b = mat4.multiply(mat4.create(), mat4.create(), mat4.create());
+`;
+    for (const [bundler, run] of [
+      ["esbuild", withEsbuild],
+      ["rollup", withRollup],
+    ] as const) {
+      const mixed = gzipped(await run(entry(`${bundler}-both`, both)));
+      const plain = gzipped(await run(entry(`${bundler}-functions`, functions)));
+      const classes = gzipped(await run(entry(`${bundler}-instance-root`, instanceApp("glmx"))));
+      sizes[`${bundler} Mat4 and mat4.multiply from the root`] = mixed;
+      sizes[`${bundler} mat4.multiply from the root`] = plain;
+      // src/classes/kernels/mat4 repeats src/mat4's code; compressed, the repeat costs a fraction of the class.
+      expect(mixed - plain, bundler).toBeLessThan(0.4 * classes);
+    }
+  });
   it("a Vec3-only app does not bring in Mat4 (one class, one module)", async () => {
     const code = await withEsbuild(entry("vec3-only", vec3App("glmx/classes")));
     expect(code).not.toMatch(/perspective|lookAt/);
