@@ -10,8 +10,10 @@
 // All four run in one Node process, warmed up together before the first measurement, as in an
 // app that mixes classes and functions: what one library's inputs do to the type feedback of
 // code another shares is then part of the figures. Each operation is timed in short samples
-// (about 0.2 ms each) that alternate between the libraries, in an order that rotates, so that
-// all see the same machine; the figure is the 10th percentile of each one's samples (QUANTILE).
+// (about 0.2 ms each); a pass takes one sample of every operation and library, the libraries
+// in an order that rotates, so that all see the same machine; the figure is the 10th
+// percentile of each one's samples (QUANTILE), and the median of that over five processes (the
+// code V8 makes differs a little from one process to the next).
 // `--isolated` runs each library in its own process instead (the figures without the
 // interaction, for comparison).
 
@@ -200,27 +202,33 @@ const [samples, sampleMs, only] = process.argv.slice(2);
 const libs = ${JSON.stringify(LIBS)}.filter((l) => only === "all" || l === only);
 // Warm-up: every loop in turn, so that each function's type feedback holds all that reaches it.
 for (let w = 0; w < 500; w++) for (const [, fns] of cases) for (const l of libs) fns[l]?.();
-const result = {};
-for (const [name, fns] of cases) {
-  const present = libs.filter((l) => fns[l]);
-  // Calls per sample: about sampleMs of work each.
-  const calls = {};
-  for (const l of present) {
-    const t = performance.now();
-    for (let i = 0; i < 200; i++) fns[l]();
-    calls[l] = Math.max(1, Math.round((Number(sampleMs) * 200) / (performance.now() - t)));
-  }
-  result[name] = {};
-  for (let s = 0; s < Number(samples); s++) {
+// Calls per sample: about sampleMs of work each.
+const calls = cases.map(([, fns]) =>
+  Object.fromEntries(
+    libs
+      .filter((l) => fns[l])
+      .map((l) => {
+        const t = performance.now();
+        for (let i = 0; i < 200; i++) fns[l]();
+        return [l, Math.max(1, Math.round((Number(sampleMs) * 200) / (performance.now() - t)))];
+      }),
+  ),
+);
+// One sample of every (operation, library) per pass, so that a slow spell of the machine
+// spreads over all rows rather than hitting one.
+const result = Object.fromEntries(cases.map(([name]) => [name, {}]));
+for (let s = 0; s < Number(samples); s++) {
+  cases.forEach(([name, fns], c) => {
+    const present = Object.keys(calls[c]);
     for (let j = 0; j < present.length; j++) {
       const lib = present[(j + s) % present.length];
       const fn = fns[lib];
-      const n = calls[lib];
+      const n = calls[c][lib];
       const t = performance.now();
       for (let i = 0; i < n; i++) fn();
       (result[name][lib] ??= []).push(((performance.now() - t) * 1e6) / (n * ${INNER}));
     }
-  }
+  });
 }
 if (!Number.isFinite(sink()) || sink() === 0) throw new Error("results not consumed (or not finite)");
 console.log(JSON.stringify(result));
@@ -237,7 +245,8 @@ export async function runClassesBench({
   exit = false,
   isolated = process.argv.includes("--isolated"),
 } = {}) {
-  const samples = quick ? 60 : 400;
+  const samples = quick ? 60 : 250;
+  const processes = quick ? 1 : 5;
   const sampleMs = 0.2;
   const dir = mkdtempSync(join(tmpdir(), "glmx-bench-classes-"));
   const suite = join(dir, "suite.mjs");
@@ -253,20 +262,26 @@ export async function runClassesBench({
     logLevel: "warning",
   });
   const load = [loadavg()];
+  // collected[operation][library]: one figure (the QUANTILE of its samples) per process.
   const collected = {};
-  for (const only of isolated ? LIBS : ["all"]) {
-    const r = spawnSync(process.execPath, [...process.execArgv, suite, String(samples), String(sampleMs), only], {
-      encoding: "utf8",
-    });
-    if (r.status !== 0) throw new Error(`bench/classes: ${only}: ${r.stderr}`);
-    for (const [name, byLib] of Object.entries(JSON.parse(r.stdout))) {
-      collected[name] ??= {};
-      Object.assign(collected[name], byLib);
+  for (let p = 0; p < processes; p++) {
+    for (const only of isolated ? LIBS : ["all"]) {
+      const r = spawnSync(process.execPath, [...process.execArgv, suite, String(samples), String(sampleMs), only], {
+        encoding: "utf8",
+      });
+      if (r.status !== 0) throw new Error(`bench/classes: ${only}: ${r.stderr}`);
+      for (const [name, byLib] of Object.entries(JSON.parse(r.stdout))) {
+        collected[name] ??= {};
+        for (const [lib, xs] of Object.entries(byLib)) {
+          collected[name][lib] ??= [];
+          collected[name][lib].push(quantile(xs, QUANTILE));
+        }
+      }
     }
   }
   load.push(loadavg());
   const rows = Object.entries(collected).map(([name, s]) => {
-    const ns = Object.fromEntries(LIBS.map((l) => [l, s[l] ? quantile(s[l], QUANTILE) : null]));
+    const ns = Object.fromEntries(LIBS.map((l) => [l, s[l] ? quantile(s[l], 0.5) : null]));
     const per = (a, b) => (ns[a] === null || ns[b] === null ? null : ns[a] / ns[b]);
     return {
       name,
@@ -279,7 +294,7 @@ export async function runClassesBench({
   const f = (x, d = 1) => (x === null ? "—" : x.toFixed(d));
   const w = Math.max(...rows.map((r) => r.name.length));
   console.log(
-    `\nclasses: ns/op, the ${QUANTILE * 100}th percentile of ${samples} interleaved samples, ${isolated ? "each library in its own process" : "all in one process"} (${cpus()[0]?.model ?? "?"} × ${cpus().length}, Node ${process.version}; load average before ${load[0].map((x) => x.toFixed(2)).join(" ")}, after ${load[1].map((x) => x.toFixed(2)).join(" ")})`,
+    `\nclasses: ns/op, median over ${processes} processes of the ${QUANTILE * 100}th percentile of ${samples} interleaved samples, ${isolated ? "each library in its own processes" : "all libraries in each process"} (${cpus()[0]?.model ?? "?"} × ${cpus().length}, Node ${process.version}; load average before ${load[0].map((x) => x.toFixed(2)).join(" ")}, after ${load[1].map((x) => x.toFixed(2)).join(" ")})`,
   );
   console.log(
     `${"operation".padEnd(w)}  ${LIBS.map((l) => l.padStart(13)).join(" ")}  class/function  class/beta.2  three/class`,
