@@ -12,8 +12,9 @@
 // code another shares is then part of the figures. Each operation is timed in short samples
 // (about 0.2 ms each); a pass takes one sample of every operation and library, the libraries
 // in an order that rotates, so that all see the same machine; the figure is the 10th
-// percentile of each one's samples (QUANTILE), and the median of that over five processes (the
-// code V8 makes differs a little from one process to the next).
+// percentile of each one's samples (QUANTILE), and the median of that over seven processes (the
+// code V8 makes differs a little from one process to the next); a ratio is the median of the
+// seven processes' ratios.
 // `--isolated` runs each library in its own process instead (the figures without the
 // interaction, for comparison).
 
@@ -246,7 +247,7 @@ export async function runClassesBench({
   isolated = process.argv.includes("--isolated"),
 } = {}) {
   const samples = quick ? 60 : 250;
-  const processes = quick ? 1 : 5;
+  const processes = quick ? 1 : 7;
   const sampleMs = 0.2;
   const dir = mkdtempSync(join(tmpdir(), "glmx-bench-classes-"));
   const suite = join(dir, "suite.mjs");
@@ -282,7 +283,14 @@ export async function runClassesBench({
   load.push(loadavg());
   const rows = Object.entries(collected).map(([name, s]) => {
     const ns = Object.fromEntries(LIBS.map((l) => [l, s[l] ? quantile(s[l], 0.5) : null]));
-    const per = (a, b) => (ns[a] === null || ns[b] === null ? null : ns[a] / ns[b]);
+    // A ratio is taken within each process (both figures from the same machine spell), then the median.
+    const per = (a, b) =>
+      s[a] && s[b]
+        ? quantile(
+            s[a].map((x, p) => x / s[b][p]),
+            0.5,
+          )
+        : null;
     return {
       name,
       ns,
