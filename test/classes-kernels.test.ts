@@ -31,11 +31,12 @@ describe("classes: the kernels", () => {
       }
     });
   }
-  it("the classes (float32 and float64) call the kernels, never the namespace modules", () => {
+  it("the classes (float32 and float64) call the kernels, never the namespace modules (types aside)", () => {
     for (const dir of ["src/classes", "src/f64/classes"]) {
       for (const file of readdirSync(join(root, dir)).filter((f) => f.endsWith(".ts"))) {
         const text = readFileSync(join(root, dir, file), "utf8");
-        const imported = [...text.matchAll(/from "([^"]+)"/g)].map((m) => m[1] as string);
+        // Value imports only: `import type` of a namespace module (for the statics' declared types) is erased.
+        const imported = [...text.matchAll(/^import (?!type )[^;]*? from "([^"]+)"/gm)].map((m) => m[1] as string);
         // ../mat4.js (src/mat4.ts), ../../mat4.js, ../mat4.js from f64 (src/f64/mat4.ts): a namespace module.
         const namespaces = imported.filter((p) =>
           KERNEL_NAMESPACES.some((ns) => new RegExp(`^(\\.\\./)+${ns}\\.js$`).test(p)),

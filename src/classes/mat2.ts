@@ -1,3 +1,5 @@
+// Types only: the statics are the kernels, declared as the public functions (src/mat2.ts).
+import type * as mat2Functions from "../mat2.js";
 import type { mat2 as Mat2Like, Out, ReadonlyMat2, ReadonlyVec2 } from "../types.js";
 import * as mat2 from "./kernels/mat2.js";
 
@@ -119,7 +121,7 @@ export class Mat2 extends Float32Array {
   }
 
   /** `mat2.copy`. */
-  static copy = mat2.copy;
+  static copy: typeof mat2Functions.copy = mat2.copy;
 
   /**
    * `mat2.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
@@ -132,62 +134,62 @@ export class Mat2 extends Float32Array {
   }
 
   /** `mat2.identity`. */
-  static identity = mat2.identity;
+  static identity: typeof mat2Functions.identity = mat2.identity;
 
   /** `mat2.transpose`. */
-  static transpose = mat2.transpose;
+  static transpose: typeof mat2Functions.transpose = mat2.transpose;
 
   /** `mat2.invert`. */
-  static invert = mat2.invert;
+  static invert: typeof mat2Functions.invert = mat2.invert;
 
   /** `mat2.adjoint`. */
-  static adjoint = mat2.adjoint;
+  static adjoint: typeof mat2Functions.adjoint = mat2.adjoint;
 
   /** `mat2.determinant`. */
-  static determinant = mat2.determinant;
+  static determinant: typeof mat2Functions.determinant = mat2.determinant;
 
   /** `mat2.add`. */
-  static add = mat2.add;
+  static add: typeof mat2Functions.add = mat2.add;
 
   /** `mat2.subtract`. */
-  static subtract = mat2.subtract;
+  static subtract: typeof mat2Functions.subtract = mat2.subtract;
 
   /** `mat2.sub`. */
-  static sub = mat2.sub;
+  static sub: typeof mat2Functions.sub = mat2.sub;
 
   /** `mat2.multiply`. */
-  static multiply = mat2.multiply;
+  static multiply: typeof mat2Functions.multiply = mat2.multiply;
 
   /** `mat2.mul`. */
-  static mul = mat2.mul;
+  static mul: typeof mat2Functions.mul = mat2.mul;
 
   /** `mat2.rotate`. */
-  static rotate = mat2.rotate;
+  static rotate: typeof mat2Functions.rotate = mat2.rotate;
 
   /** `mat2.scale`. */
-  static scale = mat2.scale;
+  static scale: typeof mat2Functions.scale = mat2.scale;
 
   /** `mat2.fromRotation`. */
-  static fromRotation = mat2.fromRotation;
+  static fromRotation: typeof mat2Functions.fromRotation = mat2.fromRotation;
 
   /** `mat2.fromScaling`. */
-  static fromScaling = mat2.fromScaling;
+  static fromScaling: typeof mat2Functions.fromScaling = mat2.fromScaling;
 
   /** `mat2.frob`. */
-  static frob = mat2.frob;
+  static frob: typeof mat2Functions.frob = mat2.frob;
 
   /** `mat2.multiplyScalar`. */
-  static multiplyScalar = mat2.multiplyScalar;
+  static multiplyScalar: typeof mat2Functions.multiplyScalar = mat2.multiplyScalar;
 
   /** `mat2.multiplyScalarAndAdd`. */
-  static multiplyScalarAndAdd = mat2.multiplyScalarAndAdd;
+  static multiplyScalarAndAdd: typeof mat2Functions.multiplyScalarAndAdd = mat2.multiplyScalarAndAdd;
 
   /** `mat2.LDU`. */
-  static LDU = mat2.LDU;
+  static LDU: typeof mat2Functions.LDU = mat2.LDU;
 
   /** `mat2.exactEquals`. */
-  static exactEquals = mat2.exactEquals;
+  static exactEquals: typeof mat2Functions.exactEquals = mat2.exactEquals;
 
   /** `mat2.equals`. */
-  static equals = mat2.equals;
+  static equals: typeof mat2Functions.equals = mat2.equals;
 }

@@ -1,3 +1,5 @@
+// Types only: the statics are the kernels, declared as the public functions (src/mat2d.ts).
+import type * as mat2dFunctions from "../mat2d.js";
 import type { mat2d as Mat2dLike, Out, ReadonlyMat2d, ReadonlyVec2 } from "../types.js";
 import * as mat2d from "./kernels/mat2d.js";
 
@@ -113,7 +115,7 @@ export class Mat2d extends Float32Array {
   }
 
   /** `mat2d.copy`. */
-  static copy = mat2d.copy;
+  static copy: typeof mat2dFunctions.copy = mat2d.copy;
 
   /**
    * `mat2d.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
@@ -126,59 +128,59 @@ export class Mat2d extends Float32Array {
   }
 
   /** `mat2d.identity`. */
-  static identity = mat2d.identity;
+  static identity: typeof mat2dFunctions.identity = mat2d.identity;
 
   /** `mat2d.invert`. */
-  static invert = mat2d.invert;
+  static invert: typeof mat2dFunctions.invert = mat2d.invert;
 
   /** `mat2d.determinant`. */
-  static determinant = mat2d.determinant;
+  static determinant: typeof mat2dFunctions.determinant = mat2d.determinant;
 
   /** `mat2d.add`. */
-  static add = mat2d.add;
+  static add: typeof mat2dFunctions.add = mat2d.add;
 
   /** `mat2d.subtract`. */
-  static subtract = mat2d.subtract;
+  static subtract: typeof mat2dFunctions.subtract = mat2d.subtract;
 
   /** `mat2d.sub`. */
-  static sub = mat2d.sub;
+  static sub: typeof mat2dFunctions.sub = mat2d.sub;
 
   /** `mat2d.multiply`. */
-  static multiply = mat2d.multiply;
+  static multiply: typeof mat2dFunctions.multiply = mat2d.multiply;
 
   /** `mat2d.mul`. */
-  static mul = mat2d.mul;
+  static mul: typeof mat2dFunctions.mul = mat2d.mul;
 
   /** `mat2d.translate`. */
-  static translate = mat2d.translate;
+  static translate: typeof mat2dFunctions.translate = mat2d.translate;
 
   /** `mat2d.rotate`. */
-  static rotate = mat2d.rotate;
+  static rotate: typeof mat2dFunctions.rotate = mat2d.rotate;
 
   /** `mat2d.scale`. */
-  static scale = mat2d.scale;
+  static scale: typeof mat2dFunctions.scale = mat2d.scale;
 
   /** `mat2d.fromTranslation`. */
-  static fromTranslation = mat2d.fromTranslation;
+  static fromTranslation: typeof mat2dFunctions.fromTranslation = mat2d.fromTranslation;
 
   /** `mat2d.fromRotation`. */
-  static fromRotation = mat2d.fromRotation;
+  static fromRotation: typeof mat2dFunctions.fromRotation = mat2d.fromRotation;
 
   /** `mat2d.fromScaling`. */
-  static fromScaling = mat2d.fromScaling;
+  static fromScaling: typeof mat2dFunctions.fromScaling = mat2d.fromScaling;
 
   /** `mat2d.frob`. */
-  static frob = mat2d.frob;
+  static frob: typeof mat2dFunctions.frob = mat2d.frob;
 
   /** `mat2d.multiplyScalar`. */
-  static multiplyScalar = mat2d.multiplyScalar;
+  static multiplyScalar: typeof mat2dFunctions.multiplyScalar = mat2d.multiplyScalar;
 
   /** `mat2d.multiplyScalarAndAdd`. */
-  static multiplyScalarAndAdd = mat2d.multiplyScalarAndAdd;
+  static multiplyScalarAndAdd: typeof mat2dFunctions.multiplyScalarAndAdd = mat2d.multiplyScalarAndAdd;
 
   /** `mat2d.exactEquals`. */
-  static exactEquals = mat2d.exactEquals;
+  static exactEquals: typeof mat2dFunctions.exactEquals = mat2d.exactEquals;
 
   /** `mat2d.equals`. */
-  static equals = mat2d.equals;
+  static equals: typeof mat2dFunctions.equals = mat2d.equals;
 }

@@ -1,3 +1,5 @@
+// Types only: the statics are the kernels, declared as the public functions (src/quat.ts).
+import type * as quatFunctions from "../quat.js";
 import type { Out, quat as QuatLike, ReadonlyQuat } from "../types.js";
 import * as quat from "./kernels/quat.js";
 
@@ -181,58 +183,58 @@ export class Quat extends Float32Array {
   }
 
   /** The length, `quat.length`. */
-  static magnitude = quat.length;
+  static magnitude: typeof quatFunctions.length = quat.length;
 
   /** Alias for {@link Quat.magnitude}. */
-  static mag = quat.length;
+  static mag: typeof quatFunctions.length = quat.length;
 
   /** `quat.identity`. */
-  static identity = quat.identity;
+  static identity: typeof quatFunctions.identity = quat.identity;
 
   /** `quat.setAxisAngle`. */
-  static setAxisAngle = quat.setAxisAngle;
+  static setAxisAngle: typeof quatFunctions.setAxisAngle = quat.setAxisAngle;
 
   /** `quat.getAxisAngle`. */
-  static getAxisAngle = quat.getAxisAngle;
+  static getAxisAngle: typeof quatFunctions.getAxisAngle = quat.getAxisAngle;
 
   /** `quat.getAngle`. */
-  static getAngle = quat.getAngle;
+  static getAngle: typeof quatFunctions.getAngle = quat.getAngle;
 
   /** `quat.multiply`. */
-  static multiply = quat.multiply;
+  static multiply: typeof quatFunctions.multiply = quat.multiply;
 
   /** `quat.rotateX`. */
-  static rotateX = quat.rotateX;
+  static rotateX: typeof quatFunctions.rotateX = quat.rotateX;
 
   /** `quat.rotateY`. */
-  static rotateY = quat.rotateY;
+  static rotateY: typeof quatFunctions.rotateY = quat.rotateY;
 
   /** `quat.rotateZ`. */
-  static rotateZ = quat.rotateZ;
+  static rotateZ: typeof quatFunctions.rotateZ = quat.rotateZ;
 
   /** `quat.calculateW`. */
-  static calculateW = quat.calculateW;
+  static calculateW: typeof quatFunctions.calculateW = quat.calculateW;
 
   /** `quat.exp`. */
-  static exp = quat.exp;
+  static exp: typeof quatFunctions.exp = quat.exp;
 
   /** `quat.ln`. */
-  static ln = quat.ln;
+  static ln: typeof quatFunctions.ln = quat.ln;
 
   /** `quat.pow`. */
-  static pow = quat.pow;
+  static pow: typeof quatFunctions.pow = quat.pow;
 
   /** `quat.slerp`. */
-  static slerp = quat.slerp;
+  static slerp: typeof quatFunctions.slerp = quat.slerp;
 
   /** `quat.invert`. */
-  static invert = quat.invert;
+  static invert: typeof quatFunctions.invert = quat.invert;
 
   /** `quat.conjugate`. */
-  static conjugate = quat.conjugate;
+  static conjugate: typeof quatFunctions.conjugate = quat.conjugate;
 
   /** `quat.fromMat3`. */
-  static fromMat3 = quat.fromMat3;
+  static fromMat3: typeof quatFunctions.fromMat3 = quat.fromMat3;
 
   /**
    * `quat.fromEuler`, with `order` typed `string` as gl-matrix 4 declares it (an unknown
@@ -242,53 +244,53 @@ export class Quat extends Float32Array {
     quat.fromEuler as <T extends QuatLike>(out: T, x: number, y: number, z: number, order?: string) => Out<T, QuatLike>;
 
   /** `quat.copy`. */
-  static copy = quat.copy;
+  static copy: typeof quatFunctions.copy = quat.copy;
 
   /** `quat.set`. */
-  static set = quat.set;
+  static set: typeof quatFunctions.set = quat.set;
 
   /** `quat.add`. */
-  static add = quat.add;
+  static add: typeof quatFunctions.add = quat.add;
 
   /** `quat.mul`. */
-  static mul = quat.mul;
+  static mul: typeof quatFunctions.mul = quat.mul;
 
   /** `quat.scale`. */
-  static scale = quat.scale;
+  static scale: typeof quatFunctions.scale = quat.scale;
 
   /** `quat.dot`. */
-  static dot = quat.dot;
+  static dot: typeof quatFunctions.dot = quat.dot;
 
   /** `quat.lerp`. */
-  static lerp = quat.lerp;
+  static lerp: typeof quatFunctions.lerp = quat.lerp;
 
   /** `quat.len`. */
-  static len = quat.len;
+  static len: typeof quatFunctions.len = quat.len;
 
   /** `quat.squaredLength`. */
-  static squaredLength = quat.squaredLength;
+  static squaredLength: typeof quatFunctions.squaredLength = quat.squaredLength;
 
   /** `quat.sqrLen`. */
-  static sqrLen = quat.sqrLen;
+  static sqrLen: typeof quatFunctions.sqrLen = quat.sqrLen;
 
   /** `quat.normalize`. */
-  static normalize = quat.normalize;
+  static normalize: typeof quatFunctions.normalize = quat.normalize;
 
   /** `quat.exactEquals`. */
-  static exactEquals = quat.exactEquals;
+  static exactEquals: typeof quatFunctions.exactEquals = quat.exactEquals;
 
   /** `quat.equals`. */
-  static equals = quat.equals;
+  static equals: typeof quatFunctions.equals = quat.equals;
 
   /** `quat.rotationTo`. */
-  static rotationTo = quat.rotationTo;
+  static rotationTo: typeof quatFunctions.rotationTo = quat.rotationTo;
 
   /** `quat.sqlerp`. */
-  static sqlerp = quat.sqlerp;
+  static sqlerp: typeof quatFunctions.sqlerp = quat.sqlerp;
 
   /** `quat.setAxes`. */
-  static setAxes = quat.setAxes;
+  static setAxes: typeof quatFunctions.setAxes = quat.setAxes;
 
   /** `quat.random` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static random = quat.random;
+  static random: typeof quatFunctions.random = quat.random;
 }

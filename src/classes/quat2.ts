@@ -1,3 +1,5 @@
+// Types only: the statics are the kernels, declared as the public functions (src/quat2.ts).
+import type * as quat2Functions from "../quat2.js";
 import type { ReadonlyQuat2 } from "../types.js";
 import * as quat2 from "./kernels/quat2.js";
 
@@ -91,10 +93,10 @@ export class Quat2 extends Float32Array {
   }
 
   /** The length, `quat2.length`. */
-  static magnitude = quat2.length;
+  static magnitude: typeof quat2Functions.length = quat2.length;
 
   /** Alias for {@link Quat2.magnitude}. */
-  static mag = quat2.length;
+  static mag: typeof quat2Functions.length = quat2.length;
 
   /**
    * A new Quat2 from a rotation's components and a translation's:
@@ -121,101 +123,101 @@ export class Quat2 extends Float32Array {
   }
 
   /** `quat2.fromRotationTranslation`. */
-  static fromRotationTranslation = quat2.fromRotationTranslation;
+  static fromRotationTranslation: typeof quat2Functions.fromRotationTranslation = quat2.fromRotationTranslation;
 
   /** `quat2.fromTranslation`. */
-  static fromTranslation = quat2.fromTranslation;
+  static fromTranslation: typeof quat2Functions.fromTranslation = quat2.fromTranslation;
 
   /** `quat2.fromRotation`. */
-  static fromRotation = quat2.fromRotation;
+  static fromRotation: typeof quat2Functions.fromRotation = quat2.fromRotation;
 
   /** `quat2.fromMat4`. */
-  static fromMat4 = quat2.fromMat4;
+  static fromMat4: typeof quat2Functions.fromMat4 = quat2.fromMat4;
 
   /** `quat2.copy`. */
-  static copy = quat2.copy;
+  static copy: typeof quat2Functions.copy = quat2.copy;
 
   /** `quat2.identity`. */
-  static identity = quat2.identity;
+  static identity: typeof quat2Functions.identity = quat2.identity;
 
   /** `quat2.set`. */
-  static set = quat2.set;
+  static set: typeof quat2Functions.set = quat2.set;
 
   /** `quat2.getReal`. */
-  static getReal = quat2.getReal;
+  static getReal: typeof quat2Functions.getReal = quat2.getReal;
 
   /** `quat2.getDual`. */
-  static getDual = quat2.getDual;
+  static getDual: typeof quat2Functions.getDual = quat2.getDual;
 
   /** `quat2.setReal`. */
-  static setReal = quat2.setReal;
+  static setReal: typeof quat2Functions.setReal = quat2.setReal;
 
   /** `quat2.setDual`. */
-  static setDual = quat2.setDual;
+  static setDual: typeof quat2Functions.setDual = quat2.setDual;
 
   /** `quat2.getTranslation`. */
-  static getTranslation = quat2.getTranslation;
+  static getTranslation: typeof quat2Functions.getTranslation = quat2.getTranslation;
 
   /** `quat2.translate`. */
-  static translate = quat2.translate;
+  static translate: typeof quat2Functions.translate = quat2.translate;
 
   /** `quat2.rotateX`. */
-  static rotateX = quat2.rotateX;
+  static rotateX: typeof quat2Functions.rotateX = quat2.rotateX;
 
   /** `quat2.rotateY`. */
-  static rotateY = quat2.rotateY;
+  static rotateY: typeof quat2Functions.rotateY = quat2.rotateY;
 
   /** `quat2.rotateZ`. */
-  static rotateZ = quat2.rotateZ;
+  static rotateZ: typeof quat2Functions.rotateZ = quat2.rotateZ;
 
   /** `quat2.rotateByQuatAppend`. */
-  static rotateByQuatAppend = quat2.rotateByQuatAppend;
+  static rotateByQuatAppend: typeof quat2Functions.rotateByQuatAppend = quat2.rotateByQuatAppend;
 
   /** `quat2.rotateByQuatPrepend`. */
-  static rotateByQuatPrepend = quat2.rotateByQuatPrepend;
+  static rotateByQuatPrepend: typeof quat2Functions.rotateByQuatPrepend = quat2.rotateByQuatPrepend;
 
   /** `quat2.rotateAroundAxis`. */
-  static rotateAroundAxis = quat2.rotateAroundAxis;
+  static rotateAroundAxis: typeof quat2Functions.rotateAroundAxis = quat2.rotateAroundAxis;
 
   /** `quat2.add`. */
-  static add = quat2.add;
+  static add: typeof quat2Functions.add = quat2.add;
 
   /** `quat2.multiply`. */
-  static multiply = quat2.multiply;
+  static multiply: typeof quat2Functions.multiply = quat2.multiply;
 
   /** `quat2.mul`. */
-  static mul = quat2.mul;
+  static mul: typeof quat2Functions.mul = quat2.mul;
 
   /** `quat2.scale`. */
-  static scale = quat2.scale;
+  static scale: typeof quat2Functions.scale = quat2.scale;
 
   /** `quat2.dot`. */
-  static dot = quat2.dot;
+  static dot: typeof quat2Functions.dot = quat2.dot;
 
   /** `quat2.lerp`. */
-  static lerp = quat2.lerp;
+  static lerp: typeof quat2Functions.lerp = quat2.lerp;
 
   /** `quat2.invert`. */
-  static invert = quat2.invert;
+  static invert: typeof quat2Functions.invert = quat2.invert;
 
   /** `quat2.conjugate`. */
-  static conjugate = quat2.conjugate;
+  static conjugate: typeof quat2Functions.conjugate = quat2.conjugate;
 
   /** `quat2.len`. */
-  static len = quat2.len;
+  static len: typeof quat2Functions.len = quat2.len;
 
   /** `quat2.squaredLength`. */
-  static squaredLength = quat2.squaredLength;
+  static squaredLength: typeof quat2Functions.squaredLength = quat2.squaredLength;
 
   /** `quat2.sqrLen`. */
-  static sqrLen = quat2.sqrLen;
+  static sqrLen: typeof quat2Functions.sqrLen = quat2.sqrLen;
 
   /** `quat2.normalize`. */
-  static normalize = quat2.normalize;
+  static normalize: typeof quat2Functions.normalize = quat2.normalize;
 
   /** `quat2.exactEquals`. */
-  static exactEquals = quat2.exactEquals;
+  static exactEquals: typeof quat2Functions.exactEquals = quat2.exactEquals;
 
   /** `quat2.equals`. */
-  static equals = quat2.equals;
+  static equals: typeof quat2Functions.equals = quat2.equals;
 }

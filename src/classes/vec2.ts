@@ -1,4 +1,6 @@
 import type { Out, ReadonlyVec2, vec2 as Vec2Like } from "../types.js";
+// Types only: the statics are the kernels, declared as the public functions (src/vec2.ts).
+import type * as vec2Functions from "../vec2.js";
 import * as vec2 from "./kernels/vec2.js";
 
 /**
@@ -239,10 +241,10 @@ export class Vec2 extends Float32Array {
   }
 
   /** The length, `vec2.length`. */
-  static magnitude = vec2.length;
+  static magnitude: typeof vec2Functions.length = vec2.length;
 
   /** Alias for {@link Vec2.magnitude}. */
-  static mag = vec2.length;
+  static mag: typeof vec2Functions.length = vec2.length;
 
   /**
    * Sets each component of `out` to the absolute value of `a`'s (gl-matrix 4; no 3.x function).
@@ -257,125 +259,125 @@ export class Vec2 extends Float32Array {
   }
 
   /** `vec2.copy`. */
-  static copy = vec2.copy;
+  static copy: typeof vec2Functions.copy = vec2.copy;
 
   /** `vec2.set`. */
-  static set = vec2.set;
+  static set: typeof vec2Functions.set = vec2.set;
 
   /** `vec2.add`. */
-  static add = vec2.add;
+  static add: typeof vec2Functions.add = vec2.add;
 
   /** `vec2.subtract`. */
-  static subtract = vec2.subtract;
+  static subtract: typeof vec2Functions.subtract = vec2.subtract;
 
   /** `vec2.sub`. */
-  static sub = vec2.sub;
+  static sub: typeof vec2Functions.sub = vec2.sub;
 
   /** `vec2.multiply`. */
-  static multiply = vec2.multiply;
+  static multiply: typeof vec2Functions.multiply = vec2.multiply;
 
   /** `vec2.mul`. */
-  static mul = vec2.mul;
+  static mul: typeof vec2Functions.mul = vec2.mul;
 
   /** `vec2.divide`. */
-  static divide = vec2.divide;
+  static divide: typeof vec2Functions.divide = vec2.divide;
 
   /** `vec2.div`. */
-  static div = vec2.div;
+  static div: typeof vec2Functions.div = vec2.div;
 
   /** `vec2.ceil`. */
-  static ceil = vec2.ceil;
+  static ceil: typeof vec2Functions.ceil = vec2.ceil;
 
   /** `vec2.floor`. */
-  static floor = vec2.floor;
+  static floor: typeof vec2Functions.floor = vec2.floor;
 
   /** `vec2.min`. */
-  static min = vec2.min;
+  static min: typeof vec2Functions.min = vec2.min;
 
   /** `vec2.max`. */
-  static max = vec2.max;
+  static max: typeof vec2Functions.max = vec2.max;
 
   /** `vec2.round`. */
-  static round = vec2.round;
+  static round: typeof vec2Functions.round = vec2.round;
 
   /** `vec2.scale`. */
-  static scale = vec2.scale;
+  static scale: typeof vec2Functions.scale = vec2.scale;
 
   /** `vec2.scaleAndAdd`. */
-  static scaleAndAdd = vec2.scaleAndAdd;
+  static scaleAndAdd: typeof vec2Functions.scaleAndAdd = vec2.scaleAndAdd;
 
   /** `vec2.distance`. */
-  static distance = vec2.distance;
+  static distance: typeof vec2Functions.distance = vec2.distance;
 
   /** `vec2.dist`. */
-  static dist = vec2.dist;
+  static dist: typeof vec2Functions.dist = vec2.dist;
 
   /** `vec2.squaredDistance`. */
-  static squaredDistance = vec2.squaredDistance;
+  static squaredDistance: typeof vec2Functions.squaredDistance = vec2.squaredDistance;
 
   /** `vec2.sqrDist`. */
-  static sqrDist = vec2.sqrDist;
+  static sqrDist: typeof vec2Functions.sqrDist = vec2.sqrDist;
 
   /** `vec2.len`. */
-  static len = vec2.len;
+  static len: typeof vec2Functions.len = vec2.len;
 
   /** `vec2.squaredLength`. */
-  static squaredLength = vec2.squaredLength;
+  static squaredLength: typeof vec2Functions.squaredLength = vec2.squaredLength;
 
   /** `vec2.sqrLen`. */
-  static sqrLen = vec2.sqrLen;
+  static sqrLen: typeof vec2Functions.sqrLen = vec2.sqrLen;
 
   /** `vec2.negate`. */
-  static negate = vec2.negate;
+  static negate: typeof vec2Functions.negate = vec2.negate;
 
   /** `vec2.inverse`. */
-  static inverse = vec2.inverse;
+  static inverse: typeof vec2Functions.inverse = vec2.inverse;
 
   /** `vec2.normalize`. */
-  static normalize = vec2.normalize;
+  static normalize: typeof vec2Functions.normalize = vec2.normalize;
 
   /** `vec2.dot`. */
-  static dot = vec2.dot;
+  static dot: typeof vec2Functions.dot = vec2.dot;
 
   /** `vec2.cross`. */
-  static cross = vec2.cross;
+  static cross: typeof vec2Functions.cross = vec2.cross;
 
   /** `vec2.lerp`. */
-  static lerp = vec2.lerp;
+  static lerp: typeof vec2Functions.lerp = vec2.lerp;
 
   /** `vec2.transformMat2`. */
-  static transformMat2 = vec2.transformMat2;
+  static transformMat2: typeof vec2Functions.transformMat2 = vec2.transformMat2;
 
   /** `vec2.transformMat2d`. */
-  static transformMat2d = vec2.transformMat2d;
+  static transformMat2d: typeof vec2Functions.transformMat2d = vec2.transformMat2d;
 
   /** `vec2.transformMat3`. */
-  static transformMat3 = vec2.transformMat3;
+  static transformMat3: typeof vec2Functions.transformMat3 = vec2.transformMat3;
 
   /** `vec2.transformMat4`. */
-  static transformMat4 = vec2.transformMat4;
+  static transformMat4: typeof vec2Functions.transformMat4 = vec2.transformMat4;
 
   /** `vec2.rotate`. */
-  static rotate = vec2.rotate;
+  static rotate: typeof vec2Functions.rotate = vec2.rotate;
 
   /** `vec2.angle`. */
-  static angle = vec2.angle;
+  static angle: typeof vec2Functions.angle = vec2.angle;
 
   /** `vec2.zero`. */
-  static zero = vec2.zero;
+  static zero: typeof vec2Functions.zero = vec2.zero;
 
   /** `vec2.exactEquals`. */
-  static exactEquals = vec2.exactEquals;
+  static exactEquals: typeof vec2Functions.exactEquals = vec2.exactEquals;
 
   /** `vec2.equals`. */
-  static equals = vec2.equals;
+  static equals: typeof vec2Functions.equals = vec2.equals;
 
   /** `vec2.forEach` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static forEach = vec2.forEach;
+  static forEach: typeof vec2Functions.forEach = vec2.forEach;
 
   /** `vec2.random` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static random = vec2.random;
+  static random: typeof vec2Functions.random = vec2.random;
 
   /** `vec2.signedAngle` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static signedAngle = vec2.signedAngle;
+  static signedAngle: typeof vec2Functions.signedAngle = vec2.signedAngle;
 }

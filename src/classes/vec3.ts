@@ -1,4 +1,6 @@
 import type { Out, ReadonlyVec3, vec3 as Vec3Like } from "../types.js";
+// Types only: the statics are the kernels, declared as the public functions (src/vec3.ts).
+import type * as vec3Functions from "../vec3.js";
 import * as vec3 from "./kernels/vec3.js";
 
 /**
@@ -258,13 +260,13 @@ export class Vec3 extends Float32Array {
   }
 
   /** The length, `vec3.length`. */
-  static magnitude = vec3.length;
+  static magnitude: typeof vec3Functions.length = vec3.length;
 
   /** Alias for {@link Vec3.magnitude}. */
-  static mag = vec3.length;
+  static mag: typeof vec3Functions.length = vec3.length;
 
   /** `vec3.len`. */
-  static len = vec3.len;
+  static len: typeof vec3Functions.len = vec3.len;
 
   /**
    * Sets each component of `out` to the absolute value of `a`'s (gl-matrix 4; no 3.x function).
@@ -280,131 +282,131 @@ export class Vec3 extends Float32Array {
   }
 
   /** `vec3.copy`. */
-  static copy = vec3.copy;
+  static copy: typeof vec3Functions.copy = vec3.copy;
 
   /** `vec3.set`. */
-  static set = vec3.set;
+  static set: typeof vec3Functions.set = vec3.set;
 
   /** `vec3.add`. */
-  static add = vec3.add;
+  static add: typeof vec3Functions.add = vec3.add;
 
   /** `vec3.subtract`. */
-  static subtract = vec3.subtract;
+  static subtract: typeof vec3Functions.subtract = vec3.subtract;
 
   /** `vec3.sub`. */
-  static sub = vec3.sub;
+  static sub: typeof vec3Functions.sub = vec3.sub;
 
   /** `vec3.multiply`. */
-  static multiply = vec3.multiply;
+  static multiply: typeof vec3Functions.multiply = vec3.multiply;
 
   /** `vec3.mul`. */
-  static mul = vec3.mul;
+  static mul: typeof vec3Functions.mul = vec3.mul;
 
   /** `vec3.divide`. */
-  static divide = vec3.divide;
+  static divide: typeof vec3Functions.divide = vec3.divide;
 
   /** `vec3.div`. */
-  static div = vec3.div;
+  static div: typeof vec3Functions.div = vec3.div;
 
   /** `vec3.ceil`. */
-  static ceil = vec3.ceil;
+  static ceil: typeof vec3Functions.ceil = vec3.ceil;
 
   /** `vec3.floor`. */
-  static floor = vec3.floor;
+  static floor: typeof vec3Functions.floor = vec3.floor;
 
   /** `vec3.min`. */
-  static min = vec3.min;
+  static min: typeof vec3Functions.min = vec3.min;
 
   /** `vec3.max`. */
-  static max = vec3.max;
+  static max: typeof vec3Functions.max = vec3.max;
 
   /** `vec3.scale`. */
-  static scale = vec3.scale;
+  static scale: typeof vec3Functions.scale = vec3.scale;
 
   /** `vec3.scaleAndAdd`. */
-  static scaleAndAdd = vec3.scaleAndAdd;
+  static scaleAndAdd: typeof vec3Functions.scaleAndAdd = vec3.scaleAndAdd;
 
   /** `vec3.distance`. */
-  static distance = vec3.distance;
+  static distance: typeof vec3Functions.distance = vec3.distance;
 
   /** `vec3.dist`. */
-  static dist = vec3.dist;
+  static dist: typeof vec3Functions.dist = vec3.dist;
 
   /** `vec3.squaredDistance`. */
-  static squaredDistance = vec3.squaredDistance;
+  static squaredDistance: typeof vec3Functions.squaredDistance = vec3.squaredDistance;
 
   /** `vec3.sqrDist`. */
-  static sqrDist = vec3.sqrDist;
+  static sqrDist: typeof vec3Functions.sqrDist = vec3.sqrDist;
 
   /** `vec3.squaredLength`. */
-  static squaredLength = vec3.squaredLength;
+  static squaredLength: typeof vec3Functions.squaredLength = vec3.squaredLength;
 
   /** `vec3.sqrLen`. */
-  static sqrLen = vec3.sqrLen;
+  static sqrLen: typeof vec3Functions.sqrLen = vec3.sqrLen;
 
   /** `vec3.negate`. */
-  static negate = vec3.negate;
+  static negate: typeof vec3Functions.negate = vec3.negate;
 
   /** `vec3.inverse`. */
-  static inverse = vec3.inverse;
+  static inverse: typeof vec3Functions.inverse = vec3.inverse;
 
   /** `vec3.normalize`. */
-  static normalize = vec3.normalize;
+  static normalize: typeof vec3Functions.normalize = vec3.normalize;
 
   /** `vec3.dot`. */
-  static dot = vec3.dot;
+  static dot: typeof vec3Functions.dot = vec3.dot;
 
   /** `vec3.cross`. */
-  static cross = vec3.cross;
+  static cross: typeof vec3Functions.cross = vec3.cross;
 
   /** `vec3.lerp`. */
-  static lerp = vec3.lerp;
+  static lerp: typeof vec3Functions.lerp = vec3.lerp;
 
   /** `vec3.slerp`. */
-  static slerp = vec3.slerp;
+  static slerp: typeof vec3Functions.slerp = vec3.slerp;
 
   /** `vec3.hermite`. */
-  static hermite = vec3.hermite;
+  static hermite: typeof vec3Functions.hermite = vec3.hermite;
 
   /** `vec3.bezier`. */
-  static bezier = vec3.bezier;
+  static bezier: typeof vec3Functions.bezier = vec3.bezier;
 
   /** `vec3.transformMat4`. */
-  static transformMat4 = vec3.transformMat4;
+  static transformMat4: typeof vec3Functions.transformMat4 = vec3.transformMat4;
 
   /** `vec3.transformMat3`. */
-  static transformMat3 = vec3.transformMat3;
+  static transformMat3: typeof vec3Functions.transformMat3 = vec3.transformMat3;
 
   /** `vec3.transformQuat`. */
-  static transformQuat = vec3.transformQuat;
+  static transformQuat: typeof vec3Functions.transformQuat = vec3.transformQuat;
 
   /** `vec3.rotateX`. */
-  static rotateX = vec3.rotateX;
+  static rotateX: typeof vec3Functions.rotateX = vec3.rotateX;
 
   /** `vec3.rotateY`. */
-  static rotateY = vec3.rotateY;
+  static rotateY: typeof vec3Functions.rotateY = vec3.rotateY;
 
   /** `vec3.rotateZ`. */
-  static rotateZ = vec3.rotateZ;
+  static rotateZ: typeof vec3Functions.rotateZ = vec3.rotateZ;
 
   /** `vec3.angle`. */
-  static angle = vec3.angle;
+  static angle: typeof vec3Functions.angle = vec3.angle;
 
   /** `vec3.zero`. */
-  static zero = vec3.zero;
+  static zero: typeof vec3Functions.zero = vec3.zero;
 
   /** `vec3.exactEquals`. */
-  static exactEquals = vec3.exactEquals;
+  static exactEquals: typeof vec3Functions.exactEquals = vec3.exactEquals;
 
   /** `vec3.equals`. */
-  static equals = vec3.equals;
+  static equals: typeof vec3Functions.equals = vec3.equals;
 
   /** `vec3.forEach` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static forEach = vec3.forEach;
+  static forEach: typeof vec3Functions.forEach = vec3.forEach;
 
   /** `vec3.random` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static random = vec3.random;
+  static random: typeof vec3Functions.random = vec3.random;
 
   /** `vec3.round` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static round = vec3.round;
+  static round: typeof vec3Functions.round = vec3.round;
 }

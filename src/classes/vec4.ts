@@ -1,4 +1,6 @@
 import type { Out, ReadonlyVec4, vec4 as Vec4Like } from "../types.js";
+// Types only: the statics are the kernels, declared as the public functions (src/vec4.ts).
+import type * as vec4Functions from "../vec4.js";
 import * as vec4 from "./kernels/vec4.js";
 
 /**
@@ -266,10 +268,10 @@ export class Vec4 extends Float32Array {
   }
 
   /** The length, `vec4.length`. */
-  static magnitude = vec4.length;
+  static magnitude: typeof vec4Functions.length = vec4.length;
 
   /** Alias for {@link Vec4.magnitude}. */
-  static mag = vec4.length;
+  static mag: typeof vec4Functions.length = vec4.length;
 
   /**
    * Sets each component of `out` to the absolute value of `a`'s (gl-matrix 4; no 3.x function).
@@ -286,110 +288,110 @@ export class Vec4 extends Float32Array {
   }
 
   /** `vec4.copy`. */
-  static copy = vec4.copy;
+  static copy: typeof vec4Functions.copy = vec4.copy;
 
   /** `vec4.set`. */
-  static set = vec4.set;
+  static set: typeof vec4Functions.set = vec4.set;
 
   /** `vec4.add`. */
-  static add = vec4.add;
+  static add: typeof vec4Functions.add = vec4.add;
 
   /** `vec4.subtract`. */
-  static subtract = vec4.subtract;
+  static subtract: typeof vec4Functions.subtract = vec4.subtract;
 
   /** `vec4.sub`. */
-  static sub = vec4.sub;
+  static sub: typeof vec4Functions.sub = vec4.sub;
 
   /** `vec4.multiply`. */
-  static multiply = vec4.multiply;
+  static multiply: typeof vec4Functions.multiply = vec4.multiply;
 
   /** `vec4.mul`. */
-  static mul = vec4.mul;
+  static mul: typeof vec4Functions.mul = vec4.mul;
 
   /** `vec4.divide`. */
-  static divide = vec4.divide;
+  static divide: typeof vec4Functions.divide = vec4.divide;
 
   /** `vec4.div`. */
-  static div = vec4.div;
+  static div: typeof vec4Functions.div = vec4.div;
 
   /** `vec4.ceil`. */
-  static ceil = vec4.ceil;
+  static ceil: typeof vec4Functions.ceil = vec4.ceil;
 
   /** `vec4.floor`. */
-  static floor = vec4.floor;
+  static floor: typeof vec4Functions.floor = vec4.floor;
 
   /** `vec4.min`. */
-  static min = vec4.min;
+  static min: typeof vec4Functions.min = vec4.min;
 
   /** `vec4.max`. */
-  static max = vec4.max;
+  static max: typeof vec4Functions.max = vec4.max;
 
   /** `vec4.round`. */
-  static round = vec4.round;
+  static round: typeof vec4Functions.round = vec4.round;
 
   /** `vec4.scale`. */
-  static scale = vec4.scale;
+  static scale: typeof vec4Functions.scale = vec4.scale;
 
   /** `vec4.scaleAndAdd`. */
-  static scaleAndAdd = vec4.scaleAndAdd;
+  static scaleAndAdd: typeof vec4Functions.scaleAndAdd = vec4.scaleAndAdd;
 
   /** `vec4.distance`. */
-  static distance = vec4.distance;
+  static distance: typeof vec4Functions.distance = vec4.distance;
 
   /** `vec4.dist`. */
-  static dist = vec4.dist;
+  static dist: typeof vec4Functions.dist = vec4.dist;
 
   /** `vec4.squaredDistance`. */
-  static squaredDistance = vec4.squaredDistance;
+  static squaredDistance: typeof vec4Functions.squaredDistance = vec4.squaredDistance;
 
   /** `vec4.sqrDist`. */
-  static sqrDist = vec4.sqrDist;
+  static sqrDist: typeof vec4Functions.sqrDist = vec4.sqrDist;
 
   /** `vec4.len`. */
-  static len = vec4.len;
+  static len: typeof vec4Functions.len = vec4.len;
 
   /** `vec4.squaredLength`. */
-  static squaredLength = vec4.squaredLength;
+  static squaredLength: typeof vec4Functions.squaredLength = vec4.squaredLength;
 
   /** `vec4.sqrLen`. */
-  static sqrLen = vec4.sqrLen;
+  static sqrLen: typeof vec4Functions.sqrLen = vec4.sqrLen;
 
   /** `vec4.negate`. */
-  static negate = vec4.negate;
+  static negate: typeof vec4Functions.negate = vec4.negate;
 
   /** `vec4.inverse`. */
-  static inverse = vec4.inverse;
+  static inverse: typeof vec4Functions.inverse = vec4.inverse;
 
   /** `vec4.normalize`. */
-  static normalize = vec4.normalize;
+  static normalize: typeof vec4Functions.normalize = vec4.normalize;
 
   /** `vec4.dot`. */
-  static dot = vec4.dot;
+  static dot: typeof vec4Functions.dot = vec4.dot;
 
   /** `vec4.cross`. */
-  static cross = vec4.cross;
+  static cross: typeof vec4Functions.cross = vec4.cross;
 
   /** `vec4.lerp`. */
-  static lerp = vec4.lerp;
+  static lerp: typeof vec4Functions.lerp = vec4.lerp;
 
   /** `vec4.transformMat4`. */
-  static transformMat4 = vec4.transformMat4;
+  static transformMat4: typeof vec4Functions.transformMat4 = vec4.transformMat4;
 
   /** `vec4.transformQuat`. */
-  static transformQuat = vec4.transformQuat;
+  static transformQuat: typeof vec4Functions.transformQuat = vec4.transformQuat;
 
   /** `vec4.zero`. */
-  static zero = vec4.zero;
+  static zero: typeof vec4Functions.zero = vec4.zero;
 
   /** `vec4.exactEquals`. */
-  static exactEquals = vec4.exactEquals;
+  static exactEquals: typeof vec4Functions.exactEquals = vec4.exactEquals;
 
   /** `vec4.equals`. */
-  static equals = vec4.equals;
+  static equals: typeof vec4Functions.equals = vec4.equals;
 
   /** `vec4.forEach` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static forEach = vec4.forEach;
+  static forEach: typeof vec4Functions.forEach = vec4.forEach;
 
   /** `vec4.random` (a 3.x function gl-matrix 4 beta.2 lacks). */
-  static random = vec4.random;
+  static random: typeof vec4Functions.random = vec4.random;
 }

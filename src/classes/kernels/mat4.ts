@@ -6,21 +6,13 @@
  * The extensions are re-exported, not copied.
  * @module classes/kernels/mat4
  */
+
 import { ARRAY_TYPE, EPSILON } from "../../common.js";
 import { nearlyEqual } from "../../internal.js";
+import type { FieldOfView } from "../../mat4.js";
 import type { mat4, Out, quat, ReadonlyMat4, ReadonlyQuat, ReadonlyQuat2, ReadonlyVec3, vec3 } from "../../types.js";
 
-/** Field of view of `perspectiveFromFieldOfView`, each half-angle in degrees from the view axis. */
-export interface FieldOfView {
-  /** Angle from the view axis up to the top plane, in degrees. */
-  upDegrees: number;
-  /** Angle from the view axis down to the bottom plane, in degrees. */
-  downDegrees: number;
-  /** Angle from the view axis to the left plane, in degrees. */
-  leftDegrees: number;
-  /** Angle from the view axis to the right plane, in degrees. */
-  rightDegrees: number;
-}
+export type { FieldOfView } from "../../mat4.js";
 
 /**
  * Creates a new identity matrix, of the current `glMatrix.ARRAY_TYPE`.

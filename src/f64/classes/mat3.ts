@@ -2,6 +2,8 @@
 
 import * as mat3 from "../../classes/kernels/mat3.js";
 import { cofactorColumns } from "../../internal.js";
+// Types only: the statics are the kernels, declared as the public functions (src/mat3.ts).
+import type * as mat3Functions from "../../mat3.js";
 import type { mat3 as Mat3Like, Out, ReadonlyMat3, ReadonlyMat4, ReadonlyVec2 } from "../../types.js";
 
 /** The identity, copied by the constructor with no arguments. */
@@ -128,7 +130,7 @@ export class Mat3 extends Float64Array {
   }
 
   /** `mat3.copy`. */
-  static copy = mat3.copy;
+  static copy: typeof mat3Functions.copy = mat3.copy;
 
   /**
    * `mat3.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
@@ -141,79 +143,79 @@ export class Mat3 extends Float64Array {
   }
 
   /** `mat3.identity`. */
-  static identity = mat3.identity;
+  static identity: typeof mat3Functions.identity = mat3.identity;
 
   /** `mat3.transpose`. */
-  static transpose = mat3.transpose;
+  static transpose: typeof mat3Functions.transpose = mat3.transpose;
 
   /** `mat3.invert`. */
-  static invert = mat3.invert;
+  static invert: typeof mat3Functions.invert = mat3.invert;
 
   /** `mat3.adjoint`. */
-  static adjoint = mat3.adjoint;
+  static adjoint: typeof mat3Functions.adjoint = mat3.adjoint;
 
   /** `mat3.determinant`. */
-  static determinant = mat3.determinant;
+  static determinant: typeof mat3Functions.determinant = mat3.determinant;
 
   /** `mat3.add`. */
-  static add = mat3.add;
+  static add: typeof mat3Functions.add = mat3.add;
 
   /** `mat3.subtract`. */
-  static subtract = mat3.subtract;
+  static subtract: typeof mat3Functions.subtract = mat3.subtract;
 
   /** `mat3.sub`. */
-  static sub = mat3.sub;
+  static sub: typeof mat3Functions.sub = mat3.sub;
 
   /** `mat3.multiply`. */
-  static multiply = mat3.multiply;
+  static multiply: typeof mat3Functions.multiply = mat3.multiply;
 
   /** `mat3.mul`. */
-  static mul = mat3.mul;
+  static mul: typeof mat3Functions.mul = mat3.mul;
 
   /** `mat3.translate`. */
-  static translate = mat3.translate;
+  static translate: typeof mat3Functions.translate = mat3.translate;
 
   /** `mat3.rotate`. */
-  static rotate = mat3.rotate;
+  static rotate: typeof mat3Functions.rotate = mat3.rotate;
 
   /** `mat3.scale`. */
-  static scale = mat3.scale;
+  static scale: typeof mat3Functions.scale = mat3.scale;
 
   /** `mat3.fromTranslation`. */
-  static fromTranslation = mat3.fromTranslation;
+  static fromTranslation: typeof mat3Functions.fromTranslation = mat3.fromTranslation;
 
   /** `mat3.fromRotation`. */
-  static fromRotation = mat3.fromRotation;
+  static fromRotation: typeof mat3Functions.fromRotation = mat3.fromRotation;
 
   /** `mat3.fromScaling`. */
-  static fromScaling = mat3.fromScaling;
+  static fromScaling: typeof mat3Functions.fromScaling = mat3.fromScaling;
 
   /** `mat3.fromMat2d`. */
-  static fromMat2d = mat3.fromMat2d;
+  static fromMat2d: typeof mat3Functions.fromMat2d = mat3.fromMat2d;
 
   /** `mat3.fromQuat`. */
-  static fromQuat = mat3.fromQuat;
+  static fromQuat: typeof mat3Functions.fromQuat = mat3.fromQuat;
 
   /** `mat3.fromMat4`. */
-  static fromMat4 = mat3.fromMat4;
+  static fromMat4: typeof mat3Functions.fromMat4 = mat3.fromMat4;
 
   /** `mat3.normalFromMat4`. */
-  static normalFromMat4 = mat3.normalFromMat4;
+  static normalFromMat4: typeof mat3Functions.normalFromMat4 = mat3.normalFromMat4;
 
   /** `mat3.projection`. */
-  static projection = mat3.projection;
+  static projection: typeof mat3Functions.projection = mat3.projection;
 
   /** `mat3.frob`. */
-  static frob = mat3.frob;
+  static frob: typeof mat3Functions.frob = mat3.frob;
 
   /** `mat3.multiplyScalar`. */
-  static multiplyScalar = mat3.multiplyScalar;
+  static multiplyScalar: typeof mat3Functions.multiplyScalar = mat3.multiplyScalar;
 
   /** `mat3.multiplyScalarAndAdd`. */
-  static multiplyScalarAndAdd = mat3.multiplyScalarAndAdd;
+  static multiplyScalarAndAdd: typeof mat3Functions.multiplyScalarAndAdd = mat3.multiplyScalarAndAdd;
 
   /** `mat3.exactEquals`. */
-  static exactEquals = mat3.exactEquals;
+  static exactEquals: typeof mat3Functions.exactEquals = mat3.exactEquals;
 
   /**
    * The normal matrix of `a`'s upper-left 3×3 up to scale, without a division: its cofactor
@@ -229,5 +231,5 @@ export class Mat3 extends Float64Array {
   }
 
   /** `mat3.equals`. */
-  static equals = mat3.equals;
+  static equals: typeof mat3Functions.equals = mat3.equals;
 }

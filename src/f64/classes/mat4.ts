@@ -3,6 +3,8 @@
 import * as mat3 from "../../classes/kernels/mat3.js";
 import * as mat4 from "../../classes/kernels/mat4.js";
 import { cofactorColumns } from "../../internal.js";
+// Types only: the statics are the kernels, declared as the public functions (src/mat4.ts).
+import type * as mat4Functions from "../../mat4.js";
 import type { mat4 as Mat4Like, Out, ReadonlyMat4, ReadonlyVec3 } from "../../types.js";
 
 /** normalFromMat4's float64 3×3, created on first use: one rounding, at the store into `out`. */
@@ -189,7 +191,7 @@ export class Mat4 extends Float64Array {
   }
 
   /** `mat4.copy`. */
-  static copy = mat4.copy;
+  static copy: typeof mat4Functions.copy = mat4.copy;
 
   /**
    * `mat4.set`, typed as gl-matrix 4 declares it (`...values: number[]`), so a spread array compiles.
@@ -202,67 +204,67 @@ export class Mat4 extends Float64Array {
   }
 
   /** `mat4.identity`. */
-  static identity = mat4.identity;
+  static identity: typeof mat4Functions.identity = mat4.identity;
 
   /** `mat4.transpose`. */
-  static transpose = mat4.transpose;
+  static transpose: typeof mat4Functions.transpose = mat4.transpose;
 
   /** `mat4.invert`. */
-  static invert = mat4.invert;
+  static invert: typeof mat4Functions.invert = mat4.invert;
 
   /** `mat4.adjoint`. */
-  static adjoint = mat4.adjoint;
+  static adjoint: typeof mat4Functions.adjoint = mat4.adjoint;
 
   /** `mat4.determinant`. */
-  static determinant = mat4.determinant;
+  static determinant: typeof mat4Functions.determinant = mat4.determinant;
 
   /** `mat4.multiply`. */
-  static multiply = mat4.multiply;
+  static multiply: typeof mat4Functions.multiply = mat4.multiply;
 
   /** `mat4.mul`. */
-  static mul = mat4.mul;
+  static mul: typeof mat4Functions.mul = mat4.mul;
 
   /** `mat4.translate`. */
-  static translate = mat4.translate;
+  static translate: typeof mat4Functions.translate = mat4.translate;
 
   /** `mat4.scale`. */
-  static scale = mat4.scale;
+  static scale: typeof mat4Functions.scale = mat4.scale;
 
   /** `mat4.rotate`. */
-  static rotate = mat4.rotate;
+  static rotate: typeof mat4Functions.rotate = mat4.rotate;
 
   /** `mat4.rotateX`. */
-  static rotateX = mat4.rotateX;
+  static rotateX: typeof mat4Functions.rotateX = mat4.rotateX;
 
   /** `mat4.rotateY`. */
-  static rotateY = mat4.rotateY;
+  static rotateY: typeof mat4Functions.rotateY = mat4.rotateY;
 
   /** `mat4.rotateZ`. */
-  static rotateZ = mat4.rotateZ;
+  static rotateZ: typeof mat4Functions.rotateZ = mat4.rotateZ;
 
   /** `mat4.fromTranslation`. */
-  static fromTranslation = mat4.fromTranslation;
+  static fromTranslation: typeof mat4Functions.fromTranslation = mat4.fromTranslation;
 
   /** `mat4.fromScaling`. */
-  static fromScaling = mat4.fromScaling;
+  static fromScaling: typeof mat4Functions.fromScaling = mat4.fromScaling;
 
   /** `mat4.fromRotation`. */
-  static fromRotation = mat4.fromRotation;
+  static fromRotation: typeof mat4Functions.fromRotation = mat4.fromRotation;
 
   /** `mat4.fromXRotation`. */
-  static fromXRotation = mat4.fromXRotation;
+  static fromXRotation: typeof mat4Functions.fromXRotation = mat4.fromXRotation;
 
   /** `mat4.fromYRotation`. */
-  static fromYRotation = mat4.fromYRotation;
+  static fromYRotation: typeof mat4Functions.fromYRotation = mat4.fromYRotation;
 
   /** `mat4.fromZRotation`. */
-  static fromZRotation = mat4.fromZRotation;
+  static fromZRotation: typeof mat4Functions.fromZRotation = mat4.fromZRotation;
 
   /** `mat4.fromRotationTranslation`. */
-  static fromRotationTranslation = mat4.fromRotationTranslation;
+  static fromRotationTranslation: typeof mat4Functions.fromRotationTranslation = mat4.fromRotationTranslation;
 
   /** `mat4.fromQuat2`. */
-  static fromQuat2 = mat4.fromQuat2;
+  static fromQuat2: typeof mat4Functions.fromQuat2 = mat4.fromQuat2;
 
   /**
    * The normal matrix of `a` as a 4×4: `mat3.normalFromMat4` (the inverse transpose of the
@@ -296,31 +298,33 @@ export class Mat4 extends Float64Array {
   }
 
   /** `mat4.getTranslation`. */
-  static getTranslation = mat4.getTranslation;
+  static getTranslation: typeof mat4Functions.getTranslation = mat4.getTranslation;
 
   /** `mat4.getScaling`. */
-  static getScaling = mat4.getScaling;
+  static getScaling: typeof mat4Functions.getScaling = mat4.getScaling;
 
   /** `mat4.getRotation`. */
-  static getRotation = mat4.getRotation;
+  static getRotation: typeof mat4Functions.getRotation = mat4.getRotation;
 
   /** `mat4.decompose`. */
-  static decompose = mat4.decompose;
+  static decompose: typeof mat4Functions.decompose = mat4.decompose;
 
   /** `mat4.fromRotationTranslationScale`. */
-  static fromRotationTranslationScale = mat4.fromRotationTranslationScale;
+  static fromRotationTranslationScale: typeof mat4Functions.fromRotationTranslationScale =
+    mat4.fromRotationTranslationScale;
 
   /** `mat4.fromRotationTranslationScaleOrigin`. */
-  static fromRotationTranslationScaleOrigin = mat4.fromRotationTranslationScaleOrigin;
+  static fromRotationTranslationScaleOrigin: typeof mat4Functions.fromRotationTranslationScaleOrigin =
+    mat4.fromRotationTranslationScaleOrigin;
 
   /** `mat4.fromQuat`. */
-  static fromQuat = mat4.fromQuat;
+  static fromQuat: typeof mat4Functions.fromQuat = mat4.fromQuat;
 
   /** `mat4.frustum` (3.4.4's: `far` has no default; gl-matrix 4 defaults it to Infinity). */
-  static frustum = mat4.frustum;
+  static frustum: typeof mat4Functions.frustum = mat4.frustum;
 
   /** Alias for {@link Mat4.frustum}: depth to NDC z ∈ [−1, 1]. */
-  static frustumNO = mat4.frustum;
+  static frustumNO: typeof mat4Functions.frustum = mat4.frustum;
 
   /**
    * `mat4.frustumZO` (NDC z ∈ [0, 1], for WebGPU/Vulkan/Metal/DirectX) with gl-matrix 4's
@@ -348,53 +352,53 @@ export class Mat4 extends Float64Array {
   }
 
   /** `mat4.perspectiveNO`. */
-  static perspectiveNO = mat4.perspectiveNO;
+  static perspectiveNO: typeof mat4Functions.perspectiveNO = mat4.perspectiveNO;
 
   /** `mat4.perspective`. */
-  static perspective = mat4.perspective;
+  static perspective: typeof mat4Functions.perspective = mat4.perspective;
 
   /** `mat4.perspectiveZO`. */
-  static perspectiveZO = mat4.perspectiveZO;
+  static perspectiveZO: typeof mat4Functions.perspectiveZO = mat4.perspectiveZO;
 
   /** `mat4.perspectiveFromFieldOfView`. */
-  static perspectiveFromFieldOfView = mat4.perspectiveFromFieldOfView;
+  static perspectiveFromFieldOfView: typeof mat4Functions.perspectiveFromFieldOfView = mat4.perspectiveFromFieldOfView;
 
   /** `mat4.orthoNO`. */
-  static orthoNO = mat4.orthoNO;
+  static orthoNO: typeof mat4Functions.orthoNO = mat4.orthoNO;
 
   /** `mat4.ortho`. */
-  static ortho = mat4.ortho;
+  static ortho: typeof mat4Functions.ortho = mat4.ortho;
 
   /** `mat4.orthoZO`. */
-  static orthoZO = mat4.orthoZO;
+  static orthoZO: typeof mat4Functions.orthoZO = mat4.orthoZO;
 
   /** `mat4.lookAt`. */
-  static lookAt = mat4.lookAt;
+  static lookAt: typeof mat4Functions.lookAt = mat4.lookAt;
 
   /** `mat4.targetTo`. */
-  static targetTo = mat4.targetTo;
+  static targetTo: typeof mat4Functions.targetTo = mat4.targetTo;
 
   /** `mat4.frob`. */
-  static frob = mat4.frob;
+  static frob: typeof mat4Functions.frob = mat4.frob;
 
   /** `mat4.add`. */
-  static add = mat4.add;
+  static add: typeof mat4Functions.add = mat4.add;
 
   /** `mat4.subtract`. */
-  static subtract = mat4.subtract;
+  static subtract: typeof mat4Functions.subtract = mat4.subtract;
 
   /** `mat4.sub`. */
-  static sub = mat4.sub;
+  static sub: typeof mat4Functions.sub = mat4.sub;
 
   /** `mat4.multiplyScalar`. */
-  static multiplyScalar = mat4.multiplyScalar;
+  static multiplyScalar: typeof mat4Functions.multiplyScalar = mat4.multiplyScalar;
 
   /** `mat4.multiplyScalarAndAdd`. */
-  static multiplyScalarAndAdd = mat4.multiplyScalarAndAdd;
+  static multiplyScalarAndAdd: typeof mat4Functions.multiplyScalarAndAdd = mat4.multiplyScalarAndAdd;
 
   /** `mat4.exactEquals`. */
-  static exactEquals = mat4.exactEquals;
+  static exactEquals: typeof mat4Functions.exactEquals = mat4.exactEquals;
 
   /** `mat4.equals`. */
-  static equals = mat4.equals;
+  static equals: typeof mat4Functions.equals = mat4.equals;
 }
