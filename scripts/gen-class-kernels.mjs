@@ -16,7 +16,19 @@ import { format } from "./gen-f64.mjs";
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const src = join(root, "src");
 const out = join(src, "classes", "kernels");
-export const KERNEL_NAMESPACES = ["mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4"];
+// normal-matrix: mat3.normalFromMat4, defined apart so that the WGSL extension can import it without a cycle.
+export const KERNEL_NAMESPACES = [
+  "mat2",
+  "mat2d",
+  "mat3",
+  "mat4",
+  "normal-matrix",
+  "quat",
+  "quat2",
+  "vec2",
+  "vec3",
+  "vec4",
+];
 
 /** One namespace's copy: the module comment replaced, sibling namespaces the sibling copies, the rest two folders up. */
 function kernel(name) {

@@ -25,7 +25,12 @@ describe("classes: the kernels", () => {
       for (const [name, value] of Object.entries(functions)) {
         if (typeof value !== "function") continue;
         const declaredHere = new RegExp(`^export (?:function ${name}\\b|const ${name} = )`, "m").test(source);
-        if (declaredHere) expect(kernels[name], `${ns}.${name}`).not.toBe(value);
+        // re-exported from another copied module (mat3's normalFromMat4 from normal-matrix): a copy too
+        const fromCopied = new RegExp(
+          `^export \\{[^}]*\\b${name}\\b[^}]*\\} from "\\./(?:${KERNEL_NAMESPACES.join("|")})\\.js"`,
+          "m",
+        ).test(source);
+        if (declaredHere || fromCopied) expect(kernels[name], `${ns}.${name}`).not.toBe(value);
         else expect(kernels[name], `${ns}.${name} (an extension)`).toBe(value);
         expect(String(kernels[name]), `${ns}.${name}`).toBe(String(value));
       }

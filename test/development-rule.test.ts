@@ -24,7 +24,7 @@ import vm from "node:vm";
 import { transformSync } from "esbuild";
 import fc from "fast-check";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
-import { ARRAY_SIZES, argumentsFor, type Kind, MODES } from "./harness/kinds.js";
+import { ARRAY_SIZES, argumentsFor, CONSISTENT_CALLS, type Kind, MODES } from "./harness/kinds.js";
 import { type AnyFunction, aliasPairs, CONTAINERS, materialize } from "./harness/oracle.js";
 
 const repo = fileURLToPath(new URL("..", import.meta.url));
@@ -205,12 +205,14 @@ describe("the rule over every export: the oracle's inputs through both builds", 
       quiet();
       const tally = totals.oracle;
       const before = tally.calls;
+      let fed = 0;
       for (const [name, entry] of Object.entries(table[m]!)) {
         const kinds = entry[0].map((p) => oracleKind(p[1]));
         if (name === "random" || kinds.includes(undefined)) {
           skipped.push(`${m}.${name}`);
           continue;
         }
+        fed++;
         const prodNs = production[m]!;
         const devNs = development[m]!;
         const sig = kinds as Kind[];
@@ -239,7 +241,8 @@ describe("the rule over every export: the oracle's inputs through both builds", 
           );
         }
       }
-      expect(tally.calls).toBeGreaterThan(before);
+      // every module with a function the oracle can feed ran it (glmx/animation has none: keyframe arrays)
+      if (fed > 0) expect(tally.calls).toBeGreaterThan(before);
     });
   }
 
@@ -250,7 +253,7 @@ describe("the rule over every export: the oracle's inputs through both builds", 
       const [m, name] = [n.slice(0, n.lastIndexOf(".")), n.slice(n.lastIndexOf(".") + 1)];
       if (/^(random|setMatrixArrayType|setBackend)$/.test(name)) continue; // Math.random; global state
       const entry = table[m]![name]!;
-      const make = () => entry[0].map(([pname, kind]) => fixedArgument(kind, pname));
+      const make = () => CONSISTENT_CALLS[n]?.() ?? entry[0].map(([pname, kind]) => fixedArgument(kind, pname));
       totals.oracle.compare(
         n,
         run(production[m]![name] as AnyFunction, production[m], make()),
@@ -268,6 +271,7 @@ describe("the rule over every export: the oracle's inputs through both builds", 
     const unexpected = skipped.filter(
       (n) =>
         !n.startsWith("batch.") &&
+        !n.startsWith("animation.") && // keyframe arrays: CONSISTENT_CALLS, the idioms and test/animation.test.ts
         !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|\w*Euler\w*|\w*Padded\w*|EnableSwizzles|LDU)$/.test(
           n,
         ),
@@ -563,13 +567,13 @@ describe("reports name the namespace the caller used, for every function shared 
         const [first, ...rest] = names;
         for (const [ns, name] of rest) expect(root[ns]![name], `${ns}.${name}`).toBe(root[first![0]]![first![1]]);
       }
-      // a class's static method that is the namespace's function (Quat.add = quat.add) names the class
+      // a class's static method that is the namespace's function (Quat.add: the classes' copy of quat.add) names the class
       let statics = 0;
       for (const [cls, C] of Object.entries(root)) {
         if (!/^[A-Z]/.test(cls) || typeof C !== "function") continue;
         const P = (prodRoot as unknown as Record<string, Record<string, unknown>>)[cls]!;
         for (const [name, fn] of Object.entries(prodRoot[cls.toLowerCase()] ?? {})) {
-          if (P[name] !== fn || typeof fn !== "function" || fn.length === 0) continue;
+          if (typeof fn !== "function" || String(P[name]) !== String(fn) || fn.length === 0) continue;
           expect(
             failure(() => (C as unknown as Record<string, AnyFunction>)[name]!()),
             `${cls}.${name}`,

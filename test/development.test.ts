@@ -12,7 +12,7 @@ import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import vm from "node:vm";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
-import { ARRAY_SIZES } from "./harness/kinds.js";
+import { ARRAY_SIZES, CONSISTENT_CALLS } from "./harness/kinds.js";
 import type { AnyFunction } from "./harness/oracle.js";
 
 const repo = fileURLToPath(new URL("..", import.meta.url));
@@ -246,7 +246,7 @@ describe("development build: three bad calls for every export", () => {
     const none: string[] = [];
     for (const { m, name, entry, prod, dev } of everyExport()) {
       const params = entry[0];
-      const args = params.map((p) => validArgument(p[1], p[0]));
+      const args = CONSISTENT_CALLS[`${m}.${name}`]?.() ?? params.map((p) => validArgument(p[1], p[0]));
       expect(() => dev(...args), `${m}.${name} with valid arguments`).not.toThrow();
       const short = params.findIndex((p) => baseKind(p[1]) in NEEDS);
       if (short >= 0) {

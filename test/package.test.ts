@@ -27,6 +27,7 @@ import vm from "node:vm";
 import { gzipSync } from "node:zlib";
 import * as gl from "gl-matrix";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { CONSISTENT_CALLS } from "./harness/kinds.js";
 import { pack, repo, run } from "./pack.js";
 
 const require = createRequire(import.meta.url);
@@ -361,10 +362,13 @@ const keys = (c: vm.Context, path: string) => vm.runInContext(`Object.keys(${pat
 const namespaceKeys = (c: vm.Context): Record<string, string[]> =>
   Object.fromEntries([...keys(c, "glMatrix")].sort().map((ns) => [ns, [...keys(c, `glMatrix.${ns}`)].sort()]));
 
-/** The installed ESM root's gl-matrix namespaces, each with its keys, sorted: what glmx.min.js had before issue 22. */
+/** The namespaces beyond gl-matrix's that glmx-extensions.min.js adds (batch has a file of its own). */
+const EXTENSION_NAMESPACES = ["animation"] as const;
+
+/** The installed ESM root's namespaces that the core and extensions files hold: gl-matrix's (with glmx's extensions in them) and EXTENSION_NAMESPACES. */
 async function esmNamespaces(): Promise<Record<string, Record<string, unknown>>> {
   const root = await import(pathToFileURL(join(installed, "dist/esm/index.js")).href);
-  return Object.fromEntries(GL_NAMESPACES.map((ns) => [ns, root[ns]]));
+  return Object.fromEntries([...GL_NAMESPACES, ...EXTENSION_NAMESPACES].map((ns) => [ns, root[ns]]));
 }
 
 /**
@@ -445,6 +449,24 @@ function differentialCases(namespaces: Record<string, Record<string, unknown>>, 
       expect(overloads, `signature of ${ns}.${fn}`).toBeDefined();
       const params = overloads![overloads!.length - 1] as [string, string, number?][];
       ran.push(`${ns}.${fn}`);
+      const consistent = CONSISTENT_CALLS[`${ns}.${fn}`];
+      if (consistent) {
+        // keyframes whose arguments must agree: the fixed call, at seeded times t in and beyond the keys
+        const at = params.findIndex(([name]) => name === "t");
+        for (let i = 0; i < perFunction; i++) {
+          const args = consistent().map((a, j): [string, unknown?] =>
+            j === at
+              ? ["num", String(random() * 1.4 - 0.2)]
+              : a instanceof Float32Array
+                ? ["f32", Array.from(a, String)]
+                : typeof a === "string"
+                  ? ["str", a]
+                  : ["num", String(a)],
+          );
+          cases.push([ns, fn, args]);
+        }
+        continue;
+      }
       for (let i = 0; i < perFunction; i++) {
         const args = params.map(([name, kind]): [string, unknown?] => {
           const base = kind.replace(/^out:/, "");
@@ -574,8 +596,9 @@ describe("the script-tag files", () => {
     ]) {
       const loaded = scriptTag(...files);
       expect(globals(loaded.context)).toEqual(["glMatrix"]);
+      const extended = files.includes(extensions) ? EXTENSION_NAMESPACES : [];
       expect([...keys(loaded.context, "glMatrix")].sort()).toEqual(
-        [...keys(glMatrixMin().context, "glMatrix"), "batch"].sort(),
+        [...keys(glMatrixMin().context, "glMatrix"), "batch", ...extended].sort(),
       );
       expect(loaded.results).toBe(glMatrixMin().results);
       const moved = vm.runInContext(

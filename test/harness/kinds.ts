@@ -313,3 +313,33 @@ export function argumentsFor(kinds: readonly Kind[], mode: Mode): fc.Arbitrary<V
     return out;
   });
 }
+
+/**
+ * Valid calls of the exports whose arguments must agree with each other beyond their types
+ * (keyframe times strictly increasing, values matching them: the development build's domain
+ * checks reject anything else), by `"<module>.<function>"`; each call gets fresh arrays.
+ */
+export const CONSISTENT_CALLS: Readonly<Record<string, () => unknown[]>> = {
+  "animation.sampleVec3": () => [
+    new Float32Array(3),
+    new Float32Array([0, 0.5, 1]),
+    new Float32Array(9).fill(0.5),
+    0.25,
+    "LINEAR",
+  ],
+  "animation.sampleQuat": () => [
+    new Float32Array(4),
+    new Float32Array([0, 0.5, 1]),
+    new Float32Array([0, 0, 0, 1, 0, 0.6, 0, 0.8, 0.6, 0, 0, 0.8]),
+    0.25,
+    "LINEAR",
+  ],
+  "animation.sampleScalars": () => [
+    new Float32Array(2),
+    new Float32Array([0, 0.5, 1]),
+    new Float32Array(6).fill(0.5),
+    2,
+    0.25,
+    "LINEAR",
+  ],
+};

@@ -785,5 +785,6 @@ export function setAxes<T extends quat>(
   return vec4.normalize(out, fromMat3(out, m));
 }
 
+export * from "../../extensions/interpolation.js";
 // Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
 export * from "../../extensions/quat.js";
