@@ -4,6 +4,7 @@ import fc from "fast-check";
 import * as gl from "gl-matrix";
 import { describe, expect, it } from "vitest";
 import * as glMatrix from "../src/common.js";
+import * as frustumExtensions from "../src/extensions/frustum.js";
 import * as mat4Extensions from "../src/extensions/mat4.js";
 import * as webgpuExtensions from "../src/extensions/webgpu.js";
 import * as mat4 from "../src/mat4.js";
@@ -108,7 +109,7 @@ describeNamespace(
   gl.mat4,
   signatures,
   ["perspectiveFromFieldOfView"],
-  [...Object.keys(mat4Extensions), ...Object.keys(webgpuExtensions)],
+  [...Object.keys(mat4Extensions), ...Object.keys(webgpuExtensions), ...Object.keys(frustumExtensions)],
 );
 
 const CONTAINERS = [

@@ -1,6 +1,7 @@
 import fc from "fast-check";
 import * as gl from "gl-matrix";
 import { afterEach, describe, expect, it, vi } from "vitest";
+import * as projection from "../src/extensions/projection.js";
 import * as vec3 from "../src/vec3.js";
 import { sameBits } from "./harness/bits.js";
 import { describeForEach } from "./harness/for-each.js";
@@ -76,7 +77,7 @@ const signatures: Signatures = {
 };
 
 writeSummaryAfterAll("vec3");
-describeNamespace("vec3", vec3, gl.vec3, signatures, ["random", "forEach"]);
+describeNamespace("vec3", vec3, gl.vec3, signatures, ["random", "forEach"], Object.keys(projection));
 
 const glRandom = gl.glMatrix.RANDOM;
 const glm = gl.glMatrix as { RANDOM: () => number };

@@ -2016,8 +2016,9 @@ export const mul = multiply;
 /** Alias for {@link subtract}. */
 export const sub = subtract;
 
+// Extensions beyond gl-matrix for visibility: the frustum planes (docs/picking.md).
+export * from "../extensions/frustum.js";
 // Extensions beyond gl-matrix: the lecture's constructions (docs/lecture.md).
 export * from "../extensions/mat4.js";
-
 // Extensions beyond gl-matrix for WebGPU: the ZO frustum and reverse-Z (docs/webgpu.md).
 export * from "../extensions/webgpu.js";

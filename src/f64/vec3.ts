@@ -782,3 +782,6 @@ export function forEach<A extends IndexedCollection, U>(
   }
   return a;
 }
+
+// Extensions beyond gl-matrix for picking: project, unproject, screen rays (docs/picking.md).
+export * from "../extensions/projection.js";

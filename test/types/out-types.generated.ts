@@ -2736,6 +2736,144 @@ export function mat4_sub_keeps_subclass(): void {
   const kept: Vec = r;
   sink(kept);
 }
+/** mat4.getFrustumPlanesNO: out is a Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesNO_keeps_f32(): void {
+  const r = mat4.getFrustumPlanesNO(new Float32Array(32), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is a Float64Array, and so is the result. */
+export function mat4_getFrustumPlanesNO_keeps_f64(): void {
+  const r = mat4.getFrustumPlanesNO(new Float64Array(32), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is a subclass of Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesNO_keeps_subclass(): void {
+  const r = mat4.getFrustumPlanesNO(new Vec(32), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is []. */
+export function mat4_getFrustumPlanesNO_empty(): void {
+  const r = mat4.getFrustumPlanesNO([], R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesNO: out is an array literal. */
+export function mat4_getFrustumPlanesNO_literal(): void {
+  const r = mat4.getFrustumPlanesNO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesNO: out is new Array(n). */
+export function mat4_getFrustumPlanesNO_newArray(): void {
+  const r = mat4.getFrustumPlanesNO(new Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesNO: out is a number[] variable. */
+export function mat4_getFrustumPlanesNO_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.getFrustumPlanesNO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesNO: out is an any[] variable. */
+export function mat4_getFrustumPlanesNO_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.getFrustumPlanesNO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesNO: out is a Float32Array. */
+export function mat4_getFrustumPlanesNO_f32(): void {
+  const r = mat4.getFrustumPlanesNO(new Float32Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesNO: out is a Float64Array. */
+export function mat4_getFrustumPlanesNO_f64(): void {
+  const r = mat4.getFrustumPlanesNO(new Float64Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesZO_keeps_f32(): void {
+  const r = mat4.getFrustumPlanesZO(new Float32Array(32), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesZO: out is a Float64Array, and so is the result. */
+export function mat4_getFrustumPlanesZO_keeps_f64(): void {
+  const r = mat4.getFrustumPlanesZO(new Float64Array(32), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesZO: out is a subclass of Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesZO_keeps_subclass(): void {
+  const r = mat4.getFrustumPlanesZO(new Vec(32), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesZO: out is []. */
+export function mat4_getFrustumPlanesZO_empty(): void {
+  const r = mat4.getFrustumPlanesZO([], R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is an array literal. */
+export function mat4_getFrustumPlanesZO_literal(): void {
+  const r = mat4.getFrustumPlanesZO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is new Array(n). */
+export function mat4_getFrustumPlanesZO_newArray(): void {
+  const r = mat4.getFrustumPlanesZO(new Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a number[] variable. */
+export function mat4_getFrustumPlanesZO_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.getFrustumPlanesZO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is an any[] variable. */
+export function mat4_getFrustumPlanesZO_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.getFrustumPlanesZO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a Float32Array. */
+export function mat4_getFrustumPlanesZO_f32(): void {
+  const r = mat4.getFrustumPlanesZO(new Float32Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a Float64Array. */
+export function mat4_getFrustumPlanesZO_f64(): void {
+  const r = mat4.getFrustumPlanesZO(new Float64Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: IndexedCollection = r;
+  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+}
 /** mat4.fromRotationAboutLine: out is a Float32Array, and so is the result. */
 export function mat4_fromRotationAboutLine_keeps_f32(): void {
   const r = mat4.fromRotationAboutLine(new Float32Array(16), R_VEC3, R_VEC3, 1);
@@ -7751,6 +7889,510 @@ export function vec3_div_keeps_subclass(): void {
   const r = vec3.div(new Vec(3), R_VEC3, R_VEC3);
   const kept: Vec = r;
   sink(kept);
+}
+/** vec3.projectNO: out is a Float32Array, and so is the result. */
+export function vec3_projectNO_keeps_f32(): void {
+  const r = vec3.projectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.projectNO: out is a Float64Array, and so is the result. */
+export function vec3_projectNO_keeps_f64(): void {
+  const r = vec3.projectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.projectNO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_projectNO_keeps_subclass(): void {
+  const r = vec3.projectNO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.projectNO: out is []. */
+export function vec3_projectNO_empty(): void {
+  const r = vec3.projectNO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is an array literal. */
+export function vec3_projectNO_literal(): void {
+  const r = vec3.projectNO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is new Array(n). */
+export function vec3_projectNO_newArray(): void {
+  const r = vec3.projectNO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a number[] variable. */
+export function vec3_projectNO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.projectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is an any[] variable. */
+export function vec3_projectNO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.projectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a Float32Array. */
+export function vec3_projectNO_f32(): void {
+  const r = vec3.projectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a Float64Array. */
+export function vec3_projectNO_f64(): void {
+  const r = vec3.projectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is gl-matrix's type. */
+export function vec3_projectNO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.projectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a create() result. */
+export function vec3_projectNO_create(): void {
+  const r = vec3.projectNO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a Float32Array, and so is the result. */
+export function vec3_projectZO_keeps_f32(): void {
+  const r = vec3.projectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.projectZO: out is a Float64Array, and so is the result. */
+export function vec3_projectZO_keeps_f64(): void {
+  const r = vec3.projectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.projectZO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_projectZO_keeps_subclass(): void {
+  const r = vec3.projectZO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.projectZO: out is []. */
+export function vec3_projectZO_empty(): void {
+  const r = vec3.projectZO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is an array literal. */
+export function vec3_projectZO_literal(): void {
+  const r = vec3.projectZO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is new Array(n). */
+export function vec3_projectZO_newArray(): void {
+  const r = vec3.projectZO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a number[] variable. */
+export function vec3_projectZO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.projectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is an any[] variable. */
+export function vec3_projectZO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.projectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a Float32Array. */
+export function vec3_projectZO_f32(): void {
+  const r = vec3.projectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a Float64Array. */
+export function vec3_projectZO_f64(): void {
+  const r = vec3.projectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is gl-matrix's type. */
+export function vec3_projectZO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.projectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a create() result. */
+export function vec3_projectZO_create(): void {
+  const r = vec3.projectZO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a Float32Array, and so is the result. */
+export function vec3_unprojectNO_keeps_f32(): void {
+  const r = vec3.unprojectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectNO: out is a Float64Array, and so is the result. */
+export function vec3_unprojectNO_keeps_f64(): void {
+  const r = vec3.unprojectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectNO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_unprojectNO_keeps_subclass(): void {
+  const r = vec3.unprojectNO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.unprojectNO: out is []. */
+export function vec3_unprojectNO_empty(): void {
+  const r = vec3.unprojectNO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is an array literal. */
+export function vec3_unprojectNO_literal(): void {
+  const r = vec3.unprojectNO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is new Array(n). */
+export function vec3_unprojectNO_newArray(): void {
+  const r = vec3.unprojectNO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a number[] variable. */
+export function vec3_unprojectNO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.unprojectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is an any[] variable. */
+export function vec3_unprojectNO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.unprojectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a Float32Array. */
+export function vec3_unprojectNO_f32(): void {
+  const r = vec3.unprojectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a Float64Array. */
+export function vec3_unprojectNO_f64(): void {
+  const r = vec3.unprojectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is gl-matrix's type. */
+export function vec3_unprojectNO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.unprojectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a create() result. */
+export function vec3_unprojectNO_create(): void {
+  const r = vec3.unprojectNO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a Float32Array, and so is the result. */
+export function vec3_unprojectZO_keeps_f32(): void {
+  const r = vec3.unprojectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectZO: out is a Float64Array, and so is the result. */
+export function vec3_unprojectZO_keeps_f64(): void {
+  const r = vec3.unprojectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectZO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_unprojectZO_keeps_subclass(): void {
+  const r = vec3.unprojectZO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.unprojectZO: out is []. */
+export function vec3_unprojectZO_empty(): void {
+  const r = vec3.unprojectZO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is an array literal. */
+export function vec3_unprojectZO_literal(): void {
+  const r = vec3.unprojectZO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is new Array(n). */
+export function vec3_unprojectZO_newArray(): void {
+  const r = vec3.unprojectZO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a number[] variable. */
+export function vec3_unprojectZO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.unprojectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is an any[] variable. */
+export function vec3_unprojectZO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.unprojectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a Float32Array. */
+export function vec3_unprojectZO_f32(): void {
+  const r = vec3.unprojectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a Float64Array. */
+export function vec3_unprojectZO_f64(): void {
+  const r = vec3.unprojectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is gl-matrix's type. */
+export function vec3_unprojectZO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.unprojectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a create() result. */
+export function vec3_unprojectZO_create(): void {
+  const r = vec3.unprojectZO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a Float32Array, and so is the result. */
+export function vec3_project_keeps_f32(): void {
+  const r = vec3.project(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.project: out is a Float64Array, and so is the result. */
+export function vec3_project_keeps_f64(): void {
+  const r = vec3.project(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.project: out is a subclass of Float32Array, and so is the result. */
+export function vec3_project_keeps_subclass(): void {
+  const r = vec3.project(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.project: out is []. */
+export function vec3_project_empty(): void {
+  const r = vec3.project([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is an array literal. */
+export function vec3_project_literal(): void {
+  const r = vec3.project([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is new Array(n). */
+export function vec3_project_newArray(): void {
+  const r = vec3.project(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a number[] variable. */
+export function vec3_project_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.project(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is an any[] variable. */
+export function vec3_project_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.project(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a Float32Array. */
+export function vec3_project_f32(): void {
+  const r = vec3.project(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a Float64Array. */
+export function vec3_project_f64(): void {
+  const r = vec3.project(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is gl-matrix's type. */
+export function vec3_project_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.project(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a create() result. */
+export function vec3_project_create(): void {
+  const r = vec3.project(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a Float32Array, and so is the result. */
+export function vec3_unproject_keeps_f32(): void {
+  const r = vec3.unproject(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.unproject: out is a Float64Array, and so is the result. */
+export function vec3_unproject_keeps_f64(): void {
+  const r = vec3.unproject(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.unproject: out is a subclass of Float32Array, and so is the result. */
+export function vec3_unproject_keeps_subclass(): void {
+  const r = vec3.unproject(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.unproject: out is []. */
+export function vec3_unproject_empty(): void {
+  const r = vec3.unproject([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is an array literal. */
+export function vec3_unproject_literal(): void {
+  const r = vec3.unproject([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is new Array(n). */
+export function vec3_unproject_newArray(): void {
+  const r = vec3.unproject(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a number[] variable. */
+export function vec3_unproject_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.unproject(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is an any[] variable. */
+export function vec3_unproject_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.unproject(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a Float32Array. */
+export function vec3_unproject_f32(): void {
+  const r = vec3.unproject(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a Float64Array. */
+export function vec3_unproject_f64(): void {
+  const r = vec3.unproject(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is gl-matrix's type. */
+export function vec3_unproject_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.unproject(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a create() result. */
+export function vec3_unproject_create(): void {
+  const r = vec3.unproject(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
 }
 /** vec4.copy: out is a Float32Array, and so is the result. */
 export function vec4_copy_keeps_f32(): void {
