@@ -52,7 +52,8 @@ beforeAll(async () => {
   for (const mod of Object.values(production)) {
     for (const [name, fn] of Object.entries(mod)) {
       // xNO may be named by its alias x (perspectiveNO as perspective), or by itself where it has none
-      if (typeof fn === "function") namesOf.set(fn, (namesOf.get(fn) ?? new Set()).add(name).add(name.replace(/NO$/, "")));
+      if (typeof fn === "function")
+        namesOf.set(fn, (namesOf.get(fn) ?? new Set()).add(name).add(name.replace(/NO$/, "")));
     }
   }
 });
