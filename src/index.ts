@@ -9,6 +9,7 @@
  */
 import * as batch from "./batch.js";
 import * as glMatrix from "./common.js";
+import * as geometry from "./geometry.js";
 import * as mat2 from "./mat2.js";
 import * as mat2d from "./mat2d.js";
 import * as mat3 from "./mat3.js";
@@ -47,4 +48,4 @@ export type {
   ReadonlyVec3,
   ReadonlyVec4,
 } from "./types.js";
-export { batch, glMatrix, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 };
+export { batch, geometry, glMatrix, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 };

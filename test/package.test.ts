@@ -32,7 +32,20 @@ const require = createRequire(import.meta.url);
 const tsc = require.resolve("typescript/bin/tsc");
 
 /** The subpaths of the exports map besides "." and "./package.json". */
-const SUBPATHS = ["common", "mat2", "mat2d", "mat3", "mat4", "quat", "quat2", "vec2", "vec3", "vec4", "batch"];
+const SUBPATHS = [
+  "common",
+  "mat2",
+  "mat2d",
+  "mat3",
+  "mat4",
+  "quat",
+  "quat2",
+  "vec2",
+  "vec3",
+  "vec4",
+  "batch",
+  "geometry",
+];
 /** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
 const CLASS_SUBPATHS = ["classes", "f64", "f64/classes"];
 const ALL_SUBPATHS = [...SUBPATHS, ...CLASS_SUBPATHS];
@@ -292,16 +305,17 @@ console.log(JSON.stringify({ v: Array.from(v), x: v.x, m: Array.from(Mat4.create
 
 /** What the ESM and the CJS child report must show. */
 function checkNode(out: Record<string, unknown>, mat4File: string): void {
-  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch", ...ROOT_CLASSES].sort());
+  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch", "geometry", ...ROOT_CLASSES].sort());
   const keys = out.keys as Record<string, string[]>;
   for (const s of SUBPATHS) {
-    if (s === "batch") continue;
+    if (s === "batch" || s === "geometry") continue;
     const theirs = Object.keys(glByName[rootName(s)]!);
     const missing = theirs.filter((k) => !keys[s]!.includes(k));
     expect(missing, `glmx/${s} lacks gl-matrix exports`).toEqual([]);
     expect(keys[s], `glmx/${s}`).not.toContain("default");
   }
   expect(keys.batch!.length).toBeGreaterThan(0);
+  expect(keys.geometry!.length).toBeGreaterThan(0);
   expect(ALIASES.length).toBeGreaterThan(20);
   expect(out.aliases, "gl-matrix aliases that are not one function object in glmx").toEqual([]);
   // The root's namespaces are the subpath modules themselves (one instance, one ARRAY_TYPE).
