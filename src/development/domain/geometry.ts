@@ -1,0 +1,92 @@
+/**
+ * Domain checks for picking and visibility (vec3 projection, mat4 frustum planes, glmx/geometry,
+ * batch culling), for the development build (see the convention in src/development/): each
+ * returns a message where production gives a meaningless result, `undefined` otherwise. They
+ * never reject what production computes meaningfully: a null for collinear points or a false
+ * for no screen ray is a documented answer, not an error.
+ * @module
+ */
+
+type Check = (args: readonly unknown[]) => string | undefined;
+
+const isArrayLike = (x: unknown): x is ArrayLike<number> =>
+  x !== null && typeof x === "object" && typeof (x as { length?: unknown }).length === "number";
+
+/** A viewport `[x, y, width, height]` that unprojecting divides by. */
+function viewportCheck(at: number): Check {
+  return (args) => {
+    const v = args[at];
+    if (!isArrayLike(v) || v.length < 4) return undefined;
+    const w = v[2] as number;
+    const h = v[3] as number;
+    if (w === 0 || h === 0) {
+      return `viewport [${Array.from(v).slice(0, 4).join(", ")}] has a zero ${w === 0 ? "width" : "height"}: window coordinates are divided by it`;
+    }
+    return undefined;
+  };
+}
+
+/** A ray direction that is the zero vector: no ray, so "no hit" would be a silent lie. */
+function directionCheck(at: number): Check {
+  return (args) => {
+    const d = args[at];
+    if (!isArrayLike(d) || d.length < 3) return undefined;
+    if (d[0] === 0 && d[1] === 0 && d[2] === 0) return "direction is the zero vector: a ray needs a direction";
+    return undefined;
+  };
+}
+
+function all(...checks: Check[]): Check {
+  return (args) => {
+    for (const c of checks) {
+      const m = c(args);
+      if (m !== undefined) return m;
+    }
+    return undefined;
+  };
+}
+
+const planesOut: Check = (args) => {
+  const out = args[0];
+  if (isArrayLike(out) && out.length < 24) return `out has ${out.length} elements: six planes need 24`;
+  return undefined;
+};
+
+const affineCheck: Check = (args) => {
+  const m = args[2];
+  if (!isArrayLike(m) || m.length < 16) return undefined;
+  if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) {
+    return `m's last row is [${m[3]}, ${m[7]}, ${m[11]}, ${m[15]}], not [0, 0, 0, 1]: transformAABB is for affine matrices (move the eight corners with vec3.transformMat4 for a projective one)`;
+  }
+  return undefined;
+};
+
+const sphereRadius: Check = (args) => {
+  const s = args[2];
+  if (isArrayLike(s) && s.length >= 4 && (s[3] as number) < 0) return `sphere radius ${s[3]} is negative`;
+  return undefined;
+};
+
+/** Planes for culling: 24 numbers, as mat4.getFrustumPlanes* writes. */
+function cullPlanes(at: number): Check {
+  return (args) => {
+    const p = args[at];
+    if (isArrayLike(p) && p.length < 24)
+      return `planes has ${p.length} elements: six planes need 24 (mat4.getFrustumPlanesNO/ZO)`;
+    return undefined;
+  };
+}
+
+export const domainChecks: Readonly<Record<string, Check>> = {
+  "vec3.unprojectNO": viewportCheck(3),
+  "vec3.unprojectZO": viewportCheck(3),
+  "vec3.unproject": viewportCheck(3),
+  "mat4.getFrustumPlanesNO": planesOut,
+  "mat4.getFrustumPlanesZO": planesOut,
+  "geometry.rayPlane": directionCheck(1),
+  "geometry.raySphere": all(directionCheck(1), sphereRadius),
+  "geometry.rayTriangle": directionCheck(2),
+  "geometry.transformAABB": affineCheck,
+  "batch.cullSpheres": cullPlanes(2),
+  "batch.cullBoxes": cullPlanes(2),
+};
