@@ -63,6 +63,15 @@ export {
   hasWasmSimd,
   setBackend,
 } from "./batch/backend.js";
+// Frustum culling of bounding spheres and boxes (docs/picking.md).
+export {
+  cullBoxes,
+  cullBoxesToIndices,
+  cullBoxesWorld,
+  cullSpheres,
+  cullSpheresToIndices,
+  cullSpheresWorld,
+} from "./batch/culling.js";
 export { INVERSE_WASM_MAX_ULPS, invertMatrices, normalFromMat4s, normalFromMat4sPadded } from "./batch/inverse.js";
 export {
   composeMatrices,
@@ -86,6 +95,5 @@ export {
   transformVectorsStrided,
   WASM_MAX_ULPS,
 } from "./batch/vectors.js";
-
 // Extensions for WebGPU: vec3s spread to WGSL's 16-byte array stride (docs/webgpu.md).
 export * from "./extensions/wgsl-batch.js";
