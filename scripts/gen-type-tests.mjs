@@ -103,7 +103,7 @@ const isArrayType = (type) =>
 function outLength(type, ns) {
   if (type in LENGTH) return LENGTH[type];
   if (type in READONLY) return LENGTH[READONLY[type]];
-  if (type === "IndexedCollection") return 2 * LENGTH[ns];
+  if (type === "IndexedCollection") return ns in LENGTH ? 2 * LENGTH[ns] : 24;
   if (type === "Float32Array") return 12;
   throw new Error(`gen-type-tests: no length for out type ${type} (${ns})`);
 }
@@ -114,6 +114,9 @@ function input(p, ns) {
   if (p.type === "number") return "1";
   if (p.type === "Float32Array") return "new Float32Array(12)";
   if (p.type === "Int32Array") return "new Int32Array(1)";
+  if (p.type === "Uint8Array") return "new Uint8Array(4)";
+  if (p.type === "Uint32Array") return "new Uint32Array(4)";
+  if (p.type === "ArrayLike<number>" || p.type === "IndexedCollection") return "new Float32Array(24)";
   if (p.type === "JointIndices") return "new Uint8Array(4)";
   if (p.type === "FieldOfView") return "FOV";
   if (p.type === "EulerSequence") return '"XYZ"';

@@ -424,6 +424,396 @@ export function batch_transformNormalsPadded_f32(): void {
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
 }
+/** geometry.planeFromPoints: out is a Float32Array, and so is the result. */
+export function geometry_planeFromPoints_keeps_f32(): void {
+  const r = geometry.planeFromPoints(new Float32Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** geometry.planeFromPoints: out is a Float64Array, and so is the result. */
+export function geometry_planeFromPoints_keeps_f64(): void {
+  const r = geometry.planeFromPoints(new Float64Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** geometry.planeFromPoints: out is a subclass of Float32Array, and so is the result. */
+export function geometry_planeFromPoints_keeps_subclass(): void {
+  const r = geometry.planeFromPoints(new Vec(4), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** geometry.planeFromPoints: out is []. */
+export function geometry_planeFromPoints_empty(): void {
+  const r = geometry.planeFromPoints([], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is an array literal. */
+export function geometry_planeFromPoints_literal(): void {
+  const r = geometry.planeFromPoints([0, 0, 0, 0], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is new Array(n). */
+export function geometry_planeFromPoints_newArray(): void {
+  const r = geometry.planeFromPoints(new Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a number[] variable. */
+export function geometry_planeFromPoints_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.planeFromPoints(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is an any[] variable. */
+export function geometry_planeFromPoints_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.planeFromPoints(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a Float32Array. */
+export function geometry_planeFromPoints_f32(): void {
+  const r = geometry.planeFromPoints(new Float32Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a Float64Array. */
+export function geometry_planeFromPoints_f64(): void {
+  const r = geometry.planeFromPoints(new Float64Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is gl-matrix's type. */
+export function geometry_planeFromPoints_glType(): void {
+  const out0: vec4 = vec4.create();
+  const r = geometry.planeFromPoints(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a create() result. */
+export function geometry_planeFromPoints_create(): void {
+  const r = geometry.planeFromPoints(vec4.create(), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a Float32Array, and so is the result. */
+export function geometry_transformPlane_keeps_f32(): void {
+  const r = geometry.transformPlane(new Float32Array(4), R_VEC4, R_MAT4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** geometry.transformPlane: out is a Float64Array, and so is the result. */
+export function geometry_transformPlane_keeps_f64(): void {
+  const r = geometry.transformPlane(new Float64Array(4), R_VEC4, R_MAT4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** geometry.transformPlane: out is a subclass of Float32Array, and so is the result. */
+export function geometry_transformPlane_keeps_subclass(): void {
+  const r = geometry.transformPlane(new Vec(4), R_VEC4, R_MAT4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** geometry.transformPlane: out is []. */
+export function geometry_transformPlane_empty(): void {
+  const r = geometry.transformPlane([], R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is an array literal. */
+export function geometry_transformPlane_literal(): void {
+  const r = geometry.transformPlane([0, 0, 0, 0], R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is new Array(n). */
+export function geometry_transformPlane_newArray(): void {
+  const r = geometry.transformPlane(new Array(4), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a number[] variable. */
+export function geometry_transformPlane_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.transformPlane(out0, R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is an any[] variable. */
+export function geometry_transformPlane_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.transformPlane(out0, R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a Float32Array. */
+export function geometry_transformPlane_f32(): void {
+  const r = geometry.transformPlane(new Float32Array(4), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a Float64Array. */
+export function geometry_transformPlane_f64(): void {
+  const r = geometry.transformPlane(new Float64Array(4), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is gl-matrix's type. */
+export function geometry_transformPlane_glType(): void {
+  const out0: vec4 = vec4.create();
+  const r = geometry.transformPlane(out0, R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a create() result. */
+export function geometry_transformPlane_create(): void {
+  const r = geometry.transformPlane(vec4.create(), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.aabbFromPoints: out is a Float32Array, and so is the result. */
+export function geometry_aabbFromPoints_keeps_f32(): void {
+  const r = geometry.aabbFromPoints(new Float32Array(24), new Float32Array(24));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** geometry.aabbFromPoints: out is a Float64Array, and so is the result. */
+export function geometry_aabbFromPoints_keeps_f64(): void {
+  const r = geometry.aabbFromPoints(new Float64Array(24), new Float32Array(24));
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** geometry.aabbFromPoints: out is a subclass of Float32Array, and so is the result. */
+export function geometry_aabbFromPoints_keeps_subclass(): void {
+  const r = geometry.aabbFromPoints(new Vec(24), new Float32Array(24));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** geometry.aabbFromPoints: out is []. */
+export function geometry_aabbFromPoints_empty(): void {
+  const r = geometry.aabbFromPoints([], new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.aabbFromPoints: out is an array literal. */
+export function geometry_aabbFromPoints_literal(): void {
+  const r = geometry.aabbFromPoints([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.aabbFromPoints: out is new Array(n). */
+export function geometry_aabbFromPoints_newArray(): void {
+  const r = geometry.aabbFromPoints(new Array(24), new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.aabbFromPoints: out is a number[] variable. */
+export function geometry_aabbFromPoints_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.aabbFromPoints(out0, new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.aabbFromPoints: out is an any[] variable. */
+export function geometry_aabbFromPoints_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.aabbFromPoints(out0, new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.aabbFromPoints: out is a Float32Array. */
+export function geometry_aabbFromPoints_f32(): void {
+  const r = geometry.aabbFromPoints(new Float32Array(24), new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.aabbFromPoints: out is a Float64Array. */
+export function geometry_aabbFromPoints_f64(): void {
+  const r = geometry.aabbFromPoints(new Float64Array(24), new Float32Array(24));
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is a Float32Array, and so is the result. */
+export function geometry_transformAABB_keeps_f32(): void {
+  const r = geometry.transformAABB(new Float32Array(24), new Float32Array(24), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** geometry.transformAABB: out is a Float64Array, and so is the result. */
+export function geometry_transformAABB_keeps_f64(): void {
+  const r = geometry.transformAABB(new Float64Array(24), new Float32Array(24), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** geometry.transformAABB: out is a subclass of Float32Array, and so is the result. */
+export function geometry_transformAABB_keeps_subclass(): void {
+  const r = geometry.transformAABB(new Vec(24), new Float32Array(24), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** geometry.transformAABB: out is []. */
+export function geometry_transformAABB_empty(): void {
+  const r = geometry.transformAABB([], new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is an array literal. */
+export function geometry_transformAABB_literal(): void {
+  const r = geometry.transformAABB([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is new Array(n). */
+export function geometry_transformAABB_newArray(): void {
+  const r = geometry.transformAABB(new Array(24), new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is a number[] variable. */
+export function geometry_transformAABB_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.transformAABB(out0, new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is an any[] variable. */
+export function geometry_transformAABB_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.transformAABB(out0, new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is a Float32Array. */
+export function geometry_transformAABB_f32(): void {
+  const r = geometry.transformAABB(new Float32Array(24), new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.transformAABB: out is a Float64Array. */
+export function geometry_transformAABB_f64(): void {
+  const r = geometry.transformAABB(new Float64Array(24), new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: IndexedCollection = r;
+  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a Float32Array, and so is the result. */
+export function geometry_boundingSphereFromPoints_keeps_f32(): void {
+  const r = geometry.boundingSphereFromPoints(new Float32Array(4), new Float32Array(24));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** geometry.boundingSphereFromPoints: out is a Float64Array, and so is the result. */
+export function geometry_boundingSphereFromPoints_keeps_f64(): void {
+  const r = geometry.boundingSphereFromPoints(new Float64Array(4), new Float32Array(24));
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** geometry.boundingSphereFromPoints: out is a subclass of Float32Array, and so is the result. */
+export function geometry_boundingSphereFromPoints_keeps_subclass(): void {
+  const r = geometry.boundingSphereFromPoints(new Vec(4), new Float32Array(24));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** geometry.boundingSphereFromPoints: out is []. */
+export function geometry_boundingSphereFromPoints_empty(): void {
+  const r = geometry.boundingSphereFromPoints([], new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is an array literal. */
+export function geometry_boundingSphereFromPoints_literal(): void {
+  const r = geometry.boundingSphereFromPoints([0, 0, 0, 0], new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is new Array(n). */
+export function geometry_boundingSphereFromPoints_newArray(): void {
+  const r = geometry.boundingSphereFromPoints(new Array(4), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a number[] variable. */
+export function geometry_boundingSphereFromPoints_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.boundingSphereFromPoints(out0, new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is an any[] variable. */
+export function geometry_boundingSphereFromPoints_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.boundingSphereFromPoints(out0, new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a Float32Array. */
+export function geometry_boundingSphereFromPoints_f32(): void {
+  const r = geometry.boundingSphereFromPoints(new Float32Array(4), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a Float64Array. */
+export function geometry_boundingSphereFromPoints_f64(): void {
+  const r = geometry.boundingSphereFromPoints(new Float64Array(4), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is gl-matrix's type. */
+export function geometry_boundingSphereFromPoints_glType(): void {
+  const out0: vec4 = vec4.create();
+  const r = geometry.boundingSphereFromPoints(out0, new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a create() result. */
+export function geometry_boundingSphereFromPoints_create(): void {
+  const r = geometry.boundingSphereFromPoints(vec4.create(), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
 /** mat2.copy: out is a Float32Array, and so is the result. */
 export function mat2_copy_keeps_f32(): void {
   const r = mat2.copy(new Float32Array(4), R_MAT2);
