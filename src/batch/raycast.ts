@@ -1,0 +1,147 @@
+/**
+ * Ray casting against an indexed triangle mesh (glmx/batch): the nearest hit of one ray among
+ * all triangles, no BVH, with the watertight test of `geometry.rayTriangle` (Woop, Benthin and
+ * Wald 2013, its error-free fallback and its tie-break, so a ray through a shared edge or
+ * vertex hits exactly one triangle). The ray's shear is applied to each vertex once per call
+ * (a scratch array of 3 floats per vertex), so each triangle costs three edge functions and a
+ * depth: the per-vertex work is shared by the ~6 triangles around a vertex. JS backend only
+ * (float64): a wasm SIMD kernel is not written yet.
+ * @module
+ */
+import type { ReadonlyVec3 } from "../types.js";
+
+/** Triangle vertex indices: 2 or 4 bytes each. */
+export type TriangleIndices = Uint16Array | Uint32Array;
+
+const SPLITTER = 134217729;
+
+/** The rounding error of the float64 product `a · b`, exactly (Dekker's TwoProduct). */
+function productError(a: number, b: number, p: number): number {
+  let c = SPLITTER * a;
+  const ah = c - (c - a);
+  const al = a - ah;
+  c = SPLITTER * b;
+  const bh = c - (c - b);
+  const bl = b - bh;
+  return al * bl - (p - ah * bh - al * bh - ah * bl);
+}
+
+/** `px·qy − py·qx`, and where it rounds to 0, the exact sign from the products' errors. */
+function edge(px: number, py: number, qx: number, qy: number): number {
+  const a = px * qy;
+  const b = py * qx;
+  const e = a - b;
+  return e !== 0 ? e : productError(px, qy, a) - productError(py, qx, b);
+}
+
+let sheared: Float64Array | null = null;
+
+/**
+ * The nearest hit of the ray `origin + t · direction` (t ≥ 0) on an indexed triangle mesh:
+ * writes `[t, u, v, w]` into `outHit` (u, v, w the barycentric weights of the triangle's three
+ * vertices, in index order) and returns the triangle's number (its first index is at
+ * `3 × triangle`), or returns −1 and writes nothing when no triangle is hit. Both facings are
+ * hit. The same hits, t and weights as `geometry.rayTriangle` on each triangle, the nearest
+ * taken (the lowest triangle number among equal t).
+ *
+ * Degenerate input: a zero or NaN direction gives −1; degenerate triangles are never hit;
+ * an index past the positions' end (or NaN positions) makes that triangle miss.
+ * @param outHit receives `[t, u, v, w]`
+ * @param origin the ray origin
+ * @param direction the ray direction (need not be unit; t is in its units)
+ * @param positions packed vertex positions `[x0, y0, z0, x1, …]`
+ * @param indices three vertex indices per triangle
+ * @param count how many triangles (default: all whole triangles in `indices`)
+ * @returns the hit triangle's number, or −1
+ */
+export function raycastMesh(
+  outHit: Float32Array | Float64Array | number[],
+  origin: ReadonlyVec3,
+  direction: ReadonlyVec3,
+  positions: Float32Array,
+  indices: TriangleIndices,
+  count?: number,
+): number {
+  let nt = Math.floor(indices.length / 3);
+  if (count !== undefined) nt = count < nt ? Math.floor(count) : nt;
+  if (!(nt > 0)) return -1;
+  const dx = direction[0];
+  const dy = direction[1];
+  const dz = direction[2];
+  const adx = Math.abs(dx);
+  const ady = Math.abs(dy);
+  const adz = Math.abs(dz);
+  let kz = 2;
+  if (adx >= ady && adx >= adz) kz = 0;
+  else if (ady >= adz) kz = 1;
+  let kx = kz === 2 ? 0 : kz + 1;
+  let ky = kx === 2 ? 0 : kx + 1;
+  const dkz = direction[kz] as number;
+  if (!(dkz !== 0) || Number.isNaN(dkz)) return -1;
+  if (dkz < 0) {
+    const s = kx;
+    kx = ky;
+    ky = s;
+  }
+  const sx = (direction[kx] as number) / dkz;
+  const sy = (direction[ky] as number) / dkz;
+  const sz = 1 / dkz;
+  const ox = origin[kx] as number;
+  const oy = origin[ky] as number;
+  const oz = origin[kz] as number;
+  // each vertex sheared once: (x − sx·z, y − sy·z, z) relative to the origin
+  const nv = Math.floor(positions.length / 3);
+  if (sheared === null || sheared.length < 3 * nv) sheared = new Float64Array(Math.max(3 * nv, 3072));
+  const S = sheared;
+  for (let i = 0; i < nv; i++) {
+    const z = positions[3 * i + kz]! - oz;
+    S[3 * i] = positions[3 * i + kx]! - ox - sx * z;
+    S[3 * i + 1] = positions[3 * i + ky]! - oy - sy * z;
+    S[3 * i + 2] = z;
+  }
+  let best = -1;
+  let bestT = Number.POSITIVE_INFINITY;
+  let bu = 0;
+  let bv = 0;
+  let bw = 0;
+  for (let tri = 0; tri < nt; tri++) {
+    const ia = indices[3 * tri]!;
+    const ib = indices[3 * tri + 1]!;
+    const ic = indices[3 * tri + 2]!;
+    if (ia >= nv || ib >= nv || ic >= nv) continue;
+    const ax = S[3 * ia]!;
+    const ay = S[3 * ia + 1]!;
+    const bx = S[3 * ib]!;
+    const by = S[3 * ib + 1]!;
+    const cx = S[3 * ic]!;
+    const cy = S[3 * ic + 1]!;
+    const u = edge(cx, cy, bx, by);
+    const v = edge(ax, ay, cx, cy);
+    const w = edge(bx, by, ax, ay);
+    if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) continue;
+    const det = u + v + w;
+    if (!(det !== 0)) continue;
+    const sign = det > 0 ? 1 : -1;
+    // the tie-break of geometry.rayTriangle: the ray moved by (ε, ε²) in the sheared plane
+    if (u === 0 && !(sign * (cy - by !== 0 ? cy - by : bx - cx) > 0)) continue;
+    if (v === 0 && !(sign * (ay - cy !== 0 ? ay - cy : cx - ax) > 0)) continue;
+    if (w === 0 && !(sign * (by - ay !== 0 ? by - ay : ax - bx) > 0)) continue;
+    const tScaled = sz * (u * S[3 * ia + 2]! + v * S[3 * ib + 2]! + w * S[3 * ic + 2]!);
+    if (det > 0 ? !(tScaled >= 0) : !(tScaled <= 0)) continue;
+    const t = tScaled / det;
+    if (t < bestT) {
+      bestT = t;
+      best = tri;
+      bu = u / det;
+      bv = v / det;
+      bw = w / det;
+    }
+  }
+  if (best >= 0) {
+    outHit[0] = bestT;
+    outHit[1] = bu;
+    outHit[2] = bv;
+    outHit[3] = bw;
+  }
+  return best;
+}
