@@ -213,6 +213,15 @@ describe("backends agree", () => {
       for (let i = 0; i < 5000; i++) {
         if (js[i] !== wasm[i]) expect(nearAPlane(planes, spheres.subarray(4 * i), spheres[4 * i + 3]!)).toBe(true);
       }
+      // negative radii too (a smaller sphere)
+      for (let i = 3; i < spheres.length; i += 8) spheres[i] = -spheres[i]! * 20;
+      batch.setBackend("js");
+      batch.cullSpheres(js, spheres, planes);
+      batch.setBackend("wasm");
+      batch.cullSpheres(wasm, spheres, planes);
+      for (let i = 0; i < 5000; i++) {
+        if (js[i] !== wasm[i]) expect(nearAPlane(planes, spheres.subarray(4 * i), spheres[4 * i + 3]!)).toBe(true);
+      }
       batch.setBackend("js");
       batch.cullBoxes(js, boxes, planes);
       batch.setBackend("wasm");

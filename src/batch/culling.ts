@@ -41,21 +41,13 @@ function objectCount(outLength: number, src: Float32Array, width: number, count:
 /** Writes the planes in the kernels' layout (see culling.wat) at `PLANES`. */
 function writePlanes(buffer: ArrayBuffer, planes: ArrayLike<number>): void {
   const p = new Float32Array(buffer, PLANES, 56);
-  for (let i = 0; i < 6; i++) {
-    const g = i < 4 ? 0 : 16;
-    const l = i & 3;
+  // lanes 2 and 3 of the second group repeat planes 4 and 5, so they change no result
+  for (let lane = 0; lane < 8; lane++) {
+    const i = lane < 6 ? lane : lane - 2;
+    const g = lane < 4 ? 0 : 16;
+    const l = lane & 3;
     for (let k = 0; k < 4; k++) p[g + 4 * k + l] = planes[4 * i + k] as number;
-    for (let k = 0; k < 3; k++) p[32 + (i < 4 ? 0 : 12) + 4 * k + l] = Math.abs(planes[4 * i + k] as number);
-  }
-  // lanes 2 and 3 of the second group: planes [0, 0, 0, 1] that every object passes
-  for (const l of [2, 3]) {
-    p[16 + l] = 0;
-    p[20 + l] = 0;
-    p[24 + l] = 0;
-    p[28 + l] = 1;
-    p[44 + l] = 0;
-    p[48 + l] = 0;
-    p[52 + l] = 0;
+    for (let k = 0; k < 3; k++) p[32 + (lane < 4 ? 0 : 12) + 4 * k + l] = Math.abs(planes[4 * i + k] as number);
   }
 }
 

@@ -4,8 +4,7 @@
 ;; Module fields only: scripts/build-wasm.mjs joins the .wat files of src/batch/ into one
 ;; module (see vectors.wat). Byte addresses. $planes holds 32 floats, the six frustum planes
 ;; laid out by component, four planes per vector: a0..a3, b0..b3, c0..c3, d0..d3 (planes 0-3),
-;; then a4 a5 0 0, b4 b5 0 0, c4 c5 0 0, d4 d5 1 1 (planes 4, 5 and two that every object
-;; passes); for boxes the absolute values |a|, |b|, |c| follow at $planes + 128 (24 floats,
+;; then a4 a5 a4 a5, b4 b5 b4 b5, … (planes 4 and 5, twice); for boxes the absolute values |a|, |b|, |c| follow at $planes + 128 (24 floats,
 ;; the same layout without d). Each object is tested against all six planes at once (two
 ;; vectors of four), the planes in lanes: visible unless some plane's signed distance is
 ;; below 0 (NaN distances count as visible, as in the js backend). One byte 1/0 per object
