@@ -70,7 +70,10 @@ export async function runPickingBench({ quick = false } = {}) {
   const rounds = quick ? 3 : 9;
   const minMs = quick ? 40 : 150;
   let seed = 2121;
-  const random = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296;
+  const random = () => {
+    seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
+    return seed / 4294967296;
+  };
 
   // a camera looking into a 200-unit cube of objects: about a fifth are visible
   const N = 100_000;
@@ -124,8 +127,24 @@ export async function runPickingBench({ quick = false } = {}) {
     batch.setBackend(backend);
     return fn(visible, src, planes);
   };
+  // the floor of the copying wasm path: only its copies (the objects in, in 8192-object chunks,
+  // and the bytes out), with no kernel
+  const copyFloor = (width, src) => {
+    const chunk = new Float32Array(8192 * width);
+    const bytes = new Uint8Array(8192);
+    return () => {
+      for (let done = 0; done < N; done += 8192) {
+        const m = Math.min(8192, N - done);
+        chunk.set(src.subarray(width * done, width * (done + m)));
+        visible.set(m === 8192 ? bytes : bytes.subarray(0, m), done);
+      }
+      return chunk[5];
+    };
+  };
   const cull = timeRounds(
     {
+      "copies only, spheres": copyFloor(4, spheres),
+      "copies only, boxes": copyFloor(6, boxes),
       "three spheres": threeSpheres,
       "glmx spheres js": glmx("js", batch.cullSpheres, spheres),
       "glmx spheres wasm": glmx("wasm", batch.cullSpheres, spheres),
