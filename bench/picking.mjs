@@ -204,9 +204,10 @@ export async function runPickingBench({ quick = false } = {}) {
     `culling ${N} objects (visible: spheres ${batch.cullSpheres(visible, spheres, planes)}, boxes ${batch.cullBoxes(visible, boxes, planes)})`,
   );
   const c = cull.ms;
-  for (const k of ["three spheres", "glmx spheres js", "glmx spheres wasm"])
+  for (const k of ["three spheres", "glmx spheres js", "glmx spheres wasm", "copies only, spheres"])
     row(k, c[k], c["three spheres"], N, "sphere");
-  for (const k of ["three boxes", "glmx boxes js", "glmx boxes wasm"]) row(k, c[k], c["three boxes"], N, "box");
+  for (const k of ["three boxes", "glmx boxes js", "glmx boxes wasm", "copies only, boxes"])
+    row(k, c[k], c["three boxes"], N, "box");
   console.log(`one ray against a SphereGeometry of ${triangles} triangles (three: FrontSide; glmx: both facings)`);
   for (const k of ["three Raycaster", "glmx raycastMesh"])
     row(k, ray.ms[k], ray.ms["three Raycaster"], triangles, "triangle");
