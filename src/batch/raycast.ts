@@ -8,7 +8,7 @@
  * (float64): a wasm SIMD kernel is not written yet.
  * @module
  */
-import type { ReadonlyVec3 } from "../types.js";
+import type { ReadonlyVec3, vec4 } from "../types.js";
 
 /** Triangle vertex indices: 2 or 4 bytes each. */
 export type TriangleIndices = Uint16Array | Uint32Array;
@@ -55,7 +55,7 @@ let sheared: Float64Array | null = null;
  * @returns the hit triangle's number, or −1
  */
 export function raycastMesh(
-  outHit: Float32Array | Float64Array | number[],
+  outHit: vec4,
   origin: ReadonlyVec3,
   direction: ReadonlyVec3,
   positions: Float32Array,
