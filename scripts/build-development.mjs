@@ -246,10 +246,12 @@ writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.string
 if (unchecked.length > 0) console.warn(`build-development: no check for ${unchecked.join("; ")} (add it to kindOf)`);
 
 // The script-tag files, as scripts/build.mjs splits the production ones: glmx.development.js
-// (the global `glMatrix` with every root namespace but batch) and glmx-batch.development.js
+// (the global `glMatrix` with every root namespace but batch and geometry, as glmx.min.js) and glmx-batch.development.js
 // (adds `glMatrix.batch`); unminified, so that stack frames read well.
 const devRoot = join(dist, "esm", "development");
-const rootNamespaces = Object.keys(modules.get("index")?.namespaces ?? {}).filter((n) => n !== "batch");
+const rootNamespaces = Object.keys(modules.get("index")?.namespaces ?? {}).filter(
+  (n) => n !== "batch" && n !== "geometry",
+);
 const scriptTag = { bundle: true, format: "iife", target: "es2020", platform: "browser", logLevel: "warning" };
 const banner = `/*! ${pkg.name} ${pkg.version} development build | ${pkg.license} */`;
 await build({

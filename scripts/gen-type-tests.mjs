@@ -192,7 +192,9 @@ function use(declared, ns, params) {
   const copyNs = shape in LENGTH ? shape : ns;
   const copy =
     shape === "IndexedCollection"
-      ? `${ns}.forEach(${r}, 0, 0, 0, ${ns}.normalize, undefined)`
+      ? ["vec2", "vec3", "vec4"].includes(ns)
+        ? `${ns}.forEach(${r}, 0, 0, 0, ${ns}.normalize, undefined)`
+        : `Array.from(${r})`
       : shape === "Float32Array"
         ? `batch.transformPoints(${r}, ${r}, R_MAT4)`
         : `${copyNs}.copy(${r}, ${r})`;
@@ -296,7 +298,7 @@ function outTypesFile() {
     ...preamble("glmx").map((l) =>
       l.replace(
         "{ mat2, mat2d, mat3, mat4, quat, quat2, type ReadonlyMat2,",
-        "{ batch, mat2, mat2d, mat3, mat4, quat, quat2,",
+        "{ batch, geometry, type IndexedCollection, mat2, mat2d, mat3, mat4, quat, quat2,",
       ),
     ),
     "/** A user's subclass of Float32Array, told apart from Float32Array by its brand. */",

@@ -389,8 +389,9 @@ describe("the script-tag files", () => {
 
   // 16.3 KB before issues 12 and 13. Issue 13's WebGPU extensions (frustumZO, reverse-Z, WGSL's
   // padded mat3) added 0.5 KB; issue 12's Euler angles in 24 sequences 1.4 KB, decomposeWithMirror
-  // and the look-at fallback 0.85 KB, the accuracy fixes 0.6 KB: 19.7 KB.
-  it("the main one stays ≤ 20 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
+  // and the look-at fallback 0.85 KB, the accuracy fixes 0.6 KB: 19.7 KB. Issue 21's projection,
+  // screen rays and frustum planes in vec3 and mat4 (geometry is not in it): 20.8 KB.
+  it("the main one stays ≤ 21 KB gzipped (gl-matrix-min.js: 13.4 KB): batch is not in it", () => {
     const { main, batch } = scriptFiles();
     const sizes = {
       main: gzipped(main),
@@ -398,7 +399,7 @@ describe("the script-tag files", () => {
       glMatrixMin: gzipped(join(repo, "node_modules/gl-matrix/gl-matrix-min.js")),
     };
     console.log(`script-tag files, gzip -9: ${JSON.stringify(sizes)}`);
-    expect(sizes.main).toBeLessThanOrEqual(20_000);
+    expect(sizes.main).toBeLessThanOrEqual(21_000);
   });
 });
 

@@ -4,7 +4,7 @@
 // biome-ignore-all lint: generated code
 // biome-ignore-all format: generated code
 
-import { batch, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
+import { batch, geometry, type IndexedCollection, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
 
 /** Keeps every result used (noUnusedLocals). */
 declare function sink(...values: unknown[]): void;
@@ -615,21 +615,21 @@ export function geometry_aabbFromPoints_empty(): void {
   const r = geometry.aabbFromPoints([], new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.aabbFromPoints: out is an array literal. */
 export function geometry_aabbFromPoints_literal(): void {
   const r = geometry.aabbFromPoints([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.aabbFromPoints: out is new Array(n). */
 export function geometry_aabbFromPoints_newArray(): void {
   const r = geometry.aabbFromPoints(new Array(24), new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.aabbFromPoints: out is a number[] variable. */
 export function geometry_aabbFromPoints_numbers(): void {
@@ -637,7 +637,7 @@ export function geometry_aabbFromPoints_numbers(): void {
   const r = geometry.aabbFromPoints(out0, new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.aabbFromPoints: out is an any[] variable. */
 export function geometry_aabbFromPoints_anys(): void {
@@ -645,21 +645,21 @@ export function geometry_aabbFromPoints_anys(): void {
   const r = geometry.aabbFromPoints(out0, new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.aabbFromPoints: out is a Float32Array. */
 export function geometry_aabbFromPoints_f32(): void {
   const r = geometry.aabbFromPoints(new Float32Array(24), new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.aabbFromPoints: out is a Float64Array. */
 export function geometry_aabbFromPoints_f64(): void {
   const r = geometry.aabbFromPoints(new Float64Array(24), new Float32Array(24));
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is a Float32Array, and so is the result. */
 export function geometry_transformAABB_keeps_f32(): void {
@@ -684,21 +684,21 @@ export function geometry_transformAABB_empty(): void {
   const r = geometry.transformAABB([], new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is an array literal. */
 export function geometry_transformAABB_literal(): void {
   const r = geometry.transformAABB([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is new Array(n). */
 export function geometry_transformAABB_newArray(): void {
   const r = geometry.transformAABB(new Array(24), new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is a number[] variable. */
 export function geometry_transformAABB_numbers(): void {
@@ -706,7 +706,7 @@ export function geometry_transformAABB_numbers(): void {
   const r = geometry.transformAABB(out0, new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is an any[] variable. */
 export function geometry_transformAABB_anys(): void {
@@ -714,21 +714,21 @@ export function geometry_transformAABB_anys(): void {
   const r = geometry.transformAABB(out0, new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is a Float32Array. */
 export function geometry_transformAABB_f32(): void {
   const r = geometry.transformAABB(new Float32Array(24), new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.transformAABB: out is a Float64Array. */
 export function geometry_transformAABB_f64(): void {
   const r = geometry.transformAABB(new Float64Array(24), new Float32Array(24), R_MAT4);
   const x: number = r[23];
   const declared: IndexedCollection = r;
-  sink(x, geometry.forEach(r, 0, 0, 0, geometry.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** geometry.boundingSphereFromPoints: out is a Float32Array, and so is the result. */
 export function geometry_boundingSphereFromPoints_keeps_f32(): void {
@@ -3149,21 +3149,21 @@ export function mat4_getFrustumPlanesNO_empty(): void {
   const r = mat4.getFrustumPlanesNO([], R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesNO: out is an array literal. */
 export function mat4_getFrustumPlanesNO_literal(): void {
   const r = mat4.getFrustumPlanesNO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesNO: out is new Array(n). */
 export function mat4_getFrustumPlanesNO_newArray(): void {
   const r = mat4.getFrustumPlanesNO(new Array(32), R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesNO: out is a number[] variable. */
 export function mat4_getFrustumPlanesNO_numbers(): void {
@@ -3171,7 +3171,7 @@ export function mat4_getFrustumPlanesNO_numbers(): void {
   const r = mat4.getFrustumPlanesNO(out0, R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesNO: out is an any[] variable. */
 export function mat4_getFrustumPlanesNO_anys(): void {
@@ -3179,21 +3179,21 @@ export function mat4_getFrustumPlanesNO_anys(): void {
   const r = mat4.getFrustumPlanesNO(out0, R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesNO: out is a Float32Array. */
 export function mat4_getFrustumPlanesNO_f32(): void {
   const r = mat4.getFrustumPlanesNO(new Float32Array(32), R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesNO: out is a Float64Array. */
 export function mat4_getFrustumPlanesNO_f64(): void {
   const r = mat4.getFrustumPlanesNO(new Float64Array(32), R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is a Float32Array, and so is the result. */
 export function mat4_getFrustumPlanesZO_keeps_f32(): void {
@@ -3218,21 +3218,21 @@ export function mat4_getFrustumPlanesZO_empty(): void {
   const r = mat4.getFrustumPlanesZO([], R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is an array literal. */
 export function mat4_getFrustumPlanesZO_literal(): void {
   const r = mat4.getFrustumPlanesZO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is new Array(n). */
 export function mat4_getFrustumPlanesZO_newArray(): void {
   const r = mat4.getFrustumPlanesZO(new Array(32), R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is a number[] variable. */
 export function mat4_getFrustumPlanesZO_numbers(): void {
@@ -3240,7 +3240,7 @@ export function mat4_getFrustumPlanesZO_numbers(): void {
   const r = mat4.getFrustumPlanesZO(out0, R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is an any[] variable. */
 export function mat4_getFrustumPlanesZO_anys(): void {
@@ -3248,21 +3248,21 @@ export function mat4_getFrustumPlanesZO_anys(): void {
   const r = mat4.getFrustumPlanesZO(out0, R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is a Float32Array. */
 export function mat4_getFrustumPlanesZO_f32(): void {
   const r = mat4.getFrustumPlanesZO(new Float32Array(32), R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.getFrustumPlanesZO: out is a Float64Array. */
 export function mat4_getFrustumPlanesZO_f64(): void {
   const r = mat4.getFrustumPlanesZO(new Float64Array(32), R_MAT4);
   const x: number = r[31];
   const declared: IndexedCollection = r;
-  sink(x, mat4.forEach(r, 0, 0, 0, mat4.normalize, undefined), declared);
+  sink(x, Array.from(r), declared);
 }
 /** mat4.fromRotationAboutLine: out is a Float32Array, and so is the result. */
 export function mat4_fromRotationAboutLine_keeps_f32(): void {
