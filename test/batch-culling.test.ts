@@ -201,16 +201,16 @@ for (const backend of ["js", "wasm"] as const) {
 }
 
 describe("backends agree", () => {
-  it("wasm and js give the same flags off the float32 rounding band", () => {
+  it("wasm and js give the same flags off the float32 rounding band (5003: the SoA loop and its tail)", () => {
     for (let seed = 0; seed < 10; seed++) {
-      const { planes, spheres, boxes } = scene(seed, 5000);
-      const js = new Uint8Array(5000);
-      const wasm = new Uint8Array(5000);
+      const { planes, spheres, boxes } = scene(seed, 5003);
+      const js = new Uint8Array(5003);
+      const wasm = new Uint8Array(5003);
       batch.setBackend("js");
       batch.cullSpheres(js, spheres, planes);
       batch.setBackend("wasm");
       batch.cullSpheres(wasm, spheres, planes);
-      for (let i = 0; i < 5000; i++) {
+      for (let i = 0; i < 5003; i++) {
         if (js[i] !== wasm[i]) expect(nearAPlane(planes, spheres.subarray(4 * i), spheres[4 * i + 3]!)).toBe(true);
       }
       // negative radii too (a smaller sphere)
@@ -219,14 +219,14 @@ describe("backends agree", () => {
       batch.cullSpheres(js, spheres, planes);
       batch.setBackend("wasm");
       batch.cullSpheres(wasm, spheres, planes);
-      for (let i = 0; i < 5000; i++) {
+      for (let i = 0; i < 5003; i++) {
         if (js[i] !== wasm[i]) expect(nearAPlane(planes, spheres.subarray(4 * i), spheres[4 * i + 3]!)).toBe(true);
       }
       batch.setBackend("js");
       batch.cullBoxes(js, boxes, planes);
       batch.setBackend("wasm");
       batch.cullBoxes(wasm, boxes, planes);
-      for (let i = 0; i < 5000; i++) {
+      for (let i = 0; i < 5003; i++) {
         const e = boxes.subarray(6 * i + 3, 6 * i + 6);
         if (js[i] !== wasm[i])
           expect(nearAPlane(planes, boxes.subarray(6 * i), Math.hypot(e[0]!, e[1]!, e[2]!))).toBe(true);

@@ -10,8 +10,9 @@
  * with the others (the usual plane test's false positives). NaN in an object keeps it.
  *
  * Backends (src/batch.ts): js computes in float64 on the float32 inputs (each product exact,
- * the sums rounded); wasm (culling.wat) in float32, six planes per object in two f32x4
- * vectors. They agree except for objects within rounding of touching a plane: float32's
+ * the sums rounded); wasm (culling.wat) in float32: spheres four at a time in SoA (x, y, z and
+ * r of four spheres per f32x4, each plane splatted), boxes one at a time against the six planes
+ * in two f32x4 vectors. They agree except for objects within rounding of touching a plane: float32's
  * relative 2⁻²² of the terms' magnitudes for wasm, 2⁻⁵⁰ for js. The wasm backend copies the
  * objects into its memory in chunks (16 bytes a sphere, 24 a box) and the bytes back.
  * @module
@@ -20,14 +21,15 @@ import { scratchMemory, useWasm } from "./backend.js";
 
 /** The culling kernels of the module (culling.wat). */
 interface CullKernels {
-  cullSpheres(src: number, planes: number, out: number, n: number): number;
+  cullSpheres(src: number, raw: number, planes: number, out: number, n: number): number;
   cullBoxes(src: number, planes: number, out: number, n: number): number;
 }
 
 /** Objects per chunk of the copying path: 8192 spheres (128 KiB) or boxes (192 KiB). */
 const CULL_CHUNK = 8192;
-/** Byte address of the planes in the scratch memory; the objects follow at {@link OBJECTS}. */
-const PLANES = 64;
+/** Byte addresses in the scratch memory: the planes as given, the planes laid out, then the objects. */
+const RAW = 32;
+const PLANES = 128;
 const OBJECTS = 512;
 
 function objectCount(outLength: number, src: Float32Array, width: number, count: number | undefined): number {
@@ -40,6 +42,8 @@ function objectCount(outLength: number, src: Float32Array, width: number, count:
 
 /** Writes the planes in the kernels' layout (see culling.wat) at `PLANES`. */
 function writePlanes(buffer: ArrayBuffer, planes: ArrayLike<number>): void {
+  const raw = new Float32Array(buffer, RAW, 24);
+  for (let i = 0; i < 24; i++) raw[i] = planes[i] as number;
   const p = new Float32Array(buffer, PLANES, 56);
   // lanes 2 and 3 of the second group repeat planes 4 and 5, so they change no result
   for (let lane = 0; lane < 8; lane++) {
@@ -60,12 +64,11 @@ function runWasm(boxes: boolean, out: Uint8Array, src: Float32Array, planes: Arr
   writePlanes(buffer, planes);
   const objects = new Float32Array(buffer, OBJECTS, per * width);
   const bytes = new Uint8Array(buffer, outAt, per);
-  const kernel = boxes ? kernels.cullBoxes : kernels.cullSpheres;
   let visible = 0;
   for (let done = 0; done < n; done += per) {
     const m = Math.min(per, n - done);
     objects.set(src.subarray(width * done, width * (done + m)));
-    visible += kernel(OBJECTS, PLANES, outAt, m);
+    visible += boxes ? kernels.cullBoxes(OBJECTS, PLANES, outAt, m) : kernels.cullSpheres(OBJECTS, RAW, PLANES, outAt, m);
     out.set(m === per ? bytes : bytes.subarray(0, m), done);
   }
   return visible;

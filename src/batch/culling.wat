@@ -10,8 +10,9 @@
 ;; below 0 (NaN distances count as visible, as in the js backend). One byte 1/0 per object
 ;; at $out; the result is the number visible.
 
-  ;; Spheres [x, y, z, r], 16 bytes each: distance = ((a x + b y) + c z) + d + r.
-  (func (export "cullSpheres") (param $src i32) (param $planes i32) (param $out i32) (param $n i32) (result i32)
+  ;; Spheres [x, y, z, r], 16 bytes each, one at a time (the tail of $cullSpheres): distance =
+  ;; ((a x + b y) + c z) + (d + r).
+  (func $cullSpheresOne (param $src i32) (param $planes i32) (param $out i32) (param $n i32) (result i32)
     (local $x v128) (local $y v128) (local $z v128) (local $r v128)
     (local $a0 v128) (local $b0 v128) (local $c0 v128) (local $d0 v128)
     (local $a1 v128) (local $b1 v128) (local $c1 v128) (local $d1 v128)
@@ -57,6 +58,119 @@
         (local.set $n (i32.sub (local.get $n) (i32.const 1)))
         (br $next)))
     (local.get $count))
+
+  ;; Spheres four at a time, SoA (Frostbite's layout): four spheres are loaded and transposed
+  ;; into x, y, z and r vectors, then each plane, splatted, tests all four at once, with the
+  ;; same operations in the same order as $cullSpheresOne, so the results are the same. $raw
+  ;; holds the planes as given (24 floats, before the layout above); the tail goes to
+  ;; $cullSpheresOne with the laid-out $planes.
+  (func (export "cullSpheres") (param $src i32) (param $raw i32) (param $planes i32) (param $out i32) (param $n i32) (result i32)
+    (local $r0 v128) (local $r1 v128) (local $r2 v128) (local $r3 v128)
+    (local $t0 v128) (local $t1 v128) (local $t2 v128) (local $t3 v128)
+    (local $x v128) (local $y v128) (local $z v128) (local $r v128) (local $culled v128) (local $zero v128)
+    (local $a0 v128) (local $b0 v128) (local $c0 v128) (local $d0 v128)
+    (local $a1 v128) (local $b1 v128) (local $c1 v128) (local $d1 v128)
+    (local $a2 v128) (local $b2 v128) (local $c2 v128) (local $d2 v128)
+    (local $a3 v128) (local $b3 v128) (local $c3 v128) (local $d3 v128)
+    (local $a4 v128) (local $b4 v128) (local $c4 v128) (local $d4 v128)
+    (local $a5 v128) (local $b5 v128) (local $c5 v128) (local $d5 v128)
+    (local $count i32)
+    (local.set $a0 (v128.load32_splat offset=0 (local.get $raw)))
+    (local.set $b0 (v128.load32_splat offset=4 (local.get $raw)))
+    (local.set $c0 (v128.load32_splat offset=8 (local.get $raw)))
+    (local.set $d0 (v128.load32_splat offset=12 (local.get $raw)))
+    (local.set $a1 (v128.load32_splat offset=16 (local.get $raw)))
+    (local.set $b1 (v128.load32_splat offset=20 (local.get $raw)))
+    (local.set $c1 (v128.load32_splat offset=24 (local.get $raw)))
+    (local.set $d1 (v128.load32_splat offset=28 (local.get $raw)))
+    (local.set $a2 (v128.load32_splat offset=32 (local.get $raw)))
+    (local.set $b2 (v128.load32_splat offset=36 (local.get $raw)))
+    (local.set $c2 (v128.load32_splat offset=40 (local.get $raw)))
+    (local.set $d2 (v128.load32_splat offset=44 (local.get $raw)))
+    (local.set $a3 (v128.load32_splat offset=48 (local.get $raw)))
+    (local.set $b3 (v128.load32_splat offset=52 (local.get $raw)))
+    (local.set $c3 (v128.load32_splat offset=56 (local.get $raw)))
+    (local.set $d3 (v128.load32_splat offset=60 (local.get $raw)))
+    (local.set $a4 (v128.load32_splat offset=64 (local.get $raw)))
+    (local.set $b4 (v128.load32_splat offset=68 (local.get $raw)))
+    (local.set $c4 (v128.load32_splat offset=72 (local.get $raw)))
+    (local.set $d4 (v128.load32_splat offset=76 (local.get $raw)))
+    (local.set $a5 (v128.load32_splat offset=80 (local.get $raw)))
+    (local.set $b5 (v128.load32_splat offset=84 (local.get $raw)))
+    (local.set $c5 (v128.load32_splat offset=88 (local.get $raw)))
+    (local.set $d5 (v128.load32_splat offset=92 (local.get $raw)))
+    (local.set $zero (v128.const f32x4 0 0 0 0))
+    (block $done
+      (loop $next
+        (br_if $done (i32.lt_s (local.get $n) (i32.const 4)))
+        (local.set $r0 (v128.load offset=0 (local.get $src)))
+        (local.set $r1 (v128.load offset=16 (local.get $src)))
+        (local.set $r2 (v128.load offset=32 (local.get $src)))
+        (local.set $r3 (v128.load offset=48 (local.get $src)))
+        (local.set $t0 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $r0) (local.get $r1)))
+        (local.set $t1 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $r2) (local.get $r3)))
+        (local.set $t2 (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $r0) (local.get $r1)))
+        (local.set $t3 (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $r2) (local.get $r3)))
+        (local.set $x (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t0) (local.get $t1)))
+        (local.set $y (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $t0) (local.get $t1)))
+        (local.set $z (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t2) (local.get $t3)))
+        (local.set $r (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $t2) (local.get $t3)))
+        (local.set $culled
+            (v128.or (v128.or (v128.or (v128.or (v128.or (f32x4.lt
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $a0) (local.get $x)) (f32x4.mul (local.get $b0) (local.get $y)))
+                    (f32x4.mul (local.get $c0) (local.get $z)))
+                  (f32x4.add (local.get $d0) (local.get $r)))
+                (local.get $zero))
+              (f32x4.lt
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $a1) (local.get $x)) (f32x4.mul (local.get $b1) (local.get $y)))
+                    (f32x4.mul (local.get $c1) (local.get $z)))
+                  (f32x4.add (local.get $d1) (local.get $r)))
+                (local.get $zero)))
+              (f32x4.lt
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $a2) (local.get $x)) (f32x4.mul (local.get $b2) (local.get $y)))
+                    (f32x4.mul (local.get $c2) (local.get $z)))
+                  (f32x4.add (local.get $d2) (local.get $r)))
+                (local.get $zero)))
+              (f32x4.lt
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $a3) (local.get $x)) (f32x4.mul (local.get $b3) (local.get $y)))
+                    (f32x4.mul (local.get $c3) (local.get $z)))
+                  (f32x4.add (local.get $d3) (local.get $r)))
+                (local.get $zero)))
+              (f32x4.lt
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $a4) (local.get $x)) (f32x4.mul (local.get $b4) (local.get $y)))
+                    (f32x4.mul (local.get $c4) (local.get $z)))
+                  (f32x4.add (local.get $d4) (local.get $r)))
+                (local.get $zero)))
+              (f32x4.lt
+                (f32x4.add
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $a5) (local.get $x)) (f32x4.mul (local.get $b5) (local.get $y)))
+                    (f32x4.mul (local.get $c5) (local.get $z)))
+                  (f32x4.add (local.get $d5) (local.get $r)))
+                (local.get $zero))))
+        ;; one byte per sphere: 1 where no plane culled it
+        (i32.store (local.get $out)
+          (i32x4.extract_lane 0
+            (i8x16.narrow_i16x8_u
+              (i16x8.narrow_i32x4_u (v128.andnot (v128.const i32x4 1 1 1 1) (local.get $culled)) (local.get $zero))
+              (local.get $zero))))
+        (local.set $count
+          (i32.add (local.get $count) (i32.sub (i32.const 4) (i32.popcnt (i32x4.bitmask (local.get $culled))))))
+        (local.set $src (i32.add (local.get $src) (i32.const 64)))
+        (local.set $out (i32.add (local.get $out) (i32.const 4)))
+        (local.set $n (i32.sub (local.get $n) (i32.const 4)))
+        (br $next)))
+    (i32.add (local.get $count) (call $cullSpheresOne (local.get $src) (local.get $planes) (local.get $out) (local.get $n))))
 
   ;; Boxes [cx, cy, cz, ex, ey, ez], 24 bytes each: the positive vertex's distance,
   ;; ((a cx + b cy) + c cz) + d + ((|a| ex + |b| ey) + |c| ez).
