@@ -68,7 +68,9 @@ function runWasm(boxes: boolean, out: Uint8Array, src: Float32Array, planes: Arr
   for (let done = 0; done < n; done += per) {
     const m = Math.min(per, n - done);
     objects.set(src.subarray(width * done, width * (done + m)));
-    visible += boxes ? kernels.cullBoxes(OBJECTS, PLANES, outAt, m) : kernels.cullSpheres(OBJECTS, RAW, PLANES, outAt, m);
+    visible += boxes
+      ? kernels.cullBoxes(OBJECTS, PLANES, outAt, m)
+      : kernels.cullSpheres(OBJECTS, RAW, PLANES, outAt, m);
     out.set(m === per ? bytes : bytes.subarray(0, m), done);
   }
   return visible;
