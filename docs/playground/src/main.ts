@@ -9,6 +9,7 @@ import * as quat from "../../../src/quat.js";
 import type { mat4 as Mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 as Vec3 } from "../../../src/types.js";
 import * as vec3 from "../../../src/vec3.js";
 import { drawDepthView } from "./depth-view.js";
+import { mountPickingStep } from "./picking.js";
 import { drawSpeedPlot } from "./plot.js";
 import { createRenderer } from "./renderer.js";
 import { COLORS, type Frame, type Renderer, type RGB, SIZE } from "./scene.js";
@@ -746,3 +747,5 @@ ui.depthBox.addEventListener("toggle", () => requestFrame(compose(state.steps)))
 state.selected = state.steps.length ? 0 : -1;
 renderSteps();
 update();
+
+mountPickingStep();
