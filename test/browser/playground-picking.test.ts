@@ -133,10 +133,12 @@ async function dataset(): Promise<Record<string, string>> {
 async function pixel(canvas: string, x: number, y: number, r = 0): Promise<number[]> {
   const data = await page.$eval(
     canvas,
-    (c, [px, py, pr]) =>
-      Array.from(
-        (c as HTMLCanvasElement).getContext("2d")!.getImageData(px! - pr!, py! - pr!, 2 * pr! + 1, 2 * pr! + 1).data,
-      ),
+    (c, [px, py, pr]) => {
+      const canvas = c as HTMLCanvasElement;
+      const ratio = canvas.width / canvas.clientWidth; // device pixels per CSS pixel
+      const [sx, sy] = [Math.round(px! * ratio) - pr!, Math.round(py! * ratio) - pr!];
+      return Array.from(canvas.getContext("2d")!.getImageData(sx, sy, 2 * pr! + 1, 2 * pr! + 1).data);
+    },
     [x, y, r],
   );
   return [0, 1, 2].map((k) => {

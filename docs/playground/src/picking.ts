@@ -13,7 +13,7 @@ import * as mat4 from "../../../src/mat4.js";
 import type { mat4 as Mat4, ReadonlyVec3, vec3 as Vec3 } from "../../../src/types.js";
 import * as vec3 from "../../../src/vec3.js";
 
-/** Each canvas's size in pixels (CSS pixels too: the test clicks in them). */
+/** Each canvas's size in CSS pixels, the viewport of both cameras (the backing store has devicePixelRatio times more). */
 export const VIEW_W = 560;
 export const VIEW_H = 400;
 /** The first camera's projection: perspectiveNO, a finite far plane so that the frustum closes. */
@@ -343,8 +343,17 @@ export function mountPickingStep(): void {
   open.textContent = "Picking and culling";
   (document.querySelector("header nav") ?? document.body).append(open);
   const first = section.querySelector<HTMLCanvasElement>("#picking-first")!;
-  const firstCtx = first.getContext("2d")!;
-  const secondCtx = section.querySelector<HTMLCanvasElement>("#picking-second")!.getContext("2d")!;
+  /** A 2D context drawing in CSS pixels (the viewport's units) on a backing store of device pixels. */
+  const context2d = (canvas: HTMLCanvasElement) => {
+    const ratio = Math.max(1, devicePixelRatio || 1);
+    Object.assign(canvas, { width: Math.round(VIEW_W * ratio), height: Math.round(VIEW_H * ratio) });
+    Object.assign(canvas.style, { width: `${VIEW_W}px`, height: `${VIEW_H}px` });
+    const ctx = canvas.getContext("2d")!;
+    ctx.setTransform(canvas.width / VIEW_W, 0, 0, canvas.height / VIEW_H, 0, 0);
+    return ctx;
+  };
+  const firstCtx = context2d(first);
+  const secondCtx = context2d(section.querySelector<HTMLCanvasElement>("#picking-second")!);
   const yaw = section.querySelector<HTMLInputElement>("#picking-yaw")!;
   const countOut = section.querySelector<HTMLOutputElement>("#picking-count")!;
   const result = section.querySelector<HTMLElement>("#picking-result")!;
