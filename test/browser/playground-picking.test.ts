@@ -85,12 +85,14 @@ function expectedPick(cam: Camera, x: number, y: number, candidates: (i: number)
   expect(vec3.screenRayNO(origin, direction, x, y, cam.inverse, cam.viewport)).toBe(true);
   let index = -1;
   let t = Number.POSITIVE_INFINITY;
+  let hits = 0;
   for (let i = 0; i < N; i++) {
     if (!candidates(i)) continue;
     const ti = geometry.rayAABB(origin, direction, aabb(i));
+    if (ti !== null) hits++;
     if (ti !== null && ti < t) [index, t] = [i, ti];
   }
-  return { index, hit: index < 0 ? null : vec3.scaleAndAdd(vec3.create(), origin, direction, t) };
+  return { index, hits, hit: index < 0 ? null : vec3.scaleAndAdd(vec3.create(), origin, direction, t) };
 }
 
 /** Canvas pixel (y down, integer) of box i's centre through `cam`, or of its top face's centre. */
@@ -204,7 +206,14 @@ describe("playground: picking and visibility step", () => {
     }))!;
     expect([rect.width, rect.height]).toEqual([VIEW_W, VIEW_H]);
     // three boxes; the last one stays picked for the screenshot
-    for (const target of [own[0]!, own[own.length - 1]!, own[own.length >> 1]!]) {
+    // boxes in front of others: the ray through their centre meets two boxes or more, so the
+    // nearest one must win
+    const occluding = own.filter((i) => {
+      const [px, py] = centrePixel(cam, i);
+      return expectedPick(cam, px, VIEW_H - py, (j) => visible[j] === 1).hits >= 2;
+    });
+    expect(occluding.length).toBeGreaterThanOrEqual(2);
+    for (const target of [own[0]!, occluding[0]!, occluding[occluding.length - 1]!]) {
       const [px, py] = centrePixel(cam, target);
       await page.mouse.click(rect.left + px, rect.top + py);
       const d = await dataset();
