@@ -205,7 +205,6 @@ describe("playground: picking and visibility step", () => {
       return { left: r.left + c.clientLeft, top: r.top + c.clientTop, width: c.clientWidth, height: c.clientHeight };
     }))!;
     expect([rect.width, rect.height]).toEqual([VIEW_W, VIEW_H]);
-    // three boxes; the last one stays picked for the screenshot
     // boxes in front of others: the ray through their centre meets two boxes or more, so the
     // nearest one must win
     const occluding = own.filter((i) => {
@@ -213,6 +212,9 @@ describe("playground: picking and visibility step", () => {
       return expectedPick(cam, px, VIEW_H - py, (j) => visible[j] === 1).hits >= 2;
     });
     expect(occluding.length).toBeGreaterThanOrEqual(2);
+    // the last, left picked for the screenshot, the farthest of them: a long ray in the overview
+    const far = (i: number) => vec3.distance(cam.eye, [boxes[6 * i]!, boxes[6 * i + 1]!, boxes[6 * i + 2]!]);
+    occluding.sort((a, b) => far(a) - far(b));
     for (const target of [own[0]!, occluding[0]!, occluding[occluding.length - 1]!]) {
       const [px, py] = centrePixel(cam, target);
       await page.mouse.click(rect.left + px, rect.top + py);
