@@ -743,9 +743,8 @@ ui.canvas.addEventListener("dblclick", () => {
 });
 new ResizeObserver(() => update({ hash: false })).observe(ui.stage);
 ui.depthBox.addEventListener("toggle", () => requestFrame(compose(state.steps)));
+mountPickingStep();
 
 state.selected = state.steps.length ? 0 : -1;
 renderSteps();
 update();
-
-mountPickingStep();
