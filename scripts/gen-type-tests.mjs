@@ -103,7 +103,7 @@ const isArrayType = (type) =>
 function outLength(type, ns) {
   if (type in LENGTH) return LENGTH[type];
   if (type in READONLY) return LENGTH[READONLY[type]];
-  if (type === "IndexedCollection") return 2 * (LENGTH[ns] ?? 6); // animation.sampleScalars: any length
+  if (type === "IndexedCollection") return ns in LENGTH ? 2 * LENGTH[ns] : 24;
   if (type === "Float32Array") return 12;
   throw new Error(`gen-type-tests: no length for out type ${type} (${ns})`);
 }
@@ -114,6 +114,9 @@ function input(p, ns) {
   if (p.type === "number") return "1";
   if (p.type === "Float32Array") return "new Float32Array(12)";
   if (p.type === "Int32Array") return "new Int32Array(1)";
+  if (p.type === "Uint8Array") return "new Uint8Array(4)";
+  if (p.type === "Uint32Array") return "new Uint32Array(4)";
+  if (p.type === "ArrayLike<number>" || p.type === "IndexedCollection") return "new Float32Array(24)";
   if (p.type === "JointIndices") return "new Uint8Array(4)";
   if (p.type === "FieldOfView") return "FOV";
   if (p.type === "EulerSequence") return '"XYZ"';
@@ -297,7 +300,7 @@ function outTypesFile() {
     ...preamble("glmx").map((l) =>
       l.replace(
         "{ mat2, mat2d, mat3, mat4, quat, quat2, type ReadonlyMat2,",
-        "{ animation, batch, mat2, mat2d, mat3, mat4, quat, quat2,",
+        "{ animation, batch, geometry, type IndexedCollection, mat2, mat2d, mat3, mat4, quat, quat2,",
       ),
     ),
     "/** A user's subclass of Float32Array, told apart from Float32Array by its brand. */",

@@ -47,6 +47,7 @@ const SUBPATHS = [
   "vec4",
   "batch",
   "animation",
+  "geometry",
 ];
 /** Subpaths beyond gl-matrix 3's layout: the class API (issue 14). */
 const CLASS_SUBPATHS = ["classes", "f64", "f64/classes"];
@@ -307,16 +308,19 @@ console.log(JSON.stringify({ v: Array.from(v), x: v.x, m: Array.from(Mat4.create
 
 /** What the ESM and the CJS child report must show. */
 function checkNode(out: Record<string, unknown>, mat4File: string): void {
-  expect((out.rootKeys as string[]).sort()).toEqual([...GL_NAMESPACES, "batch", "animation", ...ROOT_CLASSES].sort());
+  expect((out.rootKeys as string[]).sort()).toEqual(
+    [...GL_NAMESPACES, "batch", "animation", "geometry", ...ROOT_CLASSES].sort(),
+  );
   const keys = out.keys as Record<string, string[]>;
   for (const s of SUBPATHS) {
-    if (s === "batch" || s === "animation") continue;
+    if (s === "batch" || s === "animation" || s === "geometry") continue;
     const theirs = Object.keys(glByName[rootName(s)]!);
     const missing = theirs.filter((k) => !keys[s]!.includes(k));
     expect(missing, `glmx/${s} lacks gl-matrix exports`).toEqual([]);
     expect(keys[s], `glmx/${s}`).not.toContain("default");
   }
   expect(keys.batch!.length).toBeGreaterThan(0);
+  expect(keys.geometry!.length).toBeGreaterThan(0);
   expect(ALIASES.length).toBeGreaterThan(20);
   expect(out.aliases, "gl-matrix aliases that are not one function object in glmx").toEqual([]);
   // The root's namespaces are the subpath modules themselves (one instance, one ARRAY_TYPE).
@@ -363,7 +367,7 @@ const namespaceKeys = (c: vm.Context): Record<string, string[]> =>
   Object.fromEntries([...keys(c, "glMatrix")].sort().map((ns) => [ns, [...keys(c, `glMatrix.${ns}`)].sort()]));
 
 /** The namespaces beyond gl-matrix's that glmx-extensions.min.js adds (batch has a file of its own). */
-const EXTENSION_NAMESPACES = ["animation"] as const;
+const EXTENSION_NAMESPACES = ["animation", "geometry"] as const;
 
 /** The installed ESM root's namespaces that the core and extensions files hold: gl-matrix's (with glmx's extensions in them) and EXTENSION_NAMESPACES. */
 async function esmNamespaces(): Promise<Record<string, Record<string, unknown>>> {

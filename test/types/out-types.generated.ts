@@ -4,7 +4,7 @@
 // biome-ignore-all lint: generated code
 // biome-ignore-all format: generated code
 
-import { animation, batch, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
+import { animation, batch, geometry, type IndexedCollection, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
 
 /** Keeps every result used (noUnusedLocals). */
 declare function sink(...values: unknown[]): void;
@@ -27,39 +27,39 @@ class Vec extends Float32Array {
 
 /** animation.sampleVec3: out is a Float32Array, and so is the result. */
 export function animation_sampleVec3_keeps_f32(): void {
-  const r = animation.sampleVec3(new Float32Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(new Float32Array(3), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const kept: Float32Array = r;
   sink(kept);
 }
 /** animation.sampleVec3: out is a Float64Array, and so is the result. */
 export function animation_sampleVec3_keeps_f64(): void {
-  const r = animation.sampleVec3(new Float64Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(new Float64Array(3), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const kept: Float64Array = r;
   sink(kept);
 }
 /** animation.sampleVec3: out is a subclass of Float32Array, and so is the result. */
 export function animation_sampleVec3_keeps_subclass(): void {
-  const r = animation.sampleVec3(new Vec(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(new Vec(3), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const kept: Vec = r;
   sink(kept);
 }
 /** animation.sampleVec3: out is []. */
 export function animation_sampleVec3_empty(): void {
-  const r = animation.sampleVec3([], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3([], new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
 /** animation.sampleVec3: out is an array literal. */
 export function animation_sampleVec3_literal(): void {
-  const r = animation.sampleVec3([0, 0, 0], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3([0, 0, 0], new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
 /** animation.sampleVec3: out is new Array(n). */
 export function animation_sampleVec3_newArray(): void {
-  const r = animation.sampleVec3(new Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(new Array(3), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
@@ -67,7 +67,7 @@ export function animation_sampleVec3_newArray(): void {
 /** animation.sampleVec3: out is a number[] variable. */
 export function animation_sampleVec3_numbers(): void {
   const out0: number[] = [];
-  const r = animation.sampleVec3(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(out0, new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
@@ -75,21 +75,21 @@ export function animation_sampleVec3_numbers(): void {
 /** animation.sampleVec3: out is an any[] variable. */
 export function animation_sampleVec3_anys(): void {
   const out0: any[] = [];
-  const r = animation.sampleVec3(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(out0, new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
 /** animation.sampleVec3: out is a Float32Array. */
 export function animation_sampleVec3_f32(): void {
-  const r = animation.sampleVec3(new Float32Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(new Float32Array(3), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
 /** animation.sampleVec3: out is a Float64Array. */
 export function animation_sampleVec3_f64(): void {
-  const r = animation.sampleVec3(new Float64Array(3), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(new Float64Array(3), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
@@ -97,53 +97,53 @@ export function animation_sampleVec3_f64(): void {
 /** animation.sampleVec3: out is gl-matrix's type. */
 export function animation_sampleVec3_glType(): void {
   const out0: vec3 = vec3.create();
-  const r = animation.sampleVec3(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(out0, new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
 /** animation.sampleVec3: out is a create() result. */
 export function animation_sampleVec3_create(): void {
-  const r = animation.sampleVec3(vec3.create(), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleVec3(vec3.create(), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[2];
   const declared: vec3 = r;
   sink(x, vec3.copy(r, r), declared);
 }
 /** animation.sampleQuat: out is a Float32Array, and so is the result. */
 export function animation_sampleQuat_keeps_f32(): void {
-  const r = animation.sampleQuat(new Float32Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(new Float32Array(4), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const kept: Float32Array = r;
   sink(kept);
 }
 /** animation.sampleQuat: out is a Float64Array, and so is the result. */
 export function animation_sampleQuat_keeps_f64(): void {
-  const r = animation.sampleQuat(new Float64Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(new Float64Array(4), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const kept: Float64Array = r;
   sink(kept);
 }
 /** animation.sampleQuat: out is a subclass of Float32Array, and so is the result. */
 export function animation_sampleQuat_keeps_subclass(): void {
-  const r = animation.sampleQuat(new Vec(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(new Vec(4), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const kept: Vec = r;
   sink(kept);
 }
 /** animation.sampleQuat: out is []. */
 export function animation_sampleQuat_empty(): void {
-  const r = animation.sampleQuat([], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat([], new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
 }
 /** animation.sampleQuat: out is an array literal. */
 export function animation_sampleQuat_literal(): void {
-  const r = animation.sampleQuat([0, 0, 0, 0], new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat([0, 0, 0, 0], new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
 }
 /** animation.sampleQuat: out is new Array(n). */
 export function animation_sampleQuat_newArray(): void {
-  const r = animation.sampleQuat(new Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(new Array(4), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
@@ -151,7 +151,7 @@ export function animation_sampleQuat_newArray(): void {
 /** animation.sampleQuat: out is a number[] variable. */
 export function animation_sampleQuat_numbers(): void {
   const out0: number[] = [];
-  const r = animation.sampleQuat(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(out0, new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
@@ -159,21 +159,21 @@ export function animation_sampleQuat_numbers(): void {
 /** animation.sampleQuat: out is an any[] variable. */
 export function animation_sampleQuat_anys(): void {
   const out0: any[] = [];
-  const r = animation.sampleQuat(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(out0, new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
 }
 /** animation.sampleQuat: out is a Float32Array. */
 export function animation_sampleQuat_f32(): void {
-  const r = animation.sampleQuat(new Float32Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(new Float32Array(4), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
 }
 /** animation.sampleQuat: out is a Float64Array. */
 export function animation_sampleQuat_f64(): void {
-  const r = animation.sampleQuat(new Float64Array(4), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(new Float64Array(4), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
@@ -181,84 +181,84 @@ export function animation_sampleQuat_f64(): void {
 /** animation.sampleQuat: out is gl-matrix's type. */
 export function animation_sampleQuat_glType(): void {
   const out0: quat = quat.create();
-  const r = animation.sampleQuat(out0, new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(out0, new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
 }
 /** animation.sampleQuat: out is a create() result. */
 export function animation_sampleQuat_create(): void {
-  const r = animation.sampleQuat(quat.create(), new Float32Array(12), new Float32Array(12), 1, "LINEAR");
+  const r = animation.sampleQuat(quat.create(), new Float32Array(24), new Float32Array(24), 1, "LINEAR");
   const x: number = r[3];
   const declared: quat = r;
   sink(x, quat.copy(r, r), declared);
 }
 /** animation.sampleScalars: out is a Float32Array, and so is the result. */
 export function animation_sampleScalars_keeps_f32(): void {
-  const r = animation.sampleScalars(new Float32Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const r = animation.sampleScalars(new Float32Array(24), new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
   const kept: Float32Array = r;
   sink(kept);
 }
 /** animation.sampleScalars: out is a Float64Array, and so is the result. */
 export function animation_sampleScalars_keeps_f64(): void {
-  const r = animation.sampleScalars(new Float64Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const r = animation.sampleScalars(new Float64Array(24), new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
   const kept: Float64Array = r;
   sink(kept);
 }
 /** animation.sampleScalars: out is a subclass of Float32Array, and so is the result. */
 export function animation_sampleScalars_keeps_subclass(): void {
-  const r = animation.sampleScalars(new Vec(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
+  const r = animation.sampleScalars(new Vec(24), new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
   const kept: Vec = r;
   sink(kept);
 }
 /** animation.sampleScalars: out is []. */
 export function animation_sampleScalars_empty(): void {
-  const r = animation.sampleScalars([], new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars([], new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
 /** animation.sampleScalars: out is an array literal. */
 export function animation_sampleScalars_literal(): void {
-  const r = animation.sampleScalars([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
 /** animation.sampleScalars: out is new Array(n). */
 export function animation_sampleScalars_newArray(): void {
-  const r = animation.sampleScalars(new Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars(new Array(24), new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
 /** animation.sampleScalars: out is a number[] variable. */
 export function animation_sampleScalars_numbers(): void {
   const out0: number[] = [];
-  const r = animation.sampleScalars(out0, new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars(out0, new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
 /** animation.sampleScalars: out is an any[] variable. */
 export function animation_sampleScalars_anys(): void {
   const out0: any[] = [];
-  const r = animation.sampleScalars(out0, new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars(out0, new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
 /** animation.sampleScalars: out is a Float32Array. */
 export function animation_sampleScalars_f32(): void {
-  const r = animation.sampleScalars(new Float32Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars(new Float32Array(24), new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
 /** animation.sampleScalars: out is a Float64Array. */
 export function animation_sampleScalars_f64(): void {
-  const r = animation.sampleScalars(new Float64Array(12), new Float32Array(12), new Float32Array(12), 1, 1, "LINEAR");
-  const x: number = r[11];
+  const r = animation.sampleScalars(new Float64Array(24), new Float32Array(24), new Float32Array(24), 1, 1, "LINEAR");
+  const x: number = r[23];
   const declared: ArrayLike<number> = r;
   sink(x, Array.from(r), declared);
 }
@@ -660,6 +660,396 @@ export function batch_transformNormalsPadded_f32(): void {
   const x: number = r[11];
   const declared: Float32Array = r;
   sink(x, batch.transformPoints(r, r, R_MAT4), declared);
+}
+/** geometry.planeFromPoints: out is a Float32Array, and so is the result. */
+export function geometry_planeFromPoints_keeps_f32(): void {
+  const r = geometry.planeFromPoints(new Float32Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** geometry.planeFromPoints: out is a Float64Array, and so is the result. */
+export function geometry_planeFromPoints_keeps_f64(): void {
+  const r = geometry.planeFromPoints(new Float64Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** geometry.planeFromPoints: out is a subclass of Float32Array, and so is the result. */
+export function geometry_planeFromPoints_keeps_subclass(): void {
+  const r = geometry.planeFromPoints(new Vec(4), R_VEC3, R_VEC3, R_VEC3);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** geometry.planeFromPoints: out is []. */
+export function geometry_planeFromPoints_empty(): void {
+  const r = geometry.planeFromPoints([], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is an array literal. */
+export function geometry_planeFromPoints_literal(): void {
+  const r = geometry.planeFromPoints([0, 0, 0, 0], R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is new Array(n). */
+export function geometry_planeFromPoints_newArray(): void {
+  const r = geometry.planeFromPoints(new Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a number[] variable. */
+export function geometry_planeFromPoints_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.planeFromPoints(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is an any[] variable. */
+export function geometry_planeFromPoints_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.planeFromPoints(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a Float32Array. */
+export function geometry_planeFromPoints_f32(): void {
+  const r = geometry.planeFromPoints(new Float32Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a Float64Array. */
+export function geometry_planeFromPoints_f64(): void {
+  const r = geometry.planeFromPoints(new Float64Array(4), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is gl-matrix's type. */
+export function geometry_planeFromPoints_glType(): void {
+  const out0: vec4 = vec4.create();
+  const r = geometry.planeFromPoints(out0, R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.planeFromPoints: out is a create() result. */
+export function geometry_planeFromPoints_create(): void {
+  const r = geometry.planeFromPoints(vec4.create(), R_VEC3, R_VEC3, R_VEC3);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a Float32Array, and so is the result. */
+export function geometry_transformPlane_keeps_f32(): void {
+  const r = geometry.transformPlane(new Float32Array(4), R_VEC4, R_MAT4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** geometry.transformPlane: out is a Float64Array, and so is the result. */
+export function geometry_transformPlane_keeps_f64(): void {
+  const r = geometry.transformPlane(new Float64Array(4), R_VEC4, R_MAT4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** geometry.transformPlane: out is a subclass of Float32Array, and so is the result. */
+export function geometry_transformPlane_keeps_subclass(): void {
+  const r = geometry.transformPlane(new Vec(4), R_VEC4, R_MAT4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** geometry.transformPlane: out is []. */
+export function geometry_transformPlane_empty(): void {
+  const r = geometry.transformPlane([], R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is an array literal. */
+export function geometry_transformPlane_literal(): void {
+  const r = geometry.transformPlane([0, 0, 0, 0], R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is new Array(n). */
+export function geometry_transformPlane_newArray(): void {
+  const r = geometry.transformPlane(new Array(4), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a number[] variable. */
+export function geometry_transformPlane_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.transformPlane(out0, R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is an any[] variable. */
+export function geometry_transformPlane_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.transformPlane(out0, R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a Float32Array. */
+export function geometry_transformPlane_f32(): void {
+  const r = geometry.transformPlane(new Float32Array(4), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a Float64Array. */
+export function geometry_transformPlane_f64(): void {
+  const r = geometry.transformPlane(new Float64Array(4), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is gl-matrix's type. */
+export function geometry_transformPlane_glType(): void {
+  const out0: vec4 = vec4.create();
+  const r = geometry.transformPlane(out0, R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.transformPlane: out is a create() result. */
+export function geometry_transformPlane_create(): void {
+  const r = geometry.transformPlane(vec4.create(), R_VEC4, R_MAT4);
+  const x: number = r![3];
+  const declared: vec4 | null = r;
+  sink(x, vec4.copy(r!, r!), declared);
+}
+/** geometry.aabbFromPoints: out is a Float32Array, and so is the result. */
+export function geometry_aabbFromPoints_keeps_f32(): void {
+  const r = geometry.aabbFromPoints(new Float32Array(24), new Float32Array(24));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** geometry.aabbFromPoints: out is a Float64Array, and so is the result. */
+export function geometry_aabbFromPoints_keeps_f64(): void {
+  const r = geometry.aabbFromPoints(new Float64Array(24), new Float32Array(24));
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** geometry.aabbFromPoints: out is a subclass of Float32Array, and so is the result. */
+export function geometry_aabbFromPoints_keeps_subclass(): void {
+  const r = geometry.aabbFromPoints(new Vec(24), new Float32Array(24));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** geometry.aabbFromPoints: out is []. */
+export function geometry_aabbFromPoints_empty(): void {
+  const r = geometry.aabbFromPoints([], new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.aabbFromPoints: out is an array literal. */
+export function geometry_aabbFromPoints_literal(): void {
+  const r = geometry.aabbFromPoints([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.aabbFromPoints: out is new Array(n). */
+export function geometry_aabbFromPoints_newArray(): void {
+  const r = geometry.aabbFromPoints(new Array(24), new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.aabbFromPoints: out is a number[] variable. */
+export function geometry_aabbFromPoints_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.aabbFromPoints(out0, new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.aabbFromPoints: out is an any[] variable. */
+export function geometry_aabbFromPoints_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.aabbFromPoints(out0, new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.aabbFromPoints: out is a Float32Array. */
+export function geometry_aabbFromPoints_f32(): void {
+  const r = geometry.aabbFromPoints(new Float32Array(24), new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.aabbFromPoints: out is a Float64Array. */
+export function geometry_aabbFromPoints_f64(): void {
+  const r = geometry.aabbFromPoints(new Float64Array(24), new Float32Array(24));
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is a Float32Array, and so is the result. */
+export function geometry_transformAABB_keeps_f32(): void {
+  const r = geometry.transformAABB(new Float32Array(24), new Float32Array(24), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** geometry.transformAABB: out is a Float64Array, and so is the result. */
+export function geometry_transformAABB_keeps_f64(): void {
+  const r = geometry.transformAABB(new Float64Array(24), new Float32Array(24), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** geometry.transformAABB: out is a subclass of Float32Array, and so is the result. */
+export function geometry_transformAABB_keeps_subclass(): void {
+  const r = geometry.transformAABB(new Vec(24), new Float32Array(24), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** geometry.transformAABB: out is []. */
+export function geometry_transformAABB_empty(): void {
+  const r = geometry.transformAABB([], new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is an array literal. */
+export function geometry_transformAABB_literal(): void {
+  const r = geometry.transformAABB([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is new Array(n). */
+export function geometry_transformAABB_newArray(): void {
+  const r = geometry.transformAABB(new Array(24), new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is a number[] variable. */
+export function geometry_transformAABB_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.transformAABB(out0, new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is an any[] variable. */
+export function geometry_transformAABB_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.transformAABB(out0, new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is a Float32Array. */
+export function geometry_transformAABB_f32(): void {
+  const r = geometry.transformAABB(new Float32Array(24), new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.transformAABB: out is a Float64Array. */
+export function geometry_transformAABB_f64(): void {
+  const r = geometry.transformAABB(new Float64Array(24), new Float32Array(24), R_MAT4);
+  const x: number = r[23];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a Float32Array, and so is the result. */
+export function geometry_boundingSphereFromPoints_keeps_f32(): void {
+  const r = geometry.boundingSphereFromPoints(new Float32Array(4), new Float32Array(24));
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** geometry.boundingSphereFromPoints: out is a Float64Array, and so is the result. */
+export function geometry_boundingSphereFromPoints_keeps_f64(): void {
+  const r = geometry.boundingSphereFromPoints(new Float64Array(4), new Float32Array(24));
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** geometry.boundingSphereFromPoints: out is a subclass of Float32Array, and so is the result. */
+export function geometry_boundingSphereFromPoints_keeps_subclass(): void {
+  const r = geometry.boundingSphereFromPoints(new Vec(4), new Float32Array(24));
+  const kept: Vec = r;
+  sink(kept);
+}
+/** geometry.boundingSphereFromPoints: out is []. */
+export function geometry_boundingSphereFromPoints_empty(): void {
+  const r = geometry.boundingSphereFromPoints([], new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is an array literal. */
+export function geometry_boundingSphereFromPoints_literal(): void {
+  const r = geometry.boundingSphereFromPoints([0, 0, 0, 0], new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is new Array(n). */
+export function geometry_boundingSphereFromPoints_newArray(): void {
+  const r = geometry.boundingSphereFromPoints(new Array(4), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a number[] variable. */
+export function geometry_boundingSphereFromPoints_numbers(): void {
+  const out0: number[] = [];
+  const r = geometry.boundingSphereFromPoints(out0, new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is an any[] variable. */
+export function geometry_boundingSphereFromPoints_anys(): void {
+  const out0: any[] = [];
+  const r = geometry.boundingSphereFromPoints(out0, new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a Float32Array. */
+export function geometry_boundingSphereFromPoints_f32(): void {
+  const r = geometry.boundingSphereFromPoints(new Float32Array(4), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a Float64Array. */
+export function geometry_boundingSphereFromPoints_f64(): void {
+  const r = geometry.boundingSphereFromPoints(new Float64Array(4), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is gl-matrix's type. */
+export function geometry_boundingSphereFromPoints_glType(): void {
+  const out0: vec4 = vec4.create();
+  const r = geometry.boundingSphereFromPoints(out0, new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
+}
+/** geometry.boundingSphereFromPoints: out is a create() result. */
+export function geometry_boundingSphereFromPoints_create(): void {
+  const r = geometry.boundingSphereFromPoints(vec4.create(), new Float32Array(24));
+  const x: number = r[3];
+  const declared: vec4 = r;
+  sink(x, vec4.copy(r, r), declared);
 }
 /** mat2.copy: out is a Float32Array, and so is the result. */
 export function mat2_copy_keeps_f32(): void {
@@ -2972,6 +3362,144 @@ export function mat4_sub_keeps_subclass(): void {
   const r = mat4.sub(new Vec(16), R_MAT4, R_MAT4);
   const kept: Vec = r;
   sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is a Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesNO_keeps_f32(): void {
+  const r = mat4.getFrustumPlanesNO(new Float32Array(32), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is a Float64Array, and so is the result. */
+export function mat4_getFrustumPlanesNO_keeps_f64(): void {
+  const r = mat4.getFrustumPlanesNO(new Float64Array(32), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is a subclass of Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesNO_keeps_subclass(): void {
+  const r = mat4.getFrustumPlanesNO(new Vec(32), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesNO: out is []. */
+export function mat4_getFrustumPlanesNO_empty(): void {
+  const r = mat4.getFrustumPlanesNO([], R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesNO: out is an array literal. */
+export function mat4_getFrustumPlanesNO_literal(): void {
+  const r = mat4.getFrustumPlanesNO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesNO: out is new Array(n). */
+export function mat4_getFrustumPlanesNO_newArray(): void {
+  const r = mat4.getFrustumPlanesNO(new Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesNO: out is a number[] variable. */
+export function mat4_getFrustumPlanesNO_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.getFrustumPlanesNO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesNO: out is an any[] variable. */
+export function mat4_getFrustumPlanesNO_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.getFrustumPlanesNO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesNO: out is a Float32Array. */
+export function mat4_getFrustumPlanesNO_f32(): void {
+  const r = mat4.getFrustumPlanesNO(new Float32Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesNO: out is a Float64Array. */
+export function mat4_getFrustumPlanesNO_f64(): void {
+  const r = mat4.getFrustumPlanesNO(new Float64Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesZO_keeps_f32(): void {
+  const r = mat4.getFrustumPlanesZO(new Float32Array(32), R_MAT4);
+  const kept: Float32Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesZO: out is a Float64Array, and so is the result. */
+export function mat4_getFrustumPlanesZO_keeps_f64(): void {
+  const r = mat4.getFrustumPlanesZO(new Float64Array(32), R_MAT4);
+  const kept: Float64Array = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesZO: out is a subclass of Float32Array, and so is the result. */
+export function mat4_getFrustumPlanesZO_keeps_subclass(): void {
+  const r = mat4.getFrustumPlanesZO(new Vec(32), R_MAT4);
+  const kept: Vec = r;
+  sink(kept);
+}
+/** mat4.getFrustumPlanesZO: out is []. */
+export function mat4_getFrustumPlanesZO_empty(): void {
+  const r = mat4.getFrustumPlanesZO([], R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is an array literal. */
+export function mat4_getFrustumPlanesZO_literal(): void {
+  const r = mat4.getFrustumPlanesZO([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is new Array(n). */
+export function mat4_getFrustumPlanesZO_newArray(): void {
+  const r = mat4.getFrustumPlanesZO(new Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a number[] variable. */
+export function mat4_getFrustumPlanesZO_numbers(): void {
+  const out0: number[] = [];
+  const r = mat4.getFrustumPlanesZO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is an any[] variable. */
+export function mat4_getFrustumPlanesZO_anys(): void {
+  const out0: any[] = [];
+  const r = mat4.getFrustumPlanesZO(out0, R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a Float32Array. */
+export function mat4_getFrustumPlanesZO_f32(): void {
+  const r = mat4.getFrustumPlanesZO(new Float32Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
+}
+/** mat4.getFrustumPlanesZO: out is a Float64Array. */
+export function mat4_getFrustumPlanesZO_f64(): void {
+  const r = mat4.getFrustumPlanesZO(new Float64Array(32), R_MAT4);
+  const x: number = r[31];
+  const declared: ArrayLike<number> = r;
+  sink(x, Array.from(r), declared);
 }
 /** mat4.fromRotationAboutLine: out is a Float32Array, and so is the result. */
 export function mat4_fromRotationAboutLine_keeps_f32(): void {
@@ -8072,6 +8600,510 @@ export function vec3_div_keeps_subclass(): void {
   const r = vec3.div(new Vec(3), R_VEC3, R_VEC3);
   const kept: Vec = r;
   sink(kept);
+}
+/** vec3.projectNO: out is a Float32Array, and so is the result. */
+export function vec3_projectNO_keeps_f32(): void {
+  const r = vec3.projectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.projectNO: out is a Float64Array, and so is the result. */
+export function vec3_projectNO_keeps_f64(): void {
+  const r = vec3.projectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.projectNO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_projectNO_keeps_subclass(): void {
+  const r = vec3.projectNO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.projectNO: out is []. */
+export function vec3_projectNO_empty(): void {
+  const r = vec3.projectNO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is an array literal. */
+export function vec3_projectNO_literal(): void {
+  const r = vec3.projectNO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is new Array(n). */
+export function vec3_projectNO_newArray(): void {
+  const r = vec3.projectNO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a number[] variable. */
+export function vec3_projectNO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.projectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is an any[] variable. */
+export function vec3_projectNO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.projectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a Float32Array. */
+export function vec3_projectNO_f32(): void {
+  const r = vec3.projectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a Float64Array. */
+export function vec3_projectNO_f64(): void {
+  const r = vec3.projectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is gl-matrix's type. */
+export function vec3_projectNO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.projectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectNO: out is a create() result. */
+export function vec3_projectNO_create(): void {
+  const r = vec3.projectNO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a Float32Array, and so is the result. */
+export function vec3_projectZO_keeps_f32(): void {
+  const r = vec3.projectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.projectZO: out is a Float64Array, and so is the result. */
+export function vec3_projectZO_keeps_f64(): void {
+  const r = vec3.projectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.projectZO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_projectZO_keeps_subclass(): void {
+  const r = vec3.projectZO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.projectZO: out is []. */
+export function vec3_projectZO_empty(): void {
+  const r = vec3.projectZO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is an array literal. */
+export function vec3_projectZO_literal(): void {
+  const r = vec3.projectZO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is new Array(n). */
+export function vec3_projectZO_newArray(): void {
+  const r = vec3.projectZO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a number[] variable. */
+export function vec3_projectZO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.projectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is an any[] variable. */
+export function vec3_projectZO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.projectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a Float32Array. */
+export function vec3_projectZO_f32(): void {
+  const r = vec3.projectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a Float64Array. */
+export function vec3_projectZO_f64(): void {
+  const r = vec3.projectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is gl-matrix's type. */
+export function vec3_projectZO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.projectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.projectZO: out is a create() result. */
+export function vec3_projectZO_create(): void {
+  const r = vec3.projectZO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a Float32Array, and so is the result. */
+export function vec3_unprojectNO_keeps_f32(): void {
+  const r = vec3.unprojectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectNO: out is a Float64Array, and so is the result. */
+export function vec3_unprojectNO_keeps_f64(): void {
+  const r = vec3.unprojectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectNO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_unprojectNO_keeps_subclass(): void {
+  const r = vec3.unprojectNO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.unprojectNO: out is []. */
+export function vec3_unprojectNO_empty(): void {
+  const r = vec3.unprojectNO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is an array literal. */
+export function vec3_unprojectNO_literal(): void {
+  const r = vec3.unprojectNO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is new Array(n). */
+export function vec3_unprojectNO_newArray(): void {
+  const r = vec3.unprojectNO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a number[] variable. */
+export function vec3_unprojectNO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.unprojectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is an any[] variable. */
+export function vec3_unprojectNO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.unprojectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a Float32Array. */
+export function vec3_unprojectNO_f32(): void {
+  const r = vec3.unprojectNO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a Float64Array. */
+export function vec3_unprojectNO_f64(): void {
+  const r = vec3.unprojectNO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is gl-matrix's type. */
+export function vec3_unprojectNO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.unprojectNO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectNO: out is a create() result. */
+export function vec3_unprojectNO_create(): void {
+  const r = vec3.unprojectNO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a Float32Array, and so is the result. */
+export function vec3_unprojectZO_keeps_f32(): void {
+  const r = vec3.unprojectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectZO: out is a Float64Array, and so is the result. */
+export function vec3_unprojectZO_keeps_f64(): void {
+  const r = vec3.unprojectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.unprojectZO: out is a subclass of Float32Array, and so is the result. */
+export function vec3_unprojectZO_keeps_subclass(): void {
+  const r = vec3.unprojectZO(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.unprojectZO: out is []. */
+export function vec3_unprojectZO_empty(): void {
+  const r = vec3.unprojectZO([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is an array literal. */
+export function vec3_unprojectZO_literal(): void {
+  const r = vec3.unprojectZO([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is new Array(n). */
+export function vec3_unprojectZO_newArray(): void {
+  const r = vec3.unprojectZO(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a number[] variable. */
+export function vec3_unprojectZO_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.unprojectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is an any[] variable. */
+export function vec3_unprojectZO_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.unprojectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a Float32Array. */
+export function vec3_unprojectZO_f32(): void {
+  const r = vec3.unprojectZO(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a Float64Array. */
+export function vec3_unprojectZO_f64(): void {
+  const r = vec3.unprojectZO(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is gl-matrix's type. */
+export function vec3_unprojectZO_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.unprojectZO(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unprojectZO: out is a create() result. */
+export function vec3_unprojectZO_create(): void {
+  const r = vec3.unprojectZO(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a Float32Array, and so is the result. */
+export function vec3_project_keeps_f32(): void {
+  const r = vec3.project(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.project: out is a Float64Array, and so is the result. */
+export function vec3_project_keeps_f64(): void {
+  const r = vec3.project(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.project: out is a subclass of Float32Array, and so is the result. */
+export function vec3_project_keeps_subclass(): void {
+  const r = vec3.project(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.project: out is []. */
+export function vec3_project_empty(): void {
+  const r = vec3.project([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is an array literal. */
+export function vec3_project_literal(): void {
+  const r = vec3.project([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is new Array(n). */
+export function vec3_project_newArray(): void {
+  const r = vec3.project(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a number[] variable. */
+export function vec3_project_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.project(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is an any[] variable. */
+export function vec3_project_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.project(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a Float32Array. */
+export function vec3_project_f32(): void {
+  const r = vec3.project(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a Float64Array. */
+export function vec3_project_f64(): void {
+  const r = vec3.project(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is gl-matrix's type. */
+export function vec3_project_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.project(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.project: out is a create() result. */
+export function vec3_project_create(): void {
+  const r = vec3.project(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a Float32Array, and so is the result. */
+export function vec3_unproject_keeps_f32(): void {
+  const r = vec3.unproject(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float32Array = r!;
+  sink(kept);
+}
+/** vec3.unproject: out is a Float64Array, and so is the result. */
+export function vec3_unproject_keeps_f64(): void {
+  const r = vec3.unproject(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Float64Array = r!;
+  sink(kept);
+}
+/** vec3.unproject: out is a subclass of Float32Array, and so is the result. */
+export function vec3_unproject_keeps_subclass(): void {
+  const r = vec3.unproject(new Vec(3), R_VEC3, R_MAT4, R_VEC4);
+  const kept: Vec = r!;
+  sink(kept);
+}
+/** vec3.unproject: out is []. */
+export function vec3_unproject_empty(): void {
+  const r = vec3.unproject([], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is an array literal. */
+export function vec3_unproject_literal(): void {
+  const r = vec3.unproject([0, 0, 0], R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is new Array(n). */
+export function vec3_unproject_newArray(): void {
+  const r = vec3.unproject(new Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a number[] variable. */
+export function vec3_unproject_numbers(): void {
+  const out0: number[] = [];
+  const r = vec3.unproject(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is an any[] variable. */
+export function vec3_unproject_anys(): void {
+  const out0: any[] = [];
+  const r = vec3.unproject(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a Float32Array. */
+export function vec3_unproject_f32(): void {
+  const r = vec3.unproject(new Float32Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a Float64Array. */
+export function vec3_unproject_f64(): void {
+  const r = vec3.unproject(new Float64Array(3), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is gl-matrix's type. */
+export function vec3_unproject_glType(): void {
+  const out0: vec3 = vec3.create();
+  const r = vec3.unproject(out0, R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
+}
+/** vec3.unproject: out is a create() result. */
+export function vec3_unproject_create(): void {
+  const r = vec3.unproject(vec3.create(), R_VEC3, R_MAT4, R_VEC4);
+  const x: number = r![2];
+  const declared: vec3 | null = r;
+  sink(x, vec3.copy(r!, r!), declared);
 }
 /** vec4.copy: out is a Float32Array, and so is the result. */
 export function vec4_copy_keeps_f32(): void {

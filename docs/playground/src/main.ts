@@ -10,6 +10,7 @@ import type { mat4 as Mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 as Ve
 import * as vec3 from "../../../src/vec3.js";
 import { mountAnimationStep } from "./animation.js";
 import { drawDepthView } from "./depth-view.js";
+import { mountPickingStep } from "./picking.js";
 import { drawSpeedPlot } from "./plot.js";
 import { createRenderer } from "./renderer.js";
 import { COLORS, type Frame, type Renderer, type RGB, SIZE } from "./scene.js";
@@ -743,6 +744,7 @@ ui.canvas.addEventListener("dblclick", () => {
 });
 new ResizeObserver(() => update({ hash: false })).observe(ui.stage);
 ui.depthBox.addEventListener("toggle", () => requestFrame(compose(state.steps)));
+mountPickingStep();
 
 state.selected = state.steps.length ? 0 : -1;
 renderSteps();
