@@ -287,7 +287,7 @@ export function planeFromPoints<T extends vec4>(
  * @returns out, or null if `m` is singular
  */
 export function transformPlane<T extends vec4>(out: T, plane: ReadonlyVec4, m: ReadonlyMat4): Out<T, vec4> | null {
-  const inv = invert4(m);
+  const inv = inverseMatrix(m);
   if (inv === null) return null;
   const p0 = plane[0];
   const p1 = plane[1];
@@ -314,7 +314,7 @@ export function transformPlane<T extends vec4>(out: T, plane: ReadonlyVec4, m: R
 }
 
 /** The inverse of a 4×4 matrix in float64 (gl-matrix's cofactor formula), or null if singular. */
-function invert4(m: ReadonlyMat4): Float64Array | null {
+function inverseMatrix(m: ReadonlyMat4): Float64Array | null {
   const a00 = m[0];
   const a01 = m[1];
   const a02 = m[2];
