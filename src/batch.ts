@@ -84,7 +84,7 @@ export {
   worldMatricesFromTRS,
 } from "./batch/matrices.js";
 // Ray casting against an indexed triangle mesh, watertight (docs/picking.md).
-export { raycastMesh, type TriangleIndices } from "./batch/raycast.js";
+export { RAYCAST_WASM_MAX_ULPS, raycastMesh, type TriangleIndices } from "./batch/raycast.js";
 export { type JointIndices, SKINNING_WASM_MAX_ULPS, skinNormals, skinPoints } from "./batch/skinning.js";
 export {
   transformNormals,

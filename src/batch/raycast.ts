@@ -4,11 +4,30 @@
  * Wald 2013, its error-free fallback and its tie-break, so a ray through a shared edge or
  * vertex hits exactly one triangle). The ray's shear is applied to each vertex once per call
  * (a scratch array of 3 floats per vertex), so each triangle costs three edge functions and a
- * depth: the per-vertex work is shared by the ~6 triangles around a vertex. JS backend only
- * (float64): a wasm SIMD kernel is not written yet.
+ * depth: the per-vertex work is shared by the ~6 triangles around a vertex.
+ *
+ * Backends (src/batch.ts): js in float64 on the float32 positions; wasm (raycast.wat) in
+ * float32, four triangles per f32x4: the ray (origin, shear) rounded to float32, each vertex
+ * sheared once in float32, the edge functions in float32 and, where one is 0, recomputed
+ * exactly from the same float32 values (then the same tie-break). Each edge function is
+ * computed from the same values by every triangle of the edge and exactly negated, so the
+ * wasm path is watertight too. t and the weights agree with js's within
+ * {@link RAYCAST_WASM_MAX_ULPS}; the triangle is the same except for rays within float32
+ * rounding of an edge or of an equally near triangle. The wasm path copies the positions and
+ * indices into its memory on every call.
  * @module
  */
 import type { ReadonlyVec3, vec4 } from "../types.js";
+import { scratchMemory, useWasm } from "./backend.js";
+
+/**
+ * How far the wasm backend's t and weights may be from the js backend's when both hit the same
+ * triangle, in float32 ulps (2⁻²⁴) of the ray's scale: with L = ‖origin‖∞ + ‖positions‖∞ and
+ * cos the cosine between the ray and the triangle's normal, |Δt| ≤ this · 2⁻²⁴ · L / (‖direction‖∞
+ * cos), and each weight's |Δ| ≤ this · 2⁻²⁴ · L / (h cos), h the triangle's least height
+ * (test/batch-raycast.test.ts measures up to 2.1 and 0.9 on 6200 rays).
+ */
+export const RAYCAST_WASM_MAX_ULPS = 8;
 
 /** Triangle vertex indices: 2 or 4 bytes each. */
 export type TriangleIndices = Uint16Array | Uint32Array;
@@ -89,6 +108,7 @@ export function raycastMesh(
   const ox = origin[kx] as number;
   const oy = origin[ky] as number;
   const oz = origin[kz] as number;
+  if (useWasm(nt)) return wasmRaycast(outHit, positions, indices, nt, kx, ky, kz, ox, oy, oz, sx, sy, sz);
   // each vertex sheared once: (x − sx·z, y − sy·z, z) relative to the origin
   const nv = Math.floor(positions.length / 3);
   if (sheared === null || sheared.length < 3 * nv) sheared = new Float64Array(Math.max(3 * nv, 3072));
@@ -144,4 +164,87 @@ export function raycastMesh(
     outHit[3] = bw;
   }
   return best;
+}
+
+/** The wasm kernels of raycast.wat. */
+interface RaycastKernels {
+  shearVertices(src: number, dst: number, n: number, ray: number): void;
+  raycast(sheared: number, indices: number, groups: number, nv: number, sz: number, best: number): void;
+}
+
+/** Byte addresses in the scratch memory: the ray, the nearest hits (see raycast.wat), the positions. */
+const RAY = 0;
+const BEST = 64;
+const POSITIONS = 256;
+
+function wasmRaycast(
+  outHit: vec4,
+  positions: Float32Array,
+  indices: TriangleIndices,
+  nt: number,
+  kx: number,
+  ky: number,
+  kz: number,
+  ox: number,
+  oy: number,
+  oz: number,
+  sx: number,
+  sy: number,
+  sz: number,
+): number {
+  const nv = Math.floor(positions.length / 3);
+  const groups = Math.ceil(nt / 4);
+  // positions (12 bytes a vertex, and 16 read past the last), sheared (16 bytes, one spare), indices
+  const shearAt = POSITIONS + Math.ceil((12 * nv + 16) / 16) * 16;
+  const indexAt = shearAt + 16 * (nv + 1);
+  const [k, buffer] = scratchMemory(indexAt + 48 * groups + 64);
+  const kernels = k as unknown as RaycastKernels;
+  const mask = new Uint8Array(buffer, RAY, 16);
+  for (let b = 0; b < 4; b++) {
+    mask[b] = 4 * kx + b;
+    mask[4 + b] = 4 * ky + b;
+    mask[8 + b] = 4 * kz + b;
+    mask[12 + b] = 0x80;
+  }
+  const ray = new Float32Array(buffer, RAY + 16, 8);
+  ray.set([ox, oy, oz, 0, sx, sy, 0, 0]);
+  const best = new Float32Array(buffer, BEST, 24);
+  best.fill(Number.POSITIVE_INFINITY, 0, 4);
+  new Int32Array(buffer, BEST + 16, 4).fill(-1);
+  new Float64Array(buffer, BEST + 96, 1)[0] = Number.POSITIVE_INFINITY;
+  new Int32Array(buffer, BEST + 104, 1)[0] = -1;
+  new Float32Array(buffer, POSITIONS, 3 * nv + 4).set(positions.subarray(0, 3 * nv));
+  new Float32Array(buffer, shearAt + 16 * nv, 4).fill(0);
+  const idx = new Uint32Array(buffer, indexAt, 12 * groups);
+  idx.set(indices.subarray(0, 3 * nt));
+  // the last group's missing triangles: indices past the vertices, so they miss
+  idx.fill(0xffffffff, 3 * nt);
+  kernels.shearVertices(POSITIONS, shearAt, nv, RAY);
+  kernels.raycast(shearAt, indexAt, groups, nv, sz, BEST);
+  // the nearest of the four lanes and the exact slot (equal t: the lower triangle)
+  const lanes = new Float32Array(buffer, BEST, 24);
+  const tris = new Int32Array(buffer, BEST + 16, 4);
+  const exact = new Float64Array(buffer, BEST + 96, 6);
+  let tri = new Int32Array(buffer, BEST + 104, 1)[0]!;
+  let t = exact[0]!;
+  let lane = -1;
+  for (let l = 0; l < 4; l++) {
+    const lt = lanes[l]!;
+    const ltri = tris[l]!;
+    if (ltri >= 0 && (lt < t || (lt === t && ltri < tri) || tri < 0)) {
+      t = lt;
+      tri = ltri;
+      lane = l;
+    }
+  }
+  if (tri < 0) return -1;
+  const u = lane >= 0 ? lanes[8 + lane]! : exact[2]!;
+  const v = lane >= 0 ? lanes[12 + lane]! : exact[3]!;
+  const w = lane >= 0 ? lanes[16 + lane]! : exact[4]!;
+  const det = lane >= 0 ? u + v + w : exact[5]!;
+  outHit[0] = t;
+  outHit[1] = u / det;
+  outHit[2] = v / det;
+  outHit[3] = w / det;
+  return tri;
 }
