@@ -170,6 +170,8 @@ export async function runPickingBench({ quick = false } = {}) {
     const d = new Vector3((random() - 0.5) * 0.1, (random() - 0.5) * 0.1, -1).normalize();
     return { o, d: [d.x, d.y, d.z], three: [new Vector3(...o), d] };
   });
+  const meshPositions = new Float32Array(positions.length);
+  const meshIndices = new Uint32Array(indices.length);
   let ri = 0;
   const hit = new Float64Array(4);
   const ray = timeRounds(
@@ -180,15 +182,29 @@ export async function runPickingBench({ quick = false } = {}) {
         const hits = raycaster.intersectObject(mesh);
         return hits.length ? hits[0].distance : 0;
       },
-      "glmx raycastMesh": () => {
+      "glmx raycastMesh js": () => {
+        batch.setBackend("js");
         const r = rays[ri++ & 63];
         const t = batch.raycastMesh(hit, r.o, r.d, positions, indices);
         return t >= 0 ? hit[0] : 0;
+      },
+      "glmx raycastMesh wasm": () => {
+        batch.setBackend("wasm");
+        const r = rays[ri++ & 63];
+        const t = batch.raycastMesh(hit, r.o, r.d, positions, indices);
+        return t >= 0 ? hit[0] : 0;
+      },
+      // the wasm path's copies alone: positions and indices into a buffer, as it copies them
+      "copies only, mesh": () => {
+        meshPositions.set(positions);
+        meshIndices.set(indices);
+        return meshIndices[7];
       },
     },
     rounds,
     minMs,
   );
+  batch.setBackend("auto");
 
   const ns = (ms, n) => ((ms * 1e6) / n).toFixed(2);
   const row = (name, ms, base, n, unit) =>
@@ -209,7 +225,7 @@ export async function runPickingBench({ quick = false } = {}) {
   for (const k of ["three boxes", "glmx boxes js", "glmx boxes wasm", "copies only, boxes"])
     row(k, c[k], c["three boxes"], N, "box");
   console.log(`one ray against a SphereGeometry of ${triangles} triangles (three: FrontSide; glmx: both facings)`);
-  for (const k of ["three Raycaster", "glmx raycastMesh"])
+  for (const k of ["three Raycaster", "glmx raycastMesh js", "glmx raycastMesh wasm", "copies only, mesh"])
     row(k, ray.ms[k], ray.ms["three Raycaster"], triangles, "triangle");
   return { sink: cull.sink + ray.sink };
 }

@@ -206,15 +206,15 @@ function wasmRaycast(
     mask[8 + b] = 4 * kz + b;
     mask[12 + b] = 0x80;
   }
-  const ray = new Float32Array(buffer, RAY + 16, 8);
-  ray.set([ox, oy, oz, 0, sx, sy, 0, 0]);
-  const best = new Float32Array(buffer, BEST, 24);
-  best.fill(Number.POSITIVE_INFINITY, 0, 4);
+  new Float32Array(buffer, RAY + 16, 8).set([ox, oy, oz, 0, sx, sy, 0, 0]);
+  new Float32Array(buffer, BEST, 4).fill(Number.POSITIVE_INFINITY);
   new Int32Array(buffer, BEST + 16, 4).fill(-1);
   new Float64Array(buffer, BEST + 96, 1)[0] = Number.POSITIVE_INFINITY;
   new Int32Array(buffer, BEST + 104, 1)[0] = -1;
   new Float32Array(buffer, POSITIONS, 3 * nv + 4).set(positions.subarray(0, 3 * nv));
-  new Float32Array(buffer, shearAt + 16 * nv, 4).fill(0);
+  const sheared = new Float32Array(buffer, shearAt, 4 * (nv + 1));
+  // the spare vertex, read for indices past the last: NaN, so that their triangles miss
+  sheared.fill(Number.NaN, 4 * nv);
   const idx = new Uint32Array(buffer, indexAt, 12 * groups);
   idx.set(indices.subarray(0, 3 * nt));
   // the last group's missing triangles: indices past the vertices, so they miss
@@ -222,26 +222,35 @@ function wasmRaycast(
   kernels.shearVertices(POSITIONS, shearAt, nv, RAY);
   kernels.raycast(shearAt, indexAt, groups, nv, sz, BEST);
   // the nearest of the four lanes and the exact slot (equal t: the lower triangle)
-  const lanes = new Float32Array(buffer, BEST, 24);
+  const lanes = new Float32Array(buffer, BEST, 4);
   const tris = new Int32Array(buffer, BEST + 16, 4);
   const exact = new Float64Array(buffer, BEST + 96, 6);
   let tri = new Int32Array(buffer, BEST + 104, 1)[0]!;
   let t = exact[0]!;
-  let lane = -1;
+  let fromLanes = false;
   for (let l = 0; l < 4; l++) {
     const lt = lanes[l]!;
     const ltri = tris[l]!;
-    if (ltri >= 0 && (lt < t || (lt === t && ltri < tri) || tri < 0)) {
+    if (ltri >= 0 && (tri < 0 || lt < t || (lt === t && ltri < tri))) {
       t = lt;
       tri = ltri;
-      lane = l;
+      fromLanes = true;
     }
   }
   if (tri < 0) return -1;
-  const u = lane >= 0 ? lanes[8 + lane]! : exact[2]!;
-  const v = lane >= 0 ? lanes[12 + lane]! : exact[3]!;
-  const w = lane >= 0 ? lanes[16 + lane]! : exact[4]!;
-  const det = lane >= 0 ? u + v + w : exact[5]!;
+  let u = exact[2]!;
+  let v = exact[3]!;
+  let w = exact[4]!;
+  if (fromLanes) {
+    // the weights from the triangle's sheared float32 vertices (float64: each product exact)
+    const a = 4 * idx[3 * tri]!;
+    const b = 4 * idx[3 * tri + 1]!;
+    const c = 4 * idx[3 * tri + 2]!;
+    u = sheared[c]! * sheared[b + 1]! - sheared[c + 1]! * sheared[b]!;
+    v = sheared[a]! * sheared[c + 1]! - sheared[a + 1]! * sheared[c]!;
+    w = sheared[b]! * sheared[a + 1]! - sheared[b + 1]! * sheared[a]!;
+  }
+  const det = u + v + w;
   outHit[0] = t;
   outHit[1] = u / det;
   outHit[2] = v / det;

@@ -13,9 +13,9 @@
 ;;
 ;; $ray (48 bytes): an i8x16.swizzle mask taking a position [x, y, z, _] to [kx, ky, kz, 0],
 ;; the origin [ox, oy, oz, 0] and the shear [sx, sy, 0, 0] in that order (permuted).
-;; $best (144 bytes): per lane, the nearest hit's t (f32x4), triangle (i32x4, −1 for none),
-;; u, v and w (f32x4, unnormalized: raycast.ts divides by their sum), at 0, 16, 32, 48, 64; then the float64 slot of
-;; $triangleExact: t at 96, the triangle at 104 (i32), u, v, w, det at 112, 120, 128, 136.
+;; $best (144 bytes): per lane, the nearest hit's t (f32x4) and triangle (i32x4, −1 for none) at
+;; 0 and 16 (raycast.ts recomputes the winner's weights from its sheared vertices); then the
+;; float64 slot of $triangleExact: t at 96, the triangle at 104 (i32), u, v, w, det at 112 … 136.
 
   ;; Each vertex [x, y, z] (12 bytes at $src, read as 16: 4 bytes past the last are read) to
   ;; [x − ox − sx (z − oz), y − oy − sy (z − oz), z − oz, 0] (16 bytes at $dst), permuted.
@@ -103,146 +103,124 @@
     (f64.store offset=136 (local.get $best) (local.get $det)))
 
   ;; $groups groups of four triangles (three u32 vertex indices each, 48 bytes a group at
-  ;; $indices; an index ≥ $nv makes its triangle miss) against the sheared vertices at
-  ;; $sheared (16 bytes each, one more after the last, read for the missing ones). The
-  ;; triangles' vertices are gathered (one 16-byte load each) and transposed to SoA x, y, z of
-  ;; four triangles; per lane, the nearest hit so far is kept in $best (equal t: the earlier).
+  ;; $indices) against the sheared vertices at $sheared (16 bytes each; an index ≥ $nv reads the
+  ;; spare one after the last, which raycast.ts fills with NaN, so its triangles miss). The
+  ;; vertices are gathered (one 16-byte load each) and transposed to SoA x, y, z of four
+  ;; triangles; per lane, the nearest hit so far (t and triangle) is kept in $best (equal t: the
+  ;; earlier). Shuffles are the unpack/move patterns that compile to single instructions.
   (func (export "raycast") (param $sheared i32) (param $indices i32) (param $groups i32) (param $nv i32) (param $sz f32) (param $best i32)
-    (local $i0 v128) (local $i1 v128) (local $i2 v128)
-    (local $ia v128) (local $ib v128) (local $ic v128) (local $nvs v128) (local $valid v128)
+    (local $i0 v128) (local $i1 v128) (local $i2 v128) (local $nvs v128) (local $base v128)
     (local $v0 v128) (local $v1 v128) (local $v2 v128) (local $v3 v128) (local $t0 v128) (local $t1 v128)
     (local $ax v128) (local $ay v128) (local $az v128) (local $bx v128) (local $by v128) (local $bz v128)
     (local $cx v128) (local $cy v128) (local $cz v128)
-    (local $u v128) (local $v v128) (local $w v128) (local $det v128) (local $t v128) (local $zero v128)
-    (local $neg v128) (local $pos v128) (local $iszero v128) (local $inside v128) (local $hit v128)
-    (local $bt v128) (local $btri v128) (local $bu v128) (local $bv v128) (local $bw v128)
-    (local $tri v128) (local $szs v128) (local $exact i32) (local $base i32)
+    (local $u v128) (local $v v128) (local $w v128) (local $t v128) (local $zero v128)
+    (local $iszero v128) (local $inside v128) (local $hit v128)
+    (local $bt v128) (local $btri v128) (local $tri v128) (local $szs v128) (local $exact i32) (local $first i32)
     (local.set $nvs (i32x4.splat (local.get $nv)))
+    (local.set $base (i32x4.splat (local.get $sheared)))
     (local.set $szs (f32x4.splat (local.get $sz)))
     (local.set $zero (v128.const f32x4 0 0 0 0))
     (local.set $bt (v128.load offset=0 (local.get $best)))
     (local.set $btri (v128.load offset=16 (local.get $best)))
-    (local.set $bu (v128.load offset=32 (local.get $best)))
-    (local.set $bv (v128.load offset=48 (local.get $best)))
-    (local.set $bw (v128.load offset=64 (local.get $best)))
     (local.set $tri (v128.const i32x4 0 1 2 3))
     (block $done
       (loop $next
         (br_if $done (i32.le_s (local.get $groups) (i32.const 0)))
-        ;; [a0 b0 c0 a1] [b1 c1 a2 b2] [c2 a3 b3 c3] to the a, b and c indices of four triangles
-        (local.set $i0 (v128.load offset=0 (local.get $indices)))
-        (local.set $i1 (v128.load offset=16 (local.get $indices)))
-        (local.set $i2 (v128.load offset=32 (local.get $indices)))
-        (local.set $ia
-          (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 10 11 20 21 22 23
-            (i8x16.shuffle 0 1 2 3 12 13 14 15 24 25 26 27 24 25 26 27 (local.get $i0) (local.get $i1)) (local.get $i2)))
-        (local.set $ib
-          (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 10 11 24 25 26 27
-            (i8x16.shuffle 4 5 6 7 16 17 18 19 28 29 30 31 28 29 30 31 (local.get $i0) (local.get $i1)) (local.get $i2)))
-        (local.set $ic
-          (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 28 29 30 31
-            (i8x16.shuffle 8 9 10 11 20 21 22 23 20 21 22 23 20 21 22 23 (local.get $i0) (local.get $i1)) (local.get $i2)))
-        (local.set $valid
-          (i32x4.lt_u (i32x4.max_u (i32x4.max_u (local.get $ia) (local.get $ib)) (local.get $ic)) (local.get $nvs)))
-        ;; byte addresses of the vertices (a missing one: the spare vertex after the last)
-        (local.set $ia (i32x4.add (i32x4.shl (i32x4.min_u (local.get $ia) (local.get $nvs)) (i32.const 4)) (i32x4.splat (local.get $sheared))))
-        (local.set $ib (i32x4.add (i32x4.shl (i32x4.min_u (local.get $ib) (local.get $nvs)) (i32.const 4)) (i32x4.splat (local.get $sheared))))
-        (local.set $ic (i32x4.add (i32x4.shl (i32x4.min_u (local.get $ic) (local.get $nvs)) (i32.const 4)) (i32x4.splat (local.get $sheared))))
+        ;; the vertices' byte addresses: [a0 b0 c0 a1] [b1 c1 a2 b2] [c2 a3 b3 c3]
+        (local.set $i0 (i32x4.add (i32x4.shl (i32x4.min_u (v128.load offset=0 (local.get $indices)) (local.get $nvs)) (i32.const 4)) (local.get $base)))
+        (local.set $i1 (i32x4.add (i32x4.shl (i32x4.min_u (v128.load offset=16 (local.get $indices)) (local.get $nvs)) (i32.const 4)) (local.get $base)))
+        (local.set $i2 (i32x4.add (i32x4.shl (i32x4.min_u (v128.load offset=32 (local.get $indices)) (local.get $nvs)) (i32.const 4)) (local.get $base)))
         ;; gather and transpose: [x y z 0] of four vertices to x, y and z vectors
-        (local.set $v0 (v128.load (i32x4.extract_lane 0 (local.get $ia))))
-        (local.set $v1 (v128.load (i32x4.extract_lane 1 (local.get $ia))))
-        (local.set $v2 (v128.load (i32x4.extract_lane 2 (local.get $ia))))
-        (local.set $v3 (v128.load (i32x4.extract_lane 3 (local.get $ia))))
+        (local.set $v0 (v128.load (i32x4.extract_lane 0 (local.get $i0))))
+        (local.set $v1 (v128.load (i32x4.extract_lane 3 (local.get $i0))))
+        (local.set $v2 (v128.load (i32x4.extract_lane 2 (local.get $i1))))
+        (local.set $v3 (v128.load (i32x4.extract_lane 1 (local.get $i2))))
         (local.set $t0 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $v0) (local.get $v1)))
         (local.set $t1 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $v2) (local.get $v3)))
         (local.set $ax (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t0) (local.get $t1)))
         (local.set $ay (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $t0) (local.get $t1)))
         (local.set $az
           (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23
-            (i8x16.shuffle 8 9 10 11 24 25 26 27 8 9 10 11 24 25 26 27 (local.get $v0) (local.get $v1))
-            (i8x16.shuffle 8 9 10 11 24 25 26 27 8 9 10 11 24 25 26 27 (local.get $v2) (local.get $v3))))
-        (local.set $v0 (v128.load (i32x4.extract_lane 0 (local.get $ib))))
-        (local.set $v1 (v128.load (i32x4.extract_lane 1 (local.get $ib))))
-        (local.set $v2 (v128.load (i32x4.extract_lane 2 (local.get $ib))))
-        (local.set $v3 (v128.load (i32x4.extract_lane 3 (local.get $ib))))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $v0) (local.get $v1))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $v2) (local.get $v3))))
+        (local.set $v0 (v128.load (i32x4.extract_lane 1 (local.get $i0))))
+        (local.set $v1 (v128.load (i32x4.extract_lane 0 (local.get $i1))))
+        (local.set $v2 (v128.load (i32x4.extract_lane 3 (local.get $i1))))
+        (local.set $v3 (v128.load (i32x4.extract_lane 2 (local.get $i2))))
         (local.set $t0 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $v0) (local.get $v1)))
         (local.set $t1 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $v2) (local.get $v3)))
         (local.set $bx (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t0) (local.get $t1)))
         (local.set $by (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $t0) (local.get $t1)))
         (local.set $bz
           (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23
-            (i8x16.shuffle 8 9 10 11 24 25 26 27 8 9 10 11 24 25 26 27 (local.get $v0) (local.get $v1))
-            (i8x16.shuffle 8 9 10 11 24 25 26 27 8 9 10 11 24 25 26 27 (local.get $v2) (local.get $v3))))
-        (local.set $v0 (v128.load (i32x4.extract_lane 0 (local.get $ic))))
-        (local.set $v1 (v128.load (i32x4.extract_lane 1 (local.get $ic))))
-        (local.set $v2 (v128.load (i32x4.extract_lane 2 (local.get $ic))))
-        (local.set $v3 (v128.load (i32x4.extract_lane 3 (local.get $ic))))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $v0) (local.get $v1))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $v2) (local.get $v3))))
+        (local.set $v0 (v128.load (i32x4.extract_lane 2 (local.get $i0))))
+        (local.set $v1 (v128.load (i32x4.extract_lane 1 (local.get $i1))))
+        (local.set $v2 (v128.load (i32x4.extract_lane 0 (local.get $i2))))
+        (local.set $v3 (v128.load (i32x4.extract_lane 3 (local.get $i2))))
         (local.set $t0 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $v0) (local.get $v1)))
         (local.set $t1 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $v2) (local.get $v3)))
         (local.set $cx (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t0) (local.get $t1)))
         (local.set $cy (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $t0) (local.get $t1)))
         (local.set $cz
           (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23
-            (i8x16.shuffle 8 9 10 11 24 25 26 27 8 9 10 11 24 25 26 27 (local.get $v0) (local.get $v1))
-            (i8x16.shuffle 8 9 10 11 24 25 26 27 8 9 10 11 24 25 26 27 (local.get $v2) (local.get $v3))))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $v0) (local.get $v1))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $v2) (local.get $v3))))
         ;; the edge functions, as raycast.ts's edge(c, b), edge(a, c), edge(b, a)
         (local.set $u (f32x4.sub (f32x4.mul (local.get $cx) (local.get $by)) (f32x4.mul (local.get $cy) (local.get $bx))))
         (local.set $v (f32x4.sub (f32x4.mul (local.get $ax) (local.get $cy)) (f32x4.mul (local.get $ay) (local.get $cx))))
         (local.set $w (f32x4.sub (f32x4.mul (local.get $bx) (local.get $ay)) (f32x4.mul (local.get $by) (local.get $ax))))
-        (local.set $neg
-          (v128.or (v128.or (f32x4.lt (local.get $u) (local.get $zero)) (f32x4.lt (local.get $v) (local.get $zero)))
-            (f32x4.lt (local.get $w) (local.get $zero))))
-        (local.set $pos
-          (v128.or (v128.or (f32x4.gt (local.get $u) (local.get $zero)) (f32x4.gt (local.get $v) (local.get $zero)))
-            (f32x4.gt (local.get $w) (local.get $zero))))
-        (local.set $iszero
-          (v128.or (v128.or (f32x4.eq (local.get $u) (local.get $zero)) (f32x4.eq (local.get $v) (local.get $zero)))
-            (f32x4.eq (local.get $w) (local.get $zero))))
-        ;; not of mixed signs (NaN edges pass here and fail at t)
-        (local.set $inside (v128.andnot (local.get $valid) (v128.and (local.get $neg) (local.get $pos))))
-        (local.set $exact (i32x4.bitmask (v128.and (local.get $inside) (local.get $iszero))))
-        (local.set $det (f32x4.add (f32x4.add (local.get $u) (local.get $v)) (local.get $w)))
-        (local.set $t
-          (f32x4.div
-            (f32x4.mul (local.get $szs)
-              (f32x4.add
-                (f32x4.add (f32x4.mul (local.get $u) (local.get $az)) (f32x4.mul (local.get $v) (local.get $bz)))
-                (f32x4.mul (local.get $w) (local.get $cz))))
-            (local.get $det)))
-        (local.set $hit
-          (v128.and (v128.andnot (local.get $inside) (local.get $iszero))
-            (v128.and (f32x4.ge (local.get $t) (local.get $zero)) (f32x4.lt (local.get $t) (local.get $bt)))))
-        (local.set $bt (v128.bitselect (local.get $t) (local.get $bt) (local.get $hit)))
-        (local.set $btri (v128.bitselect (local.get $tri) (local.get $btri) (local.get $hit)))
-        (local.set $bu (v128.bitselect (local.get $u) (local.get $bu) (local.get $hit)))
-        (local.set $bv (v128.bitselect (local.get $v) (local.get $bv) (local.get $hit)))
-        (local.set $bw (v128.bitselect (local.get $w) (local.get $bw) (local.get $hit)))
-        ;; triangles with a zero edge function (rays through edges and vertices): one at a time
-        (if (local.get $exact)
+        ;; not of mixed signs: min < 0 < max (pmin/pmax, exact away from NaN; NaN edges pass here
+        ;; and fail at t or in $triangleExact); most triangles stop here
+        (local.set $inside
+          (v128.not
+            (v128.and
+              (f32x4.lt (f32x4.pmin (f32x4.pmin (local.get $u) (local.get $v)) (local.get $w)) (local.get $zero))
+              (f32x4.gt (f32x4.pmax (f32x4.pmax (local.get $u) (local.get $v)) (local.get $w)) (local.get $zero)))))
+        (if (v128.any_true (local.get $inside))
           (then
-            (local.set $base (i32x4.extract_lane 0 (local.get $tri)))
-            (if (i32.and (local.get $exact) (i32.const 1))
-              (then (call $triangleExact (local.get $base)
-                (i32x4.extract_lane 0 (local.get $ia)) (i32x4.extract_lane 0 (local.get $ib)) (i32x4.extract_lane 0 (local.get $ic))
-                (local.get $sz) (local.get $best))))
-            (if (i32.and (local.get $exact) (i32.const 2))
-              (then (call $triangleExact (i32.add (local.get $base) (i32.const 1))
-                (i32x4.extract_lane 1 (local.get $ia)) (i32x4.extract_lane 1 (local.get $ib)) (i32x4.extract_lane 1 (local.get $ic))
-                (local.get $sz) (local.get $best))))
-            (if (i32.and (local.get $exact) (i32.const 4))
-              (then (call $triangleExact (i32.add (local.get $base) (i32.const 2))
-                (i32x4.extract_lane 2 (local.get $ia)) (i32x4.extract_lane 2 (local.get $ib)) (i32x4.extract_lane 2 (local.get $ic))
-                (local.get $sz) (local.get $best))))
-            (if (i32.and (local.get $exact) (i32.const 8))
-              (then (call $triangleExact (i32.add (local.get $base) (i32.const 3))
-                (i32x4.extract_lane 3 (local.get $ia)) (i32x4.extract_lane 3 (local.get $ib)) (i32x4.extract_lane 3 (local.get $ic))
-                (local.get $sz) (local.get $best))))))
+            (local.set $t
+              (f32x4.div
+                (f32x4.mul (local.get $szs)
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (local.get $u) (local.get $az)) (f32x4.mul (local.get $v) (local.get $bz)))
+                    (f32x4.mul (local.get $w) (local.get $cz))))
+                (f32x4.add (f32x4.add (local.get $u) (local.get $v)) (local.get $w))))
+            (local.set $iszero
+              (v128.or (v128.or (f32x4.eq (local.get $u) (local.get $zero)) (f32x4.eq (local.get $v) (local.get $zero)))
+                (f32x4.eq (local.get $w) (local.get $zero))))
+            (local.set $hit
+              (v128.andnot
+                (v128.and (local.get $inside)
+                  (v128.and (f32x4.ge (local.get $t) (local.get $zero)) (f32x4.lt (local.get $t) (local.get $bt))))
+                (local.get $iszero)))
+            (local.set $bt (v128.bitselect (local.get $t) (local.get $bt) (local.get $hit)))
+            (local.set $btri (v128.bitselect (local.get $tri) (local.get $btri) (local.get $hit)))
+            ;; triangles with a zero edge function (rays through edges and vertices): one at a time
+            (local.set $exact (i32x4.bitmask (v128.and (local.get $inside) (local.get $iszero))))
+            (if (local.get $exact)
+              (then
+                (local.set $first (i32x4.extract_lane 0 (local.get $tri)))
+                (if (i32.and (local.get $exact) (i32.const 1))
+                  (then (call $triangleExact (local.get $first)
+                    (i32x4.extract_lane 0 (local.get $i0)) (i32x4.extract_lane 1 (local.get $i0)) (i32x4.extract_lane 2 (local.get $i0))
+                    (local.get $sz) (local.get $best))))
+                (if (i32.and (local.get $exact) (i32.const 2))
+                  (then (call $triangleExact (i32.add (local.get $first) (i32.const 1))
+                    (i32x4.extract_lane 3 (local.get $i0)) (i32x4.extract_lane 0 (local.get $i1)) (i32x4.extract_lane 1 (local.get $i1))
+                    (local.get $sz) (local.get $best))))
+                (if (i32.and (local.get $exact) (i32.const 4))
+                  (then (call $triangleExact (i32.add (local.get $first) (i32.const 2))
+                    (i32x4.extract_lane 2 (local.get $i1)) (i32x4.extract_lane 3 (local.get $i1)) (i32x4.extract_lane 0 (local.get $i2))
+                    (local.get $sz) (local.get $best))))
+                (if (i32.and (local.get $exact) (i32.const 8))
+                  (then (call $triangleExact (i32.add (local.get $first) (i32.const 3))
+                    (i32x4.extract_lane 1 (local.get $i2)) (i32x4.extract_lane 2 (local.get $i2)) (i32x4.extract_lane 3 (local.get $i2))
+                    (local.get $sz) (local.get $best))))))))
         (local.set $tri (i32x4.add (local.get $tri) (v128.const i32x4 4 4 4 4)))
         (local.set $indices (i32.add (local.get $indices) (i32.const 48)))
         (local.set $groups (i32.sub (local.get $groups) (i32.const 1)))
         (br $next)))
     (v128.store offset=0 (local.get $best) (local.get $bt))
-    (v128.store offset=16 (local.get $best) (local.get $btri))
-    (v128.store offset=32 (local.get $best) (local.get $bu))
-    (v128.store offset=48 (local.get $best) (local.get $bv))
-    (v128.store offset=64 (local.get $best) (local.get $bw)))
+    (v128.store offset=16 (local.get $best) (local.get $btri)))
