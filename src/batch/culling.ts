@@ -10,9 +10,9 @@
  * with the others (the usual plane test's false positives). NaN in an object keeps it.
  *
  * Backends (src/batch.ts): js computes in float64 on the float32 inputs (each product exact,
- * the sums rounded); wasm (culling.wat) in float32: spheres four at a time in SoA (x, y, z and
- * r of four spheres per f32x4, each plane splatted), boxes one at a time against the six planes
- * in two f32x4 vectors. They agree except for objects within rounding of touching a plane: float32's
+ * the sums rounded); wasm (culling.wat) in float32, four objects at a time in SoA (x, y, z and
+ * r of four spheres, or the centres and extents of four boxes, per f32x4, each plane splatted),
+ * the last few one at a time against the six planes in two f32x4 vectors. They agree except for objects within rounding of touching a plane: float32's
  * relative 2⁻²² of the terms' magnitudes for wasm, 2⁻⁵⁰ for js. The wasm backend copies the
  * objects into its memory in chunks (16 bytes a sphere, 24 a box) and the bytes back.
  * @module
@@ -22,14 +22,15 @@ import { scratchMemory, useWasm } from "./backend.js";
 /** The culling kernels of the module (culling.wat). */
 interface CullKernels {
   cullSpheres(src: number, raw: number, planes: number, out: number, n: number): number;
-  cullBoxes(src: number, planes: number, out: number, n: number): number;
+  cullBoxes(src: number, raw: number, planes: number, out: number, n: number): number;
 }
 
 /** Objects per chunk of the copying path: 8192 spheres (128 KiB) or boxes (192 KiB). */
 const CULL_CHUNK = 8192;
-/** Byte addresses in the scratch memory: the planes as given, the planes laid out, then the objects. */
+/** Byte addresses in the scratch memory: the planes as given, the planes laid out, their |a|, |b|, |c|, then the objects. */
 const RAW = 32;
 const PLANES = 128;
+const ABS = RAW + 320;
 const OBJECTS = 512;
 
 function objectCount(outLength: number, src: Float32Array, width: number, count: number | undefined): number {
@@ -44,6 +45,8 @@ function objectCount(outLength: number, src: Float32Array, width: number, count:
 function writePlanes(buffer: ArrayBuffer, planes: ArrayLike<number>): void {
   const raw = new Float32Array(buffer, RAW, 24);
   for (let i = 0; i < 24; i++) raw[i] = planes[i] as number;
+  const abs = new Float32Array(buffer, ABS, 18);
+  for (let i = 0; i < 6; i++) for (let k = 0; k < 3; k++) abs[3 * i + k] = Math.abs(planes[4 * i + k] as number);
   const p = new Float32Array(buffer, PLANES, 56);
   // lanes 2 and 3 of the second group repeat planes 4 and 5, so they change no result
   for (let lane = 0; lane < 8; lane++) {
@@ -69,7 +72,7 @@ function runWasm(boxes: boolean, out: Uint8Array, src: Float32Array, planes: Arr
     const m = Math.min(per, n - done);
     objects.set(src.subarray(width * done, width * (done + m)));
     visible += boxes
-      ? kernels.cullBoxes(OBJECTS, PLANES, outAt, m)
+      ? kernels.cullBoxes(OBJECTS, RAW, PLANES, outAt, m)
       : kernels.cullSpheres(OBJECTS, RAW, PLANES, outAt, m);
     out.set(m === per ? bytes : bytes.subarray(0, m), done);
   }
