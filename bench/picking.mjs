@@ -4,7 +4,9 @@
 // cullBoxes (js backend, and wasm with its copies into wasm memory and back) against three.js
 // 0.187's Frustum.intersectsSphere / intersectsBox in a loop over the same Float32Array; and one
 // ray against a ~100k-triangle SphereGeometry, glmx's batch.raycastMesh against three.js's
-// Raycaster.intersectObject on a Mesh without a BVH. Seeded inputs, results summed into a sink,
+// Raycaster.intersectObject on a Mesh without a BVH (js and wasm backends, the wasm one with its
+// copies of the positions and indices). The floors: the copies alone, and the culling kernels
+// alone on objects already in wasm memory. Seeded inputs, results summed into a sink,
 // the variants in rotating order, each figure the median over the rounds. Prints the rows with
 // the CPU and the load average.
 import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
@@ -17,6 +19,7 @@ const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 
 const SOURCE = `
 import * as batch from ${JSON.stringify(join(root, "src/batch.ts"))};
+export { scratchMemory } from ${JSON.stringify(join(root, "src/batch/backend.ts"))};
 import * as mat4 from ${JSON.stringify(join(root, "src/mat4.ts"))};
 import { Box3, Frustum, Matrix4, Mesh, MeshBasicMaterial, Raycaster, Sphere, SphereGeometry, Vector3 } from "three";
 export { batch, mat4, Box3, Frustum, Matrix4, Mesh, MeshBasicMaterial, Raycaster, Sphere, SphereGeometry, Vector3 };
@@ -65,8 +68,20 @@ export async function runPickingBench({ quick = false } = {}) {
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
-  const { batch, mat4, Box3, Frustum, Matrix4, Mesh, MeshBasicMaterial, Raycaster, Sphere, SphereGeometry, Vector3 } =
-    m;
+  const {
+    batch,
+    scratchMemory,
+    mat4,
+    Box3,
+    Frustum,
+    Matrix4,
+    Mesh,
+    MeshBasicMaterial,
+    Raycaster,
+    Sphere,
+    SphereGeometry,
+    Vector3,
+  } = m;
   const rounds = quick ? 3 : 9;
   const minMs = quick ? 40 : 150;
   let seed = 2121;
@@ -141,10 +156,28 @@ export async function runPickingBench({ quick = false } = {}) {
       return chunk[5];
     };
   };
+  // the kernels alone: 8192 objects already in wasm memory (beyond what the calls use), culled
+  // N / 8192 times, no copies (the planes as the glmx calls lay them out)
+  batch.setBackend("wasm");
+  batch.cullSpheres(visible, spheres, planes);
+  const [, kernelMemory] = scratchMemory(3 << 20);
+  new Float32Array(kernelMemory, 1 << 20, 4 * 8192).set(spheres.subarray(0, 4 * 8192));
+  new Float32Array(kernelMemory, 3 << 19, 6 * 8192).set(boxes.subarray(0, 6 * 8192));
+  const kernelOnly = (boxesKernel) => () => {
+    const [k] = scratchMemory(0);
+    let c = 0;
+    for (let done = 0; done < N; done += 8192) {
+      const m = Math.min(8192, N - done);
+      c += boxesKernel ? k.cullBoxes(3 << 19, 32, 128, 2 << 20, m) : k.cullSpheres(1 << 20, 32, 128, 2 << 20, m);
+    }
+    return c;
+  };
   const cull = timeRounds(
     {
       "copies only, spheres": copyFloor(4, spheres),
       "copies only, boxes": copyFloor(6, boxes),
+      "kernel only, spheres": kernelOnly(false),
+      "kernel only, boxes": kernelOnly(true),
       "three spheres": threeSpheres,
       "glmx spheres js": glmx("js", batch.cullSpheres, spheres),
       "glmx spheres wasm": glmx("wasm", batch.cullSpheres, spheres),
@@ -220,9 +253,15 @@ export async function runPickingBench({ quick = false } = {}) {
     `culling ${N} objects (visible: spheres ${batch.cullSpheres(visible, spheres, planes)}, boxes ${batch.cullBoxes(visible, boxes, planes)})`,
   );
   const c = cull.ms;
-  for (const k of ["three spheres", "glmx spheres js", "glmx spheres wasm", "copies only, spheres"])
+  for (const k of [
+    "three spheres",
+    "glmx spheres js",
+    "glmx spheres wasm",
+    "copies only, spheres",
+    "kernel only, spheres",
+  ])
     row(k, c[k], c["three spheres"], N, "sphere");
-  for (const k of ["three boxes", "glmx boxes js", "glmx boxes wasm", "copies only, boxes"])
+  for (const k of ["three boxes", "glmx boxes js", "glmx boxes wasm", "copies only, boxes", "kernel only, boxes"])
     row(k, c[k], c["three boxes"], N, "box");
   console.log(`one ray against a SphereGeometry of ${triangles} triangles (three: FrontSide; glmx: both facings)`);
   for (const k of ["three Raycaster", "glmx raycastMesh js", "glmx raycastMesh wasm", "copies only, mesh"])
