@@ -188,6 +188,30 @@ describe("raycastMesh on the wasm backend", () => {
     });
   }
 
+  it("a direction of any magnitude (1e-300 to 1e300) gives the same triangle, t scaled by it", () => {
+    const rnd = seeded(45);
+    for (let r = 0; r < 50; r++) {
+      const o = [rnd() * 0.2 - 0.1, rnd() * 0.2 - 0.1, 5];
+      const d = [rnd() * 0.1 - 0.05, rnd() * 0.1 - 0.05, -1];
+      batch.setBackend("wasm");
+      const unit = new Float64Array(4);
+      const tri = batch.raycastMesh(unit, o, d, positions, indices);
+      expect(tri).toBeGreaterThanOrEqual(0);
+      for (const s of [1e-300, 1e-40, 1e40, 1e300]) {
+        const scaled = new Float64Array(4);
+        expect(
+          batch.raycastMesh(
+            scaled,
+            o,
+            d.map((x) => x * s),
+            positions,
+            indices,
+          ),
+        ).toBe(tri);
+        expect(scaled[0]! * s).toBeCloseTo(unit[0]!, 5);
+      }
+    }
+  });
   it("any count (the last group of four padded) gives the js backend's triangle", () => {
     const rnd = seeded(44);
     for (let r = 0; r < 200; r++) {

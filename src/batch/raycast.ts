@@ -108,7 +108,7 @@ export function raycastMesh(
   const ox = origin[kx] as number;
   const oy = origin[ky] as number;
   const oz = origin[kz] as number;
-  if (useWasm(nt)) return wasmRaycast(outHit, positions, indices, nt, kx, ky, kz, ox, oy, oz, sx, sy, sz);
+  if (useWasm(nt)) return wasmRaycast(outHit, positions, indices, nt, kx, ky, kz, ox, oy, oz, sx, sy, dkz);
   // each vertex sheared once: (x − sx·z, y − sy·z, z) relative to the origin
   const nv = Math.floor(positions.length / 3);
   if (sheared === null || sheared.length < 3 * nv) sheared = new Float64Array(Math.max(3 * nv, 3072));
@@ -190,7 +190,7 @@ function wasmRaycast(
   oz: number,
   sx: number,
   sy: number,
-  sz: number,
+  dkz: number,
 ): number {
   const nv = Math.floor(positions.length / 3);
   const groups = Math.ceil(nt / 4);
@@ -220,7 +220,9 @@ function wasmRaycast(
   // the last group's missing triangles: indices past the vertices, so they miss
   idx.fill(0xffffffff, 3 * nt);
   kernels.shearVertices(POSITIONS, shearAt, nv, RAY);
-  kernels.raycast(shearAt, indexAt, groups, nv, sz, BEST);
+  // t in units of |dkz| (the kernel's 1 / dkz is its sign), so that no direction over- or
+  // underflows float32; divided out below
+  kernels.raycast(shearAt, indexAt, groups, nv, dkz > 0 ? 1 : -1, BEST);
   // the nearest of the four lanes and the exact slot (equal t: the lower triangle)
   const lanes = new Float32Array(buffer, BEST, 4);
   const tris = new Int32Array(buffer, BEST + 16, 4);
@@ -251,7 +253,7 @@ function wasmRaycast(
     w = sheared[b]! * sheared[a + 1]! - sheared[b + 1]! * sheared[a]!;
   }
   const det = u + v + w;
-  outHit[0] = t;
+  outHit[0] = t / Math.abs(dkz);
   outHit[1] = u / det;
   outHit[2] = v / det;
   outHit[3] = w / det;
