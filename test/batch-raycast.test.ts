@@ -212,6 +212,23 @@ describe("raycastMesh on the wasm backend", () => {
       }
     }
   });
+  it('"auto" takes js below 128 triangles and wasm from 128 on', () => {
+    // down onto the +y pole, where the first triangles are: hit with 127 triangles and with 128
+    const o = [0.05, 5, 0.1];
+    const d = [0.01, -1, -0.02];
+    const run = (backend: "auto" | "js" | "wasm", count: number) => {
+      batch.setBackend(backend);
+      const out = new Float64Array(4);
+      return [batch.raycastMesh(out, o, d, positions, indices, count), ...out];
+    };
+    for (const count of [127, 128]) {
+      expect(run("js", count)[0]).toBeGreaterThanOrEqual(0);
+      // the backends differ in the last bits, so the comparisons below tell them apart
+      expect(run("js", count)).not.toEqual(run("wasm", count));
+    }
+    expect(run("auto", 127)).toEqual(run("js", 127));
+    expect(run("auto", 128)).toEqual(run("wasm", 128));
+  });
   it("any count (the last group of four padded) gives the js backend's triangle", () => {
     const rnd = seeded(44);
     for (let r = 0; r < 200; r++) {

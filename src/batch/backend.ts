@@ -158,6 +158,11 @@ export function useWasm(n: number): boolean {
   return requested === "wasm" || (requested === "auto" && n >= AUTO_MIN && hasWasmSimd());
 }
 
+/** Whether a call on `n` items takes the wasm backend, where `"auto"` takes it from `min` items on (a kernel's own crossover). */
+export function useWasmFrom(n: number, min: number): boolean {
+  return requested === "wasm" || (requested === "auto" && n >= min && hasWasmSimd());
+}
+
 /** The kernels on the copying memory (after {@link hasWasmSimd} returned true). */
 export function copyingKernels(): Kernels {
   return kernels!;

@@ -14,11 +14,11 @@
  * wasm path is watertight too. t and the weights agree with js's within
  * {@link RAYCAST_WASM_MAX_ULPS}; the triangle is the same except for rays within float32
  * rounding of an edge or of an equally near triangle. The wasm path copies the positions and
- * indices into its memory on every call.
+ * indices into its memory on every call; `"auto"` takes it from 128 triangles on.
  * @module
  */
 import type { ReadonlyVec3, vec4 } from "../types.js";
-import { scratchMemory, useWasm } from "./backend.js";
+import { scratchMemory, useWasmFrom } from "./backend.js";
 
 /**
  * How far the wasm backend's t and weights may be from the js backend's when both hit the same
@@ -108,7 +108,8 @@ export function raycastMesh(
   const ox = origin[kx] as number;
   const oy = origin[ky] as number;
   const oz = origin[kz] as number;
-  if (useWasm(nt)) return wasmRaycast(outHit, positions, indices, nt, kx, ky, kz, ox, oy, oz, sx, sy, dkz);
+  if (useWasmFrom(nt, RAYCAST_AUTO_MIN))
+    return wasmRaycast(outHit, positions, indices, nt, kx, ky, kz, ox, oy, oz, sx, sy, dkz);
   // each vertex sheared once: (x − sx·z, y − sy·z, z) relative to the origin
   const nv = Math.floor(positions.length / 3);
   if (sheared === null || sheared.length < 3 * nv) sheared = new Float64Array(Math.max(3 * nv, 3072));
@@ -165,6 +166,13 @@ export function raycastMesh(
   }
   return best;
 }
+
+/**
+ * Below this many triangles, `"auto"` takes the js backend: the wasm call's fixed cost (views,
+ * copies, the shear pass) outweighs its speed (measured crossover on the bench's machine: between
+ * 80 triangles, js 1.3 µs / wasm 1.4 µs, and 168, js 1.8 / wasm 1.2).
+ */
+const RAYCAST_AUTO_MIN = 128;
 
 /** The wasm kernels of raycast.wat. */
 interface RaycastKernels {
