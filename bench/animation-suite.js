@@ -134,6 +134,14 @@ export const cases = {
     const R = new Float32Array(4 * BONES * N);
     const T = new Float32Array(3 * BONES * N);
     const S = new Float32Array(3 * BONES * N);
+    const sampleCrowd = () => {
+      for (let i = 0; i < N; i++) {
+        const t = times[i] + 1 / FPS;
+        times[i] = t >= 1 ? t - 1 : t; // loop, as the mixer's LoopRepeat
+      }
+      batch.sampleClipInstances(clip, times, BONES, R, T, S, cursors);
+      return R[7 * 4 * BONES];
+    };
     return {
       items: N * BONES * 3,
       variants: {
@@ -162,16 +170,8 @@ export const cases = {
             return T[7 * 3 * BONES];
           },
         ],
-        "glmx batch.sampleClipInstances": [
-          () => {
-            for (let i = 0; i < N; i++) {
-              const t = times[i] + 1 / FPS;
-              times[i] = t >= 1 ? t - 1 : t; // loop, as the mixer's LoopRepeat
-            }
-            batch.sampleClipInstances(clip, times, BONES, R, T, S, cursors);
-            return R[7 * 4 * BONES];
-          },
-        ],
+        "glmx batch.sampleClipInstances (js)": [sampleCrowd, "js"],
+        "glmx batch.sampleClipInstances (wasm)": [sampleCrowd, "wasm"],
       },
     };
   },

@@ -12,7 +12,7 @@ import wabt from "wabt";
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const dir = join(root, "src/batch");
 /** The kernel sources, by kind. */
-const SOURCES = ["vectors.wat", "matrices.wat", "inverse.wat", "skinning.wat"];
+const SOURCES = ["vectors.wat", "matrices.wat", "inverse.wat", "skinning.wat", "animation.wat"];
 const outPath = join(dir, "wasm.generated.ts");
 
 /** The module text: the memory import, then every source's fields. */

@@ -53,6 +53,7 @@
  */
 
 export {
+  ANIMATION_WASM_MAX_ULPS,
   addPoseLayer,
   blendPoses,
   type ClipChannel,

@@ -1,15 +1,18 @@
 /**
  * glmx/batch's animation kernels (src/batch/animation.ts): a packed clip sampled at one time and
  * for a crowd, channel by channel bit for bit `animation.sampleVec3` / `sampleQuat` into
- * Float32Arrays (on both backends: they are JavaScript on both); cursors; buffers never written
- * past; K-pose blends against a float64 reference and three.js's AnimationMixer; the additive layer.
+ * Float32Arrays (js backend; the wasm backend the same bits but LINEAR rotations, within
+ * ANIMATION_WASM_MAX_ULPS of the js backend and measured against a 40-digit decimal.js slerp);
+ * cursors; buffers never written past; K-pose blends against a float64 reference and three.js's
+ * AnimationMixer; the additive layer.
  */
 import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack } from "three";
 import { afterEach, describe, expect, it } from "vitest";
 import * as animation from "../src/animation.js";
 import * as batchAnimation from "../src/batch/animation.js";
 import * as batch from "../src/batch.js";
-import { sameBits, ulp32 } from "./harness/bits.js";
+import { sameBits, ulp32, ulpDistance } from "./harness/bits.js";
+import { D, type Dec, dec } from "./harness/precise.js";
 import { seeded } from "./harness/seeded.js";
 
 const rand = seeded(4242);
@@ -73,9 +76,69 @@ function expected(
 
 afterEach(() => batch.setBackend("auto"));
 
+const BOUND = batch.ANIMATION_WASM_MAX_ULPS;
+
+/** The largest float32 ulp distance between a and b, component by component. */
+function worstUlps(a: Float32Array, b: Float32Array): number {
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, ulpDistance(a[i]!, b[i]!, "f32"));
+  return worst;
+}
+
+/** The slerp of float inputs at 40 digits, along the shorter arc of the exact a·b. */
+function slerpExact(a: ArrayLike<number>, b: ArrayLike<number>, t: number): Dec[] {
+  const A = Array.from(a, dec);
+  let B = Array.from(b, dec);
+  let d = A.reduce((s, x, i) => s.plus(x.times(B[i]!)), new D(0));
+  if (d.isNegative()) {
+    B = B.map((x) => x.neg());
+    d = d.neg();
+  }
+  let w = new D(0);
+  for (let i = 0; i < 4; i++)
+    for (let j = i + 1; j < 4; j++) {
+      const m = A[i]!.times(B[j]!).minus(A[j]!.times(B[i]!));
+      w = w.plus(m.times(m));
+    }
+  const theta = D.atan2(w.sqrt(), d);
+  const T = dec(t);
+  const one = new D(1);
+  const [s0, s1] = theta.isZero()
+    ? [one.minus(T), T]
+    : [D.sin(one.minus(T).times(theta)).div(D.sin(theta)), D.sin(T.times(theta)).div(D.sin(theta))];
+  return A.map((x, i) => s0.times(x).plus(s1.times(B[i]!)));
+}
+
+/** |x − exact| in float32 ulps of the exact value (2^(e−23), e its exponent; 2^-149 at least). */
+function ulps32(x: number, exact: Dec): number {
+  const err = dec(x).minus(exact).abs();
+  if (err.isZero()) return 0;
+  const e = exact.abs();
+  const exp = e.isZero() ? -149 : Math.max(-126, Math.floor(Math.log2(e.toNumber())));
+  return err.div(new D(2).pow(exp - 23)).toNumber();
+}
+
+/** A float32 unit quaternion turned by `angle` (quaternion-space radians) from a, times `sign`. */
+function turned(a: number[], angle: number, sign: number): number[] {
+  // a direction orthogonal to a, then cos·a + sin·that
+  const r = unitQuat();
+  const d = r.reduce((s, x, i) => s + x * a[i]!, 0);
+  const o = r.map((x, i) => x - d * a[i]!);
+  const n = Math.hypot(...o);
+  return Array.from(new Float32Array(a.map((x, i) => sign * (Math.cos(angle) * x + (Math.sin(angle) * o[i]!) / n))));
+}
+
 describe("exports", () => {
   it("src/batch/animation.ts exports exactly the functions tested here, all re-exported by glmx/batch", () => {
-    const tested = ["addPoseLayer", "blendPoses", "createClipCursors", "packClip", "sampleClip", "sampleClipInstances"];
+    const tested = [
+      "ANIMATION_WASM_MAX_ULPS",
+      "addPoseLayer",
+      "blendPoses",
+      "createClipCursors",
+      "packClip",
+      "sampleClip",
+      "sampleClipInstances",
+    ];
     expect(Object.keys(batchAnimation).sort()).toEqual(tested);
     for (const name of tested)
       expect((batch as Record<string, unknown>)[name], name).toBe((batchAnimation as Record<string, unknown>)[name]);
@@ -101,8 +164,10 @@ describe("batch.sampleClip / sampleClipInstances", () => {
         batch.sampleClip(clip, t, r, tr, s, cursors);
         batch.sampleClip(clip, t, r2, tr2, s2);
         expected(channels, t, r3, tr3, s3);
-        expect(sameBits(r, r3) && sameBits(tr, tr3) && sameBits(s, s3), `t = ${t}`).toBe(true);
-        expect(sameBits(r2, r3) && sameBits(tr2, tr3) && sameBits(s2, s3)).toBe(true);
+        expect(sameBits(tr, tr3) && sameBits(s, s3), `t = ${t}`).toBe(true);
+        expect(sameBits(tr2, tr3) && sameBits(s2, s3)).toBe(true);
+        if (backend === "js") expect(sameBits(r, r3) && sameBits(r2, r3)).toBe(true);
+        else expect(worstUlps(r, r3) <= BOUND && worstUlps(r2, r3) <= BOUND, `t = ${t}`).toBe(true);
       }
     });
   }
@@ -125,31 +190,34 @@ describe("batch.sampleClip / sampleClipInstances", () => {
     }
     expect(r[4 * 8]).toBe(0.25); // node 8 of instance 0: no channel
   });
-  it("never writes past a buffer: targets that do not fit are skipped, instances cut to what fits", () => {
-    const clip = batch.packClip(randomClip(5));
-    const r = new Float32Array(4 * 3 + 2);
-    const tr = new Float32Array(3 * 5);
-    const s = new Float32Array(3 * 2);
-    const guard = (a: Float32Array, from: number) => Array.from(a.subarray(from));
-    r.fill(9);
-    s.fill(9);
-    batch.sampleClip(clip, 0.5, r, tr, s);
-    expect(guard(r, 12)).toEqual([9, 9]);
-    const crowd = new Float32Array(4 * 5 * 2 + 3).fill(9);
-    batch.sampleClipInstances(
-      clip,
-      new Float32Array([0.1, 0.2, 0.3]),
-      5,
-      crowd,
-      new Float32Array(45),
-      new Float32Array(45),
-    );
-    expect(guard(crowd, 40)).toEqual([9, 9, 9]);
-    // fewer nodes per instance than the clip needs: nothing
-    const none = new Float32Array(40).fill(9);
-    batch.sampleClipInstances(clip, new Float32Array([0.1]), 4, none, new Float32Array(45), new Float32Array(45));
-    expect(none.every((x) => x === 9)).toBe(true);
-  });
+  for (const backend of ["js", "wasm"] as const)
+    it(`${backend}: never writes past a buffer: targets that do not fit are skipped, instances cut to what fits`, () => {
+      if (backend === "wasm" && !batch.hasWasmSimd()) return;
+      batch.setBackend(backend);
+      const clip = batch.packClip(randomClip(5));
+      const r = new Float32Array(4 * 3 + 2);
+      const tr = new Float32Array(3 * 5);
+      const s = new Float32Array(3 * 2);
+      const guard = (a: Float32Array, from: number) => Array.from(a.subarray(from));
+      r.fill(9);
+      s.fill(9);
+      batch.sampleClip(clip, 0.5, r, tr, s);
+      expect(guard(r, 12)).toEqual([9, 9]);
+      const crowd = new Float32Array(4 * 5 * 2 + 3).fill(9);
+      batch.sampleClipInstances(
+        clip,
+        new Float32Array([0.1, 0.2, 0.3]),
+        5,
+        crowd,
+        new Float32Array(45),
+        new Float32Array(45),
+      );
+      expect(guard(crowd, 40)).toEqual([9, 9, 9]);
+      // fewer nodes per instance than the clip needs: nothing
+      const none = new Float32Array(40).fill(9);
+      batch.sampleClipInstances(clip, new Float32Array([0.1]), 4, none, new Float32Array(45), new Float32Array(45));
+      expect(none.every((x) => x === 9)).toBe(true);
+    });
   it("packClip leaves out empty channels and unknown paths, takes unknown interpolations as LINEAR", () => {
     const clip = batch.packClip([
       { target: 0, path: "rotation", times: [], values: [], interpolation: "LINEAR" },
@@ -166,6 +234,117 @@ describe("batch.sampleClip / sampleClipInstances", () => {
     const tr = new Float32Array(9);
     batch.sampleClip(clip, 0.5, new Float32Array(12), tr, new Float32Array(9));
     expect(Array.from(tr.subarray(6))).toEqual([1, 2, 3]);
+  });
+});
+
+describe("batch.sampleClip, wasm backend: LINEAR rotations", () => {
+  it(`within ANIMATION_WASM_MAX_ULPS = ${BOUND} of the js backend and within 1 ulp32 of a 40-digit slerp: random, near-0 θ, near-π, duplicate-sign keyframes`, () => {
+    if (!batch.hasWasmSimd()) return;
+    // two keyframes per channel: a, then b at a chosen angle (θ in quaternion space, so a
+    // rotation of 2θ: θ near π/2 is a rotation near π), either sign
+    // a·b exactly 0: the sign from the doubled-precision dot product
+    const orthogonal: [number[], number[]][] = [
+      [
+        [1, 0, 0, 0],
+        [0, 1, 0, 0],
+      ],
+      [
+        [0.5, 0.5, 0.5, 0.5],
+        [0.5, -0.5, 0.5, -0.5],
+      ],
+      [
+        [0.5, 0.5, 0.5, 0.5],
+        [-0.5, 0.5, -0.5, 0.5],
+      ],
+    ];
+    const kinds: [string, () => number][] = [
+      ["random", () => rand() * (Math.PI / 2)],
+      ["near 0", () => 10 ** (-9 + 6 * rand())],
+      ["near π", () => Math.PI / 2 - 10 ** (-7 + 5 * rand())],
+      ["zero", () => 0],
+    ];
+    const channels: batch.ClipChannel[] = [];
+    const pairs: [number[], number[], string][] = [];
+    for (const [kind, angle] of kinds) {
+      for (let i = 0; i < 60; i++) {
+        const a = Array.from(new Float32Array(unitQuat()));
+        const b = turned(a, angle(), rand() < 0.5 ? -1 : 1);
+        channels.push({
+          target: channels.length,
+          path: "rotation",
+          times: [0, 1],
+          values: [...a, ...b],
+          interpolation: "LINEAR",
+        });
+        pairs.push([a, b, kind]);
+      }
+    }
+    for (const [a, b] of orthogonal) {
+      channels.push({
+        target: channels.length,
+        path: "rotation",
+        times: [0, 1],
+        values: [...a, ...b],
+        interpolation: "LINEAR",
+      });
+      pairs.push([a, b, "a·b = 0"]);
+    }
+    const clip = batch.packClip(channels);
+    const worst: Record<string, { js: number; exact: number; jsExact: number; differ: number }> = {};
+    const r = new Float32Array(4 * channels.length);
+    const r2 = new Float32Array(4 * channels.length);
+    for (const t of [Math.fround(1e-6), 0.125, Math.fround(1 / 3), 0.5, Math.fround(0.7), Math.fround(1 - 1e-6)]) {
+      batch.setBackend("wasm");
+      batch.sampleClip(clip, t, r, new Float32Array(0), new Float32Array(0));
+      batch.setBackend("js");
+      batch.sampleClip(clip, t, r2, new Float32Array(0), new Float32Array(0));
+      pairs.forEach(([a, b, kind], j) => {
+        const exact = slerpExact(a, b, t);
+        worst[kind] ??= { js: 0, exact: 0, jsExact: 0, differ: 0 };
+        const w = worst[kind];
+        for (let c = 0; c < 4; c++) {
+          const x = r[4 * j + c]!;
+          const y = r2[4 * j + c]!;
+          w.js = Math.max(w.js, ulpDistance(x, y, "f32"));
+          if (x !== y) w.differ++;
+          w.exact = Math.max(w.exact, ulps32(x, exact[c]!));
+          w.jsExact = Math.max(w.jsExact, ulps32(y, exact[c]!));
+        }
+      });
+    }
+    console.log("wasm LINEAR rotations (worst ulp32 vs js, vs exact; js vs exact; components that differ):", worst);
+    for (const w of Object.values(worst)) {
+      expect(w.js).toBeLessThanOrEqual(BOUND);
+      expect(w.exact).toBeLessThanOrEqual(1);
+    }
+  });
+  it("a crowd in several chunks, cursors for only some instances, undriven nodes kept: as the js backend", () => {
+    if (!batch.hasWasmSimd()) return;
+    const channels = randomClip(20);
+    const clip = batch.packClip(channels);
+    for (const nodes of [20, 23]) {
+      const instances = 700; // more than one chunk of instances
+      const times = new Float32Array(instances).map(() => rand() * 8);
+      const make = () => [
+        new Float32Array(4 * nodes * instances).fill(0.25),
+        new Float32Array(3 * nodes * instances).fill(0.5),
+        new Float32Array(3 * nodes * instances).fill(2),
+      ];
+      const [r, tr, s] = make();
+      const [r2, tr2, s2] = make();
+      const cursors = new Int32Array(clip.channels * 400); // the first 400 instances only
+      const cursors2 = cursors.slice();
+      for (let frame = 0; frame < 5; frame++) {
+        for (let i = 0; i < instances; i++) times[i] = times[i]! + 1 / 30;
+        batch.setBackend("wasm");
+        batch.sampleClipInstances(clip, times, nodes, r!, tr!, s!, cursors);
+        batch.setBackend("js");
+        batch.sampleClipInstances(clip, times, nodes, r2!, tr2!, s2!, cursors2);
+        expect(sameBits(tr!, tr2!) && sameBits(s!, s2!) && sameBits(cursors, cursors2)).toBe(true);
+        expect(worstUlps(r!, r2!)).toBeLessThanOrEqual(BOUND);
+      }
+      if (nodes === 23) expect(r![4 * 22]).toBe(0.25);
+    }
   });
 });
 

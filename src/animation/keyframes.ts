@@ -114,7 +114,7 @@ export function slerpComponents(
  * `a·b` in doubled precision (Ogita–Rump–Oishi Dot2): each product split exactly into its
  * rounded value and error (Dekker), the rounded values summed with their rounding errors kept.
  */
-function dotDoubled(
+export function dotDoubled(
   ax: number,
   ay: number,
   az: number,

@@ -12,17 +12,39 @@
  * rotations, CUBICSPLINE), so each channel is bit for bit `animation.sampleVec3` /
  * `sampleQuat` into a Float32Array.
  *
- * Backends: these run in JavaScript on both backends (float64 arithmetic, one rounding per
- * stored float); there is no wasm kernel for them yet.
+ * Backends: the js backend runs glmx/animation's code (float64 arithmetic, one rounding per
+ * stored float). The wasm backend of {@link sampleClip} and {@link sampleClipInstances}
+ * (animation.wat) runs the same formulas in float64 SIMD (f64x2), operation for operation, on
+ * angles that {@link packClip} computes once per interval with the js slerp's code: the same
+ * bits except the sine of a LINEAR rotation's weights (a polynomial, within
+ * {@link ANIMATION_WASM_MAX_ULPS}). It copies the clip, then the crowd in chunks of instances,
+ * through a memory of its own. {@link blendPoses} and {@link addPoseLayer} run in JavaScript
+ * on both backends.
  * @module
  */
 import {
+  dotDoubled,
   type Interpolation,
   interpolationCode,
   LINEAR,
   sampleChannel,
   usableKeyframes,
 } from "../animation/keyframes.js";
+import { CHUNK, scratchMemory, useWasm } from "./backend.js";
+
+/**
+ * The bound on the wasm backend's difference from the js backend for {@link sampleClip} and
+ * {@link sampleClipInstances}, in float32 ulps of each component: translations, scales, STEP
+ * and CUBICSPLINE rotations are the same bits (the same float64 operations in the same order);
+ * a LINEAR rotation's slerp weights take sin((1−u)θ) and sin(uθ) from a polynomial (θ and sin θ
+ * as the js backend computes them, once per interval in {@link packClip}) instead of Math.sin,
+ * both within an ulp or two of float64, so a component can round to the neighbouring float32
+ * only when its float64 value lies within a few 2⁻⁵³ of a rounding boundary
+ * (test/batch-animation.test.ts: random, near-0, near-π and duplicate-sign keyframes, against
+ * the js backend and a 60-digit decimal.js slerp; the js backend is within 1 ulp32 of it). At a
+ * keyframe's own time both backends copy the keyframe, bit for bit.
+ */
+export const ANIMATION_WASM_MAX_ULPS = 1;
 
 /** One channel of a clip: a glTF sampler and the node (bone) property it drives. */
 export interface ClipChannel {
@@ -53,6 +75,12 @@ export interface PackedClip {
   readonly times: Float32Array;
   /** Every channel's keyframe values, one channel after another. */
   readonly values: Float32Array;
+  /**
+   * Two per keyframe time, for the wasm backend: for a LINEAR rotation, the slerp's θ of the
+   * interval that starts at that keyframe and ±sin θ (negative where the interval's end keyframe
+   * is negated to take the shorter arc), as the js slerp computes them; 0 elsewhere.
+   */
+  readonly arcs: Float64Array;
   /** The first keyframe time over all channels (seconds). */
   readonly start: number;
   /** The last keyframe time over all channels (seconds). */
@@ -92,6 +120,7 @@ export function packClip(channels: readonly ClipChannel[]): PackedClip {
   const header = new Int32Array(HEADER * kept.length);
   const times = new Float32Array(timeCount);
   const values = new Float32Array(valueCount);
+  const arcs = new Float64Array(2 * timeCount);
   let ts = 0;
   let vs = 0;
   let start = Number.POSITIVE_INFINITY;
@@ -106,10 +135,48 @@ export function packClip(channels: readonly ClipChannel[]): PackedClip {
     start = Math.min(start, times[ts] as number);
     end = Math.max(end, times[ts + n - 1] as number);
     nodes = Math.max(nodes, Math.floor(c.target) + 1);
+    if (path === 1 && mode === LINEAR) for (let k = 0; k + 1 < n; k++) arc(arcs, 2 * (ts + k), values, vs + 4 * k);
     ts += n;
     vs += nv;
   });
-  return { channels: kept.length, header, times, values, start, end, nodes };
+  return { channels: kept.length, header, times, values, arcs, start, end, nodes };
+}
+
+/**
+ * The slerp's angle between the quaternions at `v[i…]` and `v[i+4…]` and ±its sine into
+ * `arcs[o]`, `arcs[o+1]`, by slerpComponents' (src/animation/keyframes.ts) own operations: the
+ * sign of a·b (doubled precision near 0), θ = atan2(|a ∧ b|, |a·b|); below θ = 1e-8, where the
+ * weights are 1 − u and u, ±1 for the sine.
+ */
+function arc(arcs: Float64Array, o: number, v: Float32Array, i: number): void {
+  const ax = v[i] as number;
+  const ay = v[i + 1] as number;
+  const az = v[i + 2] as number;
+  const aw = v[i + 3] as number;
+  let bx = v[i + 4] as number;
+  let by = v[i + 5] as number;
+  let bz = v[i + 6] as number;
+  let bw = v[i + 7] as number;
+  let d = ax * bx + ay * by + az * bz + aw * bw;
+  if (d < 1e-12 && d > -1e-12) d = dotDoubled(ax, ay, az, aw, bx, by, bz, bw);
+  let sign = 1;
+  if (d < 0) {
+    d = -d;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+    bw = -bw;
+    sign = -1;
+  }
+  const m0 = ax * by - ay * bx;
+  const m1 = ax * bz - az * bx;
+  const m2 = ax * bw - aw * bx;
+  const m3 = ay * bz - az * by;
+  const m4 = ay * bw - aw * by;
+  const m5 = az * bw - aw * bz;
+  const theta = Math.atan2(Math.sqrt(m0 * m0 + m1 * m1 + m2 * m2 + m3 * m3 + m4 * m4 + m5 * m5), d);
+  arcs[o] = theta;
+  arcs[o + 1] = sign * (theta < 1e-8 ? 1 : Math.sin(theta));
 }
 
 /**
@@ -144,7 +211,11 @@ export function sampleClip(
   scales: Float32Array,
   cursors?: Int32Array,
 ): void {
-  sampleInto(clip, t, 0, rotations, translations, scales, cursors, 0);
+  if (clip.channels === 0) return;
+  if (useWasm(worthWasm(clip, 1))) {
+    const hinted = cursors !== undefined && cursors.length >= clip.channels ? 1 : 0;
+    wasmSample(clip, [t], 0, 1, cursors, hinted, rotations, translations, scales);
+  } else sampleInto(clip, t, 0, rotations, translations, scales, cursors, 0);
 }
 
 /**
@@ -178,8 +249,128 @@ export function sampleClipInstances(
     Math.floor(translations.length / (3 * per)),
     Math.floor(scales.length / (3 * per)),
   );
+  if (n < 1 || clip.channels === 0) return;
+  if (useWasm(worthWasm(clip, n))) {
+    const hinted = cursors === undefined ? 0 : Math.min(n, Math.floor(cursors.length / clip.channels));
+    wasmSample(clip, times, per, n, cursors, hinted, rotations, translations, scales);
+    return;
+  }
   for (let i = 0; i < n; i++) {
     sampleInto(clip, times[i] as number, i * per, rotations, translations, scales, cursors, i * clip.channels);
+  }
+}
+
+/**
+ * Below this many channel samples in a call, `"auto"` takes the js backend, and also while the
+ * call's samples are fewer than the clip's floats over 16 (the wasm backend copies the whole
+ * clip into its memory on every call).
+ */
+const AUTO_SAMPLES = 512;
+
+/** The sample count to pass to `useWasm` for `instances` of the clip: 0 where js is faster. */
+function worthWasm(clip: PackedClip, instances: number): number {
+  const samples = clip.channels * instances;
+  const floats = clip.header.length + clip.times.length + clip.values.length + 2 * clip.arcs.length;
+  return samples >= AUTO_SAMPLES && 16 * samples >= floats ? samples : 0;
+}
+
+/** Whether the clip's channels of `path` drive every node 0 … per − 1 (a pose buffer written whole needs no copy in). */
+function drivesAll(clip: PackedClip, path: number, per: number): boolean {
+  if (per < 1) return false;
+  const seen = new Uint8Array(per);
+  let count = 0;
+  const h = clip.header;
+  for (let c = 0; c < clip.channels; c++) {
+    const j = h[HEADER * c] as number;
+    if (h[HEADER * c + 1] === path && j < per && seen[j] === 0) {
+      seen[j] = 1;
+      count++;
+    }
+  }
+  return count === per;
+}
+
+/**
+ * Runs the wasm kernel through the scratch memory on `n` instances of `per` nodes each (0: one
+ * instance, its targets as nodes, the pose buffers whole): the clip copied in once, then the
+ * instances in chunks of about CHUNK floats (so that copies and kernel stay in cache): their
+ * times (as float64), cursors (the first `hinted` instances have some) and pose buffers copied
+ * in (a buffer whose every node the clip drives is not: it is written whole), then back out.
+ */
+function wasmSample(
+  clip: PackedClip,
+  times: ArrayLike<number>,
+  per: number,
+  n: number,
+  cursors: Int32Array | undefined,
+  hinted: number,
+  rotations: Float32Array,
+  translations: Float32Array,
+  scales: Float32Array,
+): void {
+  const c = clip.channels;
+  const m = per === 0 ? 1 : Math.min(n, Math.max(1, Math.floor(CHUNK / (10 * per + c + 2))));
+  const poses = [rotations, translations, scales];
+  const widths = [4, 3, 3];
+  const floats = poses.map((p, i) => (per === 0 ? p.length : (widths[i] as number) * per * m));
+  const sizes = [
+    4 * clip.header.length,
+    4 * clip.times.length,
+    4 * clip.values.length,
+    8 * clip.arcs.length,
+    8 * m,
+    4 * c * m,
+    ...floats.map((f) => 4 * f),
+  ];
+  const at: number[] = [];
+  let end = 64;
+  for (const b of sizes) {
+    at.push(end);
+    end += Math.ceil(b / 16) * 16 + 64;
+  }
+  const [k, buffer] = scratchMemory(end);
+  new Int32Array(buffer, at[0], clip.header.length).set(clip.header);
+  new Float32Array(buffer, at[1], clip.times.length).set(clip.times);
+  new Float32Array(buffer, at[2], clip.values.length).set(clip.values);
+  new Float64Array(buffer, at[3], clip.arcs.length).set(clip.arcs);
+  const t = new Float64Array(buffer, at[4], m);
+  const cur = new Int32Array(buffer, at[5], c * m);
+  const views = floats.map((f, i) => new Float32Array(buffer, at[6 + i], f));
+  const copyIn = [1, 0, 2].map((path) => per === 0 || !drivesAll(clip, path, per));
+  for (let i = 0; i < n; i += m) {
+    const count = Math.min(m, n - i);
+    const h = Math.max(0, Math.min(count, hinted - i));
+    for (let j = 0; j < count; j++) t[j] = times[i + j] as number;
+    if (h > 0) cur.set((cursors as Int32Array).subarray(c * i, c * (i + h)));
+    const spans = poses.map((p, j) =>
+      per === 0 ? p : p.subarray((widths[j] as number) * per * i, (widths[j] as number) * per * (i + count)),
+    );
+    spans.forEach((p, j) => {
+      if (copyIn[j]) (views[j] as Float32Array).set(p);
+    });
+    k.sampleClip(
+      at[0]!,
+      c,
+      at[1]!,
+      at[2]!,
+      at[3]!,
+      at[4]!,
+      count,
+      per,
+      at[5]!,
+      h,
+      at[6]!,
+      spans[0]!.length,
+      at[7]!,
+      spans[1]!.length,
+      at[8]!,
+      spans[2]!.length,
+    );
+    spans.forEach((p, j) => {
+      const v = views[j] as Float32Array;
+      p.set(p.length === v.length ? v : v.subarray(0, p.length));
+    });
+    if (h > 0) (cursors as Int32Array).set(cur.subarray(0, c * h), c * i);
   }
 }
 

@@ -53,6 +53,25 @@ export interface Kernels {
     out: number,
     n: number,
   ): void;
+  // animation.wat
+  sampleClip(
+    header: number,
+    channels: number,
+    times: number,
+    values: number,
+    arcs: number,
+    instanceTimes: number,
+    instances: number,
+    nodes: number,
+    cursors: number,
+    hinted: number,
+    rotations: number,
+    rotationFloats: number,
+    translations: number,
+    translationFloats: number,
+    scales: number,
+    scaleFloats: number,
+  ): void;
 }
 
 /** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
