@@ -77,8 +77,9 @@ export interface PackedClip {
   readonly values: Float32Array;
   /**
    * Two per keyframe time, for the wasm backend: for a LINEAR rotation, the slerp's θ of the
-   * interval that starts at that keyframe and ±sin θ (negative where the interval's end keyframe
-   * is negated to take the shorter arc), as the js slerp computes them; 0 elsewhere.
+   * interval that starts at that keyframe and ±1/sin θ (negative where the interval's end
+   * keyframe is negated to take the shorter arc; ±1 below θ = 1e-8), as the js slerp computes
+   * θ and sin θ; 0 elsewhere.
    */
   readonly arcs: Float64Array;
   /** The first keyframe time over all channels (seconds). */
@@ -143,7 +144,7 @@ export function packClip(channels: readonly ClipChannel[]): PackedClip {
 }
 
 /**
- * The slerp's angle between the quaternions at `v[i…]` and `v[i+4…]` and ±its sine into
+ * The slerp's angle between the quaternions at `v[i…]` and `v[i+4…]` and ±1 / its sine into
  * `arcs[o]`, `arcs[o+1]`, by slerpComponents' (src/animation/keyframes.ts) own operations: the
  * sign of a·b (doubled precision near 0), θ = atan2(|a ∧ b|, |a·b|); below θ = 1e-8, where the
  * weights are 1 − u and u, ±1 for the sine.
@@ -176,7 +177,7 @@ function arc(arcs: Float64Array, o: number, v: Float32Array, i: number): void {
   const m5 = az * bw - aw * bz;
   const theta = Math.atan2(Math.sqrt(m0 * m0 + m1 * m1 + m2 * m2 + m3 * m3 + m4 * m4 + m5 * m5), d);
   arcs[o] = theta;
-  arcs[o + 1] = sign * (theta < 1e-8 ? 1 : Math.sin(theta));
+  arcs[o + 1] = theta < 1e-8 ? sign : sign / Math.sin(theta);
 }
 
 /**

@@ -8,8 +8,9 @@
 ;; into memory: $hdr 6 i32 per channel (target, path 0/1/2 = T/R/S, mode 0/1/2 =
 ;; STEP/LINEAR/CUBICSPLINE, first time, keyframe count, first value), $times (f32), $values
 ;; (f32), and $arcs: 2 f64 per keyframe time, for LINEAR rotations the slerp's angle θ of the
-;; interval starting there and ±sin θ (negative when the end keyframe is flipped to the shorter
-;; arc), both computed by the js slerp's own code in packClip.
+;; interval starting there (0 ≤ θ ≤ π/2: the shorter arc) and ±1/sin θ (negative when the end
+;; keyframe is negated to take the shorter arc; ±1 below θ = 1e-8), from the js slerp's own
+;; code in packClip.
 
   ;; keyframes.ts's findInterval after its hint failed: binary search for times[lo] ≤ t < times[lo + 1].
   (func $search (param $tb i32) (param $n i32) (param $t f64) (result i32)
@@ -81,10 +82,11 @@
   ;; cursors at $cur + 4 (i·$channels + c); the others start from hint 0. Per channel,
   ;; keyframes.ts's sampleChannel, inline (calls are not inlined by every engine): t clamped,
   ;; the interval from the hint, the one after it or binary search; STEP and keyframe times copy
-  ;; the keyframe's bits; LINEAR vec3 a·(1 − u) + b·u; LINEAR rotation s0·a + s1·b' with θ and
-  ;; ±sin θ from the arcs, the two sines at once in f64x2 (x > π/2 folded to π − x with π in two
-  ;; doubles, so the subtraction is exact, then the Taylor series to x^21: truncation below
-  ;; 2^-59 relative on [0, π/2]); weights 1 − u and u below θ = 1e-8; CUBICSPLINE by $hermite.
+  ;; the keyframe's bits; LINEAR vec3 a·(1 − u) + b·u; LINEAR rotation s0·a + s1·b, s0 =
+  ;; sin((1 − u)θ)/sin θ, s1 = ±sin(uθ)/sin θ with θ and ±1/sin θ from the arcs (the sign takes
+  ;; b to the shorter arc, exactly as negating b), the two sines at once in f64x2 by the Taylor
+  ;; series to x^21 (x ≤ π/2: truncation below 2^-59 relative) in Estrin's scheme (a short
+  ;; dependency chain); weights 1 − u and u below θ = 1e-8; CUBICSPLINE by $hermite.
   (func (export "sampleClip") (param $hdr i32) (param $channels i32) (param $times i32) (param $values i32) (param $arcs i32)
     (param $inst i32) (param $m i32) (param $per i32) (param $cur i32) (param $hinted i32)
     (param $R i32) (param $rLen i32) (param $T i32) (param $tLen i32) (param $S i32) (param $sLen i32)
@@ -93,7 +95,7 @@
     (local $tb i32) (local $n i32) (local $vb i32) (local $mode i32) (local $rotation i32)
     (local $stride i32) (local $at i32) (local $t0 f64) (local $td f64) (local $u f64) (local $u0 f64) (local $a i32) (local $b i32)
     (local $arc i32) (local $theta f64) (local $sin f64) (local $w v128) (local $x v128) (local $x2 v128) (local $p v128)
-    (local $s0 v128) (local $s1 v128)
+    (local $s0 v128) (local $s1 v128) (local $x4 v128) (local $x8 v128)
     (block $instances
       (loop $instance
         (br_if $instances (i32.ge_s (local.get $i) (local.get $m)))
@@ -180,26 +182,22 @@
                   (if (i32.eqz (f64.lt (local.get $theta) (f64.const 1e-8)))
                     (then
                     (local.set $x (f64x2.mul (local.get $w) (f64x2.splat (local.get $theta))))
-                    (local.set $x
-                      (v128.bitselect
-                        (f64x2.add (f64x2.sub (f64x2.splat (f64.const 0x1.921fb54442d18p+1)) (local.get $x))
-                          (f64x2.splat (f64.const 0x1.1a62633145c07p-53)))
-                        (local.get $x)
-                        (f64x2.gt (local.get $x) (f64x2.splat (f64.const 0x1.921fb54442d18p+0)))))
                     (local.set $x2 (f64x2.mul (local.get $x) (local.get $x)))
-                    (local.set $p (f64x2.splat (f64.const 1.9572941063391263e-20)))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const -8.2206352466243295e-18))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const 2.8114572543455206e-15))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const -7.6471637318198164e-13))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const 1.6059043836821613e-10))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const -2.5052108385441720e-8))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const 2.7557319223985893e-6))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const -1.9841269841269841e-4))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const 8.3333333333333332e-3))))
-                    (local.set $p (f64x2.add (f64x2.mul (local.get $p) (local.get $x2)) (f64x2.splat (f64.const -1.6666666666666666e-1))))
+                    (local.set $x4 (f64x2.mul (local.get $x2) (local.get $x2)))
+                    (local.set $x8 (f64x2.mul (local.get $x4) (local.get $x4)))
+                    ;; Estrin: (c0 + c1 y) + y²(c2 + c3 y) + y⁴((c4 + c5 y) + y²(c6 + c7 y)) + y⁸(c8 + c9 y), y = x²
+                    (local.set $p
+                      (f64x2.add
+                        (f64x2.add
+                          (f64x2.add (f64x2.add (f64x2.splat (f64.const -1.6666666666666666e-1)) (f64x2.mul (f64x2.splat (f64.const 8.3333333333333332e-3)) (local.get $x2)))
+                            (f64x2.mul (local.get $x4) (f64x2.add (f64x2.splat (f64.const -1.9841269841269841e-4)) (f64x2.mul (f64x2.splat (f64.const 2.7557319223985893e-6)) (local.get $x2)))))
+                          (f64x2.mul (local.get $x8)
+                            (f64x2.add (f64x2.add (f64x2.splat (f64.const -2.5052108385441720e-8)) (f64x2.mul (f64x2.splat (f64.const 1.6059043836821613e-10)) (local.get $x2)))
+                              (f64x2.mul (local.get $x4) (f64x2.add (f64x2.splat (f64.const -7.6471637318198164e-13)) (f64x2.mul (f64x2.splat (f64.const 2.8114572543455206e-15)) (local.get $x2)))))))
+                        (f64x2.mul (f64x2.mul (local.get $x8) (local.get $x8)) (f64x2.add (f64x2.splat (f64.const -8.2206352466243295e-18)) (f64x2.mul (f64x2.splat (f64.const 1.9572941063391263e-20)) (local.get $x2))))))
                     (local.set $w (f64x2.add (local.get $x) (f64x2.mul (f64x2.mul (local.get $x) (local.get $x2)) (local.get $p))))))
                   (local.set $w
-                    (f64x2.div (local.get $w) (f64x2.replace_lane 1 (f64x2.splat (f64.abs (local.get $sin))) (local.get $sin))))
+                    (f64x2.mul (local.get $w) (f64x2.replace_lane 1 (f64x2.splat (f64.abs (local.get $sin))) (local.get $sin))))
                   (local.set $s0 (f64x2.splat (f64x2.extract_lane 0 (local.get $w))))
                   (local.set $s1 (f64x2.splat (f64x2.extract_lane 1 (local.get $w))))
                   (v128.store (local.get $out)
