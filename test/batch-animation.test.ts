@@ -171,7 +171,8 @@ describe("batch.sampleClip / sampleClipInstances", () => {
       }
     });
   }
-  it("a crowd: instance i at times[i] into nodes i·nodes…, as sampleClip at that offset; cursors per instance", () => {
+  it("js: a crowd: instance i at times[i] into nodes i·nodes…, as sampleClip at that offset; cursors per instance", () => {
+    batch.setBackend("js");
     const channels = randomClip(7);
     const clip = batch.packClip(channels);
     const instances = 13;

@@ -262,17 +262,19 @@ export function sampleClipInstances(
 }
 
 /**
- * Below this many channel samples in a call, `"auto"` takes the js backend, and also while the
- * call's samples are fewer than the clip's floats over 16 (the wasm backend copies the whole
- * clip into its memory on every call).
+ * `"auto"` takes the wasm backend from this many channel samples in a call, while the clip's
+ * floats (the wasm backend copies the whole clip into its memory on every call) are at most 256
+ * per sample: the wasm kernel saves ~80 ns a sample, the copy costs ~0.16 ns a float (measured:
+ * one instance of bench/animation.mjs's clip, 192 channels and 49,000 floats, 12.6 µs on wasm,
+ * 18.6 µs on js; 64 instances 0.25 ms and 0.93 ms).
  */
-const AUTO_SAMPLES = 512;
+const AUTO_SAMPLES = 64;
 
 /** The sample count to pass to `useWasm` for `instances` of the clip: 0 where js is faster. */
 function worthWasm(clip: PackedClip, instances: number): number {
   const samples = clip.channels * instances;
   const floats = clip.header.length + clip.times.length + clip.values.length + 2 * clip.arcs.length;
-  return samples >= AUTO_SAMPLES && 16 * samples >= floats ? samples : 0;
+  return samples >= AUTO_SAMPLES && 256 * samples >= floats ? samples : 0;
 }
 
 /** Whether the clip's channels of `path` drive every node 0 … per − 1 (a pose buffer written whole needs no copy in). */
