@@ -134,6 +134,9 @@ export const cases = {
     const R = new Float32Array(4 * BONES * N);
     const T = new Float32Array(3 * BONES * N);
     const S = new Float32Array(3 * BONES * N);
+    const scratch = new Float32Array(clip.header.length + clip.times.length + clip.values.length);
+    const scratch64 = new Float64Array(clip.arcs.length);
+    const [scratchR, scratchT, scratchS] = [R.slice(), T.slice(), S.slice()];
     const sampleCrowd = () => {
       for (let i = 0; i < N; i++) {
         const t = times[i] + 1 / FPS;
@@ -164,10 +167,26 @@ export const cases = {
           },
         ],
         // and the JS sampler's own floor: the same call on the translation and scale channels alone
-        "floor: sampleClipInstances without the rotation channels": [
+        "floor: sampleClipInstances (js) without the rotation channels": [
           () => {
             batch.sampleClipInstances(lerpClip, times, BONES, R, T, S, lerpCursors);
             return T[7 * 3 * BONES];
+          },
+          "js",
+        ],
+        // the wasm sampler's memory floor: its copies alone (the clip in, the poses out)
+        "floor: the wasm path's copies alone (clip in, 1,000 poses out)": [
+          () => {
+            let at = 0;
+            for (const a of [clip.header, clip.times, clip.values]) {
+              scratch.set(a, at);
+              at += a.length;
+            }
+            scratch64.set(clip.arcs);
+            R.set(scratchR);
+            T.set(scratchT);
+            S.set(scratchS);
+            return scratch[7] + R[7];
           },
         ],
         "glmx batch.sampleClipInstances (js)": [sampleCrowd, "js"],
