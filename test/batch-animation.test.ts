@@ -471,6 +471,52 @@ describe("batch.blendPoses", () => {
   });
 });
 
+describe("batch.blendPoses, wasm backend", () => {
+  it("the js backend's bits: K = 1…4, several chunks of nodes, weights summing to 0, opposite signs, in place", () => {
+    if (!batch.hasWasmSimd()) return;
+    for (const K of [1, 2, 3, 4]) {
+      const count = 1500; // more than one chunk
+      const r = new Float32Array(4 * K * count);
+      for (let j = 0; j < K * count; j++) r.set(rand() < 0.1 ? [0, 0, 0, 0] : unitQuat(), 4 * j);
+      for (let j = 0; j < count; j += 7)
+        if (K > 1)
+          r.set(
+            Array.from(r.subarray(4 * j, 4 * j + 4), (x) => -x),
+            4 * (count + j),
+          );
+      const t = new Float32Array(3 * K * count).map(() => rand() * 4 - 2);
+      const s = new Float32Array(3 * K * count).map(() => rand() + 0.5);
+      for (const w of [
+        new Float32Array(K).map(() => rand() * 2),
+        new Float32Array(K),
+        new Float32Array(K).map((_, k) => (k === 0 ? -1 : 0.5)),
+      ]) {
+        const outs = () => [
+          new Float32Array(4 * count + 5),
+          new Float32Array(3 * count + 5),
+          new Float32Array(3 * count + 5),
+        ];
+        const [a, b, c] = outs();
+        const [a2, b2, c2] = outs();
+        batch.setBackend("js");
+        batch.blendPoses(a!, b!, c!, r, t, s, w, count);
+        batch.setBackend("wasm");
+        batch.blendPoses(a2!, b2!, c2!, r, t, s, w, count);
+        expect(sameBits(a!, a2!) && sameBits(b!, b2!) && sameBits(c!, c2!), `K = ${K}`).toBe(true);
+        // in place into the first pose's buffers
+        const [r2, t2, s2] = [r.slice(), t.slice(), s.slice()];
+        batch.blendPoses(r2, t2, s2, r2, t2, s2, w, count);
+        expect(
+          sameBits(r2.subarray(0, 4 * count), a!.subarray(0, 4 * count)) &&
+            sameBits(t2.subarray(0, 3 * count), b!.subarray(0, 3 * count)) &&
+            sameBits(s2.subarray(0, 3 * count), c!.subarray(0, 3 * count)),
+        ).toBe(true);
+        expect(Array.from(a2!.subarray(4 * count))).toEqual([0, 0, 0, 0, 0]); // nothing past count
+      }
+    }
+  });
+});
+
 describe("batch.addPoseLayer", () => {
   it("weight 0 leaves the pose bit for bit; weight 1 is q·Δq, t + Δt, s·Δs; between, within 1 ulp32 of the float64 formula", () => {
     const count = 8;

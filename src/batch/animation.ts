@@ -18,8 +18,8 @@
  * angles that {@link packClip} computes once per interval with the js slerp's code: the same
  * bits except the sine of a LINEAR rotation's weights (a polynomial, within
  * {@link ANIMATION_WASM_MAX_ULPS}). It copies the clip, then the crowd in chunks of instances,
- * through a memory of its own. {@link blendPoses} and {@link addPoseLayer} run in JavaScript
- * on both backends.
+ * through a memory of its own. {@link blendPoses} has a wasm kernel too (the same float64
+ * operations: the same bits on both backends); {@link addPoseLayer} runs in JavaScript on both.
  * @module
  */
 import {
@@ -424,7 +424,9 @@ function sampleInto(
  * (so that all take the shorter way; the normalized weighted sum, as ozz-animation and game
  * engines blend). A crossfade is K = 2 with weights `[1 − α, α]`. Pose k is at node offset
  * `k·count` of each input buffer (K poses one after another). Weights that sum to 0 (or
- * less) give the first pose; a rotation sum of 0 gives the first pose's rotation.
+ * less) give the first pose; a rotation sum of 0 gives the first pose's rotation. Both backends
+ * give the same bits (the wasm kernel runs the same float64 operations in the same order; it
+ * copies the poses through its memory in chunks of nodes, so `out` may alias any input).
  * @param outRotations the receiving quaternions, `count` of them
  * @param outTranslations the receiving vec3s
  * @param outScales the receiving vec3s
@@ -458,6 +460,10 @@ export function blendPoses(
   let total = 0;
   for (let k = 0; k < poses; k++) total += weights[k] as number;
   const inv = total > 0 ? 1 / total : 0;
+  if (n > 0 && useWasm(n)) {
+    wasmBlend(outRotations, outTranslations, outScales, rotations, translations, scales, weights, n, inv);
+    return;
+  }
   for (let i = 0; i < n; i++) {
     const r0 = 4 * i;
     const ax = rotations[r0] as number;
@@ -514,6 +520,53 @@ export function blendPoses(
     outScales[o] = sx * norm;
     outScales[o + 1] = sy * norm;
     outScales[o + 2] = sz * norm;
+  }
+}
+
+/**
+ * blendPoses on the wasm kernel (the same float64 operations: the same bits), through the
+ * scratch memory in chunks of nodes: each pose's part of the chunk, then the results back.
+ */
+function wasmBlend(
+  outRotations: Float32Array,
+  outTranslations: Float32Array,
+  outScales: Float32Array,
+  rotations: Float32Array,
+  translations: Float32Array,
+  scales: Float32Array,
+  weights: Float32Array,
+  n: number,
+  inv: number,
+): void {
+  const K = weights.length;
+  const m = Math.min(n, Math.max(1, Math.floor(CHUNK / (10 * (K + 1)))));
+  const sizes = [8 * K, 16 * K * m, 12 * K * m, 12 * K * m, 16 * m, 12 * m, 12 * m];
+  const at: number[] = [];
+  let end = 64;
+  for (const b of sizes) {
+    at.push(end);
+    end += Math.ceil(b / 16) * 16 + 64;
+  }
+  const [kernels, buffer] = scratchMemory(end);
+  const w = new Float64Array(buffer, at[0], K);
+  for (let k = 0; k < K; k++) w[k] = inv > 0 ? (weights[k] as number) : k === 0 ? 1 : 0;
+  const q = new Float32Array(buffer, at[1], 4 * K * m);
+  const t = new Float32Array(buffer, at[2], 3 * K * m);
+  const s = new Float32Array(buffer, at[3], 3 * K * m);
+  const oq = new Float32Array(buffer, at[4], 4 * m);
+  const ot = new Float32Array(buffer, at[5], 3 * m);
+  const os = new Float32Array(buffer, at[6], 3 * m);
+  for (let i = 0; i < n; i += m) {
+    const c = Math.min(m, n - i);
+    for (let k = 0; k < K; k++) {
+      q.set(rotations.subarray(4 * (k * n + i), 4 * (k * n + i + c)), 4 * k * c);
+      t.set(translations.subarray(3 * (k * n + i), 3 * (k * n + i + c)), 3 * k * c);
+      s.set(scales.subarray(3 * (k * n + i), 3 * (k * n + i + c)), 3 * k * c);
+    }
+    kernels.blendPoses(at[1]!, at[2]!, at[3]!, at[0]!, K, c, inv > 0 ? inv : 1, at[4]!, at[5]!, at[6]!);
+    outRotations.set(c === m ? oq : oq.subarray(0, 4 * c), 4 * i);
+    outTranslations.set(c === m ? ot : ot.subarray(0, 3 * c), 3 * i);
+    outScales.set(c === m ? os : os.subarray(0, 3 * c), 3 * i);
   }
 }
 

@@ -229,3 +229,94 @@
             (br $channel)))
         (local.set $i (i32.add (local.get $i) (i32.const 1)))
         (br $instance))))
+
+  ;; blendPoses (animation.ts), the same float64 operations in the same order: $n nodes of $K
+  ;; poses (pose k's node i at index k·$n + i of $q (4 floats), $t and $s (3 floats)), f64
+  ;; weights $w (already 1 for pose 0 and 0 for the others where the weights sum to 0 or
+  ;; less), $norm the translations' and scales' factor (1 / Σ w, or 1). Per node: each
+  ;; quaternion's weight negated where its dot product with pose 0's is negative, the weighted
+  ;; sums, the quaternion divided by its length (pose 0's where that is 0).
+  (func (export "blendPoses") (param $q i32) (param $t i32) (param $s i32) (param $w i32) (param $K i32) (param $n i32)
+    (param $norm f64) (param $outQ i32) (param $outT i32) (param $outS i32)
+    (local $i i32) (local $k i32) (local $a0 v128) (local $a1 v128) (local $q0 v128) (local $q1 v128)
+    (local $x0 v128) (local $x1 v128) (local $t0 v128) (local $s0 v128) (local $tz f64) (local $sz f64)
+    (local $p0 v128) (local $p1 v128) (local $wk f64) (local $sw f64) (local $len f64) (local $qa i32) (local $va i32)
+    (block $done
+      (loop $node
+        (br_if $done (i32.ge_s (local.get $i) (local.get $n)))
+        (local.set $qa (i32.add (local.get $q) (i32.shl (local.get $i) (i32.const 4))))
+        (local.set $a0 (f64x2.promote_low_f32x4 (v128.load64_zero (local.get $qa))))
+        (local.set $a1 (f64x2.promote_low_f32x4 (v128.load64_zero offset=8 (local.get $qa))))
+        (local.set $x0 (f64x2.splat (f64.const 0)))
+        (local.set $x1 (f64x2.splat (f64.const 0)))
+        (local.set $t0 (f64x2.splat (f64.const 0)))
+        (local.set $s0 (f64x2.splat (f64.const 0)))
+        (local.set $tz (f64.const 0))
+        (local.set $sz (f64.const 0))
+        (local.set $k (i32.const 0))
+        (block $poses
+          (loop $pose
+            (br_if $poses (i32.ge_s (local.get $k) (local.get $K)))
+            (local.set $wk (f64.load (i32.add (local.get $w) (i32.shl (local.get $k) (i32.const 3)))))
+            (local.set $qa
+              (i32.add (local.get $q)
+                (i32.shl (i32.add (i32.mul (local.get $k) (local.get $n)) (local.get $i)) (i32.const 4))))
+            (local.set $q0 (f64x2.promote_low_f32x4 (v128.load64_zero (local.get $qa))))
+            (local.set $q1 (f64x2.promote_low_f32x4 (v128.load64_zero offset=8 (local.get $qa))))
+            (local.set $p0 (f64x2.mul (local.get $a0) (local.get $q0)))
+            (local.set $p1 (f64x2.mul (local.get $a1) (local.get $q1)))
+            (local.set $sw
+              (select (f64.neg (local.get $wk)) (local.get $wk)
+                (f64.lt
+                  (f64.add
+                    (f64.add
+                      (f64.add (f64x2.extract_lane 0 (local.get $p0)) (f64x2.extract_lane 1 (local.get $p0)))
+                      (f64x2.extract_lane 0 (local.get $p1)))
+                    (f64x2.extract_lane 1 (local.get $p1)))
+                  (f64.const 0))))
+            (local.set $x0 (f64x2.add (local.get $x0) (f64x2.mul (f64x2.splat (local.get $sw)) (local.get $q0))))
+            (local.set $x1 (f64x2.add (local.get $x1) (f64x2.mul (f64x2.splat (local.get $sw)) (local.get $q1))))
+            (local.set $va (i32.mul (i32.add (i32.mul (local.get $k) (local.get $n)) (local.get $i)) (i32.const 12)))
+            (local.set $t0
+              (f64x2.add (local.get $t0)
+                (f64x2.mul (f64x2.splat (local.get $wk))
+                  (f64x2.promote_low_f32x4 (v128.load64_zero (i32.add (local.get $t) (local.get $va)))))))
+            (local.set $tz
+              (f64.add (local.get $tz)
+                (f64.mul (local.get $wk) (f64.promote_f32 (f32.load offset=8 (i32.add (local.get $t) (local.get $va)))))))
+            (local.set $s0
+              (f64x2.add (local.get $s0)
+                (f64x2.mul (f64x2.splat (local.get $wk))
+                  (f64x2.promote_low_f32x4 (v128.load64_zero (i32.add (local.get $s) (local.get $va)))))))
+            (local.set $sz
+              (f64.add (local.get $sz)
+                (f64.mul (local.get $wk) (f64.promote_f32 (f32.load offset=8 (i32.add (local.get $s) (local.get $va)))))))
+            (local.set $k (i32.add (local.get $k) (i32.const 1)))
+            (br $pose)))
+        (local.set $p0 (f64x2.mul (local.get $x0) (local.get $x0)))
+        (local.set $p1 (f64x2.mul (local.get $x1) (local.get $x1)))
+        (local.set $len
+          (f64.sqrt
+            (f64.add
+              (f64.add
+                (f64.add (f64x2.extract_lane 0 (local.get $p0)) (f64x2.extract_lane 1 (local.get $p0)))
+                (f64x2.extract_lane 0 (local.get $p1)))
+              (f64x2.extract_lane 1 (local.get $p1)))))
+        (local.set $qa (i32.add (local.get $outQ) (i32.shl (local.get $i) (i32.const 4))))
+        (if (f64.gt (local.get $len) (f64.const 0))
+          (then
+            (v128.store (local.get $qa)
+              (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23
+                (f32x4.demote_f64x2_zero (f64x2.div (local.get $x0) (f64x2.splat (local.get $len))))
+                (f32x4.demote_f64x2_zero (f64x2.div (local.get $x1) (f64x2.splat (local.get $len)))))))
+          (else
+            (v128.store (local.get $qa) (v128.load (i32.add (local.get $q) (i32.shl (local.get $i) (i32.const 4)))))))
+        (local.set $va (i32.mul (local.get $i) (i32.const 12)))
+        (v128.store64_lane 0 (i32.add (local.get $outT) (local.get $va))
+          (f32x4.demote_f64x2_zero (f64x2.mul (local.get $t0) (f64x2.splat (local.get $norm)))))
+        (f32.store offset=8 (i32.add (local.get $outT) (local.get $va)) (f32.demote_f64 (f64.mul (local.get $tz) (local.get $norm))))
+        (v128.store64_lane 0 (i32.add (local.get $outS) (local.get $va))
+          (f32x4.demote_f64x2_zero (f64x2.mul (local.get $s0) (f64x2.splat (local.get $norm)))))
+        (f32.store offset=8 (i32.add (local.get $outS) (local.get $va)) (f32.demote_f64 (f64.mul (local.get $sz) (local.get $norm))))
+        (local.set $i (i32.add (local.get $i) (i32.const 1)))
+        (br $node))))

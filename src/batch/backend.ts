@@ -72,6 +72,18 @@ export interface Kernels {
     scales: number,
     scaleFloats: number,
   ): void;
+  blendPoses(
+    rotations: number,
+    translations: number,
+    scales: number,
+    weights: number,
+    poses: number,
+    n: number,
+    norm: number,
+    outRotations: number,
+    outTranslations: number,
+    outScales: number,
+  ): void;
 }
 
 /** Float index in wasm memory where the data regions start (byte 64; bytes 0..63 hold the matrix). */
