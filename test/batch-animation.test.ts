@@ -238,6 +238,59 @@ describe("batch.sampleClip / sampleClipInstances", () => {
   });
 });
 
+describe("batch.sampleClip, wasm backend: channels that share their times", () => {
+  it("reuse the previous channel's interval only where it is the same: the js backend's bits and cursors", () => {
+    if (!batch.hasWasmSimd()) return;
+    const shared = new Float32Array([0, 0.25, 0.5, 1, 2]);
+    const bad = new Float32Array([0, 0.5, 0.5, 0.25, 2]); // not increasing: never reused
+    const channels: batch.ClipChannel[] = [];
+    for (let j = 0; j < 12; j++) {
+      for (const path of PATHS) {
+        const interpolation = MODES[(j + path.length) % 3]!;
+        const times = j % 4 === 3 ? bad : j % 4 === 2 ? shared.slice() : shared; // equal content, or the same array
+        const width = path === "rotation" ? 4 : 3;
+        const per = interpolation === "CUBICSPLINE" ? 3 : 1;
+        const values = new Float32Array(5 * per * width);
+        for (let k = 0; k < 5 * per; k++)
+          values.set(path === "rotation" ? unitQuat() : [rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1], k * width);
+        channels.push({ target: j, path, times, values, interpolation });
+      }
+    }
+    const clip = batch.packClip(channels);
+    const instances = 40;
+    const nodes = 12;
+    // the rotations of nodes 10 and 11 do not fit: skipped channels inside a run of shared times
+    const make = () => [
+      new Float32Array(4 * nodes * (instances - 1) + 4 * 10),
+      new Float32Array(3 * nodes * instances),
+      new Float32Array(3 * nodes * instances),
+    ];
+    const single = () => [new Float32Array(4 * 10), new Float32Array(3 * nodes), new Float32Array(3 * nodes)];
+    const times = new Float32Array(instances).map(() => rand() * 2.4 - 0.2);
+    const cursors = batch.createClipCursors(clip, instances).map(() => Math.floor(rand() * 6) - 1);
+    const cursors2 = cursors.slice();
+    for (let frame = 0; frame < 40; frame++) {
+      for (let i = 0; i < instances; i++) times[i] = frame % 10 === 0 ? rand() * 2.4 - 0.2 : times[i]! + 0.04;
+      times[0] = shared[frame % 5]!; // exactly at a keyframe
+      const [r, tr, s] = make();
+      const [r2, tr2, s2] = make();
+      batch.setBackend("wasm");
+      batch.sampleClipInstances(clip, times, nodes, r!, tr!, s!, cursors);
+      batch.setBackend("js");
+      batch.sampleClipInstances(clip, times, nodes, r2!, tr2!, s2!, cursors2);
+      expect(sameBits(tr!, tr2!) && sameBits(s!, s2!) && sameBits(cursors, cursors2), `frame ${frame}`).toBe(true);
+      expect(worstUlps(r!, r2!)).toBeLessThanOrEqual(BOUND);
+      const [a, b, c] = single();
+      const [a2, b2, c2] = single();
+      batch.setBackend("wasm");
+      batch.sampleClip(clip, times[1]!, a!, b!, c!);
+      batch.setBackend("js");
+      batch.sampleClip(clip, times[1]!, a2!, b2!, c2!);
+      expect(sameBits(b!, b2!) && sameBits(c!, c2!) && worstUlps(a!, a2!) <= BOUND).toBe(true);
+    }
+  });
+});
+
 describe("batch.sampleClip, wasm backend: LINEAR rotations", () => {
   it(`within ANIMATION_WASM_MAX_ULPS = ${BOUND} of the js backend and within 1 ulp32 of a 40-digit slerp: random, near-0 θ, near-π, duplicate-sign keyframes`, () => {
     if (!batch.hasWasmSimd()) return;

@@ -62,14 +62,15 @@ export interface ClipChannel {
 
 /**
  * A clip packed for batch sampling by {@link packClip}: every channel's keyframes in two flat
- * Float32Arrays, and per channel 6 integers in `header` (target, path 0/1/2 for
+ * Float32Arrays, and per channel 7 integers in `header` (target, path 0/1/2 for
  * translation/rotation/scale, interpolation 0/1/2 for STEP/LINEAR/CUBICSPLINE, first time,
- * keyframe count, first value).
+ * keyframe count, first value, and 1 where the channel's times are the previous channel's and
+ * strictly increase, as when glTF channels share a sampler input accessor).
  */
 export interface PackedClip {
   /** How many channels were packed. */
   readonly channels: number;
-  /** 6 integers per channel: target, path, interpolation, first time, keyframe count, first value. */
+  /** 7 integers per channel: target, path, interpolation, first time, keyframe count, first value, same times as the previous channel (1) or not (0). */
   readonly header: Int32Array;
   /** Every channel's keyframe times, one channel after another. */
   readonly times: Float32Array;
@@ -92,7 +93,21 @@ export interface PackedClip {
 
 const PATHS = { translation: 0, rotation: 1, scale: 2 } as const;
 /** Integers per channel in a packed clip's header. */
-const HEADER = 6;
+const HEADER = 7;
+
+/**
+ * Whether the `n` times at `b` equal the `n` at `a` (`a` a channel's, `b` the next one's; a
+ * different count `b − a` means different times) and strictly increase: the wasm kernel then
+ * reuses the previous channel's interval and u (the same for every hint, for increasing times).
+ */
+function sameTimes(times: Float32Array, a: number, b: number, n: number): boolean {
+  if (b - a !== n || n < 1) return false;
+  for (let k = 0; k < n; k++) {
+    if (times[a + k] !== times[b + k]) return false;
+    if (k > 0 && !((times[b + k] as number) > (times[b + k - 1] as number))) return false;
+  }
+  return true;
+}
 
 /**
  * Packs a clip's channels for {@link sampleClip} and {@link sampleClipInstances}: their times
@@ -127,16 +142,21 @@ export function packClip(channels: readonly ClipChannel[]): PackedClip {
   let start = Number.POSITIVE_INFINITY;
   let end = Number.NEGATIVE_INFINITY;
   let nodes = 0;
+  let previous = 0;
   kept.forEach(({ c, path, mode, n }, i) => {
     const width = path === 1 ? 4 : 3;
     const nv = n * width * (mode === 2 ? 3 : 1);
-    header.set([Math.floor(c.target), path, mode, ts, n, vs], HEADER * i);
     for (let k = 0; k < n; k++) times[ts + k] = c.times[k] as number;
+    header.set(
+      [Math.floor(c.target), path, mode, ts, n, vs, sameTimes(times, ts - previous, ts, n) ? 1 : 0],
+      HEADER * i,
+    );
     for (let k = 0; k < nv; k++) values[vs + k] = c.values[k] as number;
     start = Math.min(start, times[ts] as number);
     end = Math.max(end, times[ts + n - 1] as number);
     nodes = Math.max(nodes, Math.floor(c.target) + 1);
     if (path === 1 && mode === LINEAR) for (let k = 0; k + 1 < n; k++) arc(arcs, 2 * (ts + k), values, vs + 4 * k);
+    previous = n;
     ts += n;
     vs += nv;
   });

@@ -5,8 +5,9 @@
 ;;
 ;; Module fields only: scripts/build-wasm.mjs joins the .wat files of src/batch/ into one
 ;; module (see vectors.wat). Byte addresses. A packed clip (src/batch/animation.ts) as copied
-;; into memory: $hdr 6 i32 per channel (target, path 0/1/2 = T/R/S, mode 0/1/2 =
-;; STEP/LINEAR/CUBICSPLINE, first time, keyframe count, first value), $times (f32), $values
+;; into memory: $hdr 7 i32 per channel (target, path 0/1/2 = T/R/S, mode 0/1/2 =
+;; STEP/LINEAR/CUBICSPLINE, first time, keyframe count, first value, 1 where its times are the
+;; previous channel's, strictly increasing: the interval and u are then that channel's), $times (f32), $values
 ;; (f32), and $arcs: 2 f64 per keyframe time, for LINEAR rotations the slerp's angle θ of the
 ;; interval starting there (0 ≤ θ ≤ π/2: the shorter arc) and ±1/sin θ (negative when the end
 ;; keyframe is negated to take the shorter arc; ±1 below θ = 1e-8), from the js slerp's own
@@ -95,7 +96,7 @@
     (local $tb i32) (local $n i32) (local $vb i32) (local $mode i32) (local $rotation i32)
     (local $stride i32) (local $at i32) (local $t0 f64) (local $td f64) (local $u f64) (local $u0 f64) (local $a i32) (local $b i32)
     (local $arc i32) (local $theta f64) (local $sin f64) (local $w v128) (local $x v128) (local $x2 v128) (local $p v128)
-    (local $s0 v128) (local $s1 v128) (local $x4 v128) (local $x8 v128)
+    (local $s0 v128) (local $s1 v128) (local $x4 v128) (local $x8 v128) (local $cached i32) (local $ck i32) (local $interp i32)
     (block $instances
       (loop $instance
         (br_if $instances (i32.ge_s (local.get $i) (local.get $m)))
@@ -103,6 +104,7 @@
         (local.set $h (local.get $hdr))
         (local.set $cp (i32.add (local.get $cur) (i32.shl (i32.mul (local.get $i) (local.get $channels)) (i32.const 2))))
         (local.set $c (i32.const 0))
+        (local.set $cached (i32.const -2))
         (block $channels
           (loop $channel
             (br_if $channels (i32.ge_s (local.get $c) (local.get $channels)))
@@ -128,30 +130,40 @@
               (local.set $mode (i32.load offset=8 (local.get $h)))
               (local.set $stride (select (i32.mul (local.get $width) (i32.const 3)) (local.get $width) (i32.eq (local.get $mode) (i32.const 2))))
               (local.set $at (select (local.get $width) (i32.const 0) (i32.eq (local.get $mode) (i32.const 2))))
-              (local.set $k (i32.const 0))
+              ;; the interval and u, or those of the channel before when its times are the same
+              (if (i32.and (i32.load offset=24 (local.get $h)) (i32.eq (local.get $cached) (i32.sub (local.get $c) (i32.const 1))))
+                (then (local.set $k (local.get $ck)))
+                (else
+                  (local.set $k (i32.const 0))
+                  (local.set $interp (i32.const 0))
+                  (block $decided
+                    (br_if $decided (i32.eq (local.get $n) (i32.const 1)))
+                    (br_if $decided (i32.eqz (f64.gt (local.get $t) (f64.promote_f32 (f32.load (local.get $tb))))))
+                    (if (f64.ge (local.get $t) (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.sub (local.get $n) (i32.const 1)) (i32.const 2))))))
+                      (then (local.set $k (i32.sub (local.get $n) (i32.const 1))) (br $decided)))
+                    ;; the hint, the one after it, else binary search
+                    (block $found
+                      (if (i32.and (i32.ge_s (local.get $hint) (i32.const 0)) (i32.lt_s (local.get $hint) (i32.sub (local.get $n) (i32.const 1))))
+                        (then
+                          (if (f64.le (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (local.get $hint) (i32.const 2))))) (local.get $t))
+                            (then
+                              (local.set $k (local.get $hint))
+                              (br_if $found (f64.lt (local.get $t) (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.add (local.get $hint) (i32.const 1)) (i32.const 2)))))))
+                              (local.set $k (i32.add (local.get $hint) (i32.const 1)))
+                              (if (i32.lt_s (local.get $hint) (i32.sub (local.get $n) (i32.const 2)))
+                                (then (br_if $found (f64.lt (local.get $t) (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.add (local.get $hint) (i32.const 2)) (i32.const 2)))))))))))))
+                      (local.set $k (call $search (local.get $tb) (local.get $n) (local.get $t))))
+                    (local.set $t0 (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (local.get $k) (i32.const 2))))))
+                    (br_if $decided (f64.eq (local.get $t) (local.get $t0)))
+                    (local.set $td (f64.sub (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.add (local.get $k) (i32.const 1)) (i32.const 2))))) (local.get $t0)))
+                    (local.set $u (f64.div (f64.sub (local.get $t) (local.get $t0)) (local.get $td)))
+                    (local.set $interp (i32.const 1)))
+                  (local.set $ck (local.get $k))))
+              (local.set $cached (local.get $c))
               (block $sampled
                 (block $copy
-                  (br_if $copy (i32.eq (local.get $n) (i32.const 1)))
-                  (br_if $copy (i32.eqz (f64.gt (local.get $t) (f64.promote_f32 (f32.load (local.get $tb))))))
-                  (if (f64.ge (local.get $t) (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.sub (local.get $n) (i32.const 1)) (i32.const 2))))))
-                    (then (local.set $k (i32.sub (local.get $n) (i32.const 1))) (br $copy)))
-                  ;; the interval: the hint, the one after it, else binary search
-                  (block $found
-                    (if (i32.and (i32.ge_s (local.get $hint) (i32.const 0)) (i32.lt_s (local.get $hint) (i32.sub (local.get $n) (i32.const 1))))
-                      (then
-                        (if (f64.le (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (local.get $hint) (i32.const 2))))) (local.get $t))
-                          (then
-                            (local.set $k (local.get $hint))
-                            (br_if $found (f64.lt (local.get $t) (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.add (local.get $hint) (i32.const 1)) (i32.const 2)))))))
-                            (local.set $k (i32.add (local.get $hint) (i32.const 1)))
-                            (if (i32.lt_s (local.get $hint) (i32.sub (local.get $n) (i32.const 2)))
-                              (then (br_if $found (f64.lt (local.get $t) (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.add (local.get $hint) (i32.const 2)) (i32.const 2)))))))))))))
-                    (local.set $k (call $search (local.get $tb) (local.get $n) (local.get $t))))
-                  (local.set $t0 (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (local.get $k) (i32.const 2))))))
-                  (br_if $copy (f64.eq (local.get $t) (local.get $t0)))
+                  (br_if $copy (i32.eqz (local.get $interp)))
                   (br_if $copy (i32.eqz (local.get $mode)))
-                  (local.set $td (f64.sub (f64.promote_f32 (f32.load (i32.add (local.get $tb) (i32.shl (i32.add (local.get $k) (i32.const 1)) (i32.const 2))))) (local.get $t0)))
-                  (local.set $u (f64.div (f64.sub (local.get $t) (local.get $t0)) (local.get $td)))
                   (local.set $a
                     (i32.add (local.get $vb)
                       (i32.shl (i32.add (local.get $at) (i32.mul (local.get $k) (local.get $stride))) (i32.const 2))))
@@ -223,7 +235,7 @@
                   (then (local.set $k (i32.sub (local.get $k) (i32.const 1))))))
               (if (i32.lt_s (local.get $i) (local.get $hinted))
                 (then (i32.store (local.get $cp) (local.get $k)))))
-            (local.set $h (i32.add (local.get $h) (i32.const 24)))
+            (local.set $h (i32.add (local.get $h) (i32.const 28)))
             (local.set $cp (i32.add (local.get $cp) (i32.const 4)))
             (local.set $c (i32.add (local.get $c) (i32.const 1)))
             (br $channel)))
