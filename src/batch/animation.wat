@@ -1,17 +1,18 @@
-;; glmx batch kernels: keyframe clip sampling (glTF 2.0 STEP / LINEAR / CUBICSPLINE), WebAssembly
-;; SIMD in float64 (f64x2) so that every formula is src/animation/keyframes.ts's, operation for
-;; operation: translations, scales and CUBICSPLINE rotations come out bit for bit as the js
-;; backend; LINEAR rotations differ only in the sine (a polynomial here, Math.sin there).
+;; glmx batch kernels: keyframe clip sampling (glTF 2.0 STEP / LINEAR / CUBICSPLINE) and pose
+;; blending, WebAssembly SIMD in float64 (f64x2) so that every formula is the js backend's
+;; (src/animation/keyframes.ts, src/batch/animation.ts), operation for operation: translations,
+;; scales, STEP and CUBICSPLINE rotations and blends come out bit for bit as the js backend;
+;; LINEAR rotations differ only in the sine (a polynomial here, Math.sin there).
 ;;
 ;; Module fields only: scripts/build-wasm.mjs joins the .wat files of src/batch/ into one
 ;; module (see vectors.wat). Byte addresses. A packed clip (src/batch/animation.ts) as copied
 ;; into memory: $hdr 7 i32 per channel (target, path 0/1/2 = T/R/S, mode 0/1/2 =
-;; STEP/LINEAR/CUBICSPLINE, first time, keyframe count, first value, 1 where its times are the
-;; previous channel's, strictly increasing: the interval and u are then that channel's), $times (f32), $values
-;; (f32), and $arcs: 2 f64 per keyframe time, for LINEAR rotations the slerp's angle θ of the
-;; interval starting there (0 ≤ θ ≤ π/2: the shorter arc) and ±1/sin θ (negative when the end
-;; keyframe is negated to take the shorter arc; ±1 below θ = 1e-8), from the js slerp's own
-;; code in packClip.
+;; STEP/LINEAR/CUBICSPLINE, first time, keyframe count, first value, and 1 where its times are
+;; the previous channel's and strictly increase: its interval and u are then that channel's),
+;; $times (f32), $values (f32), and $arcs: 2 f64 per keyframe time, for LINEAR rotations the
+;; slerp's angle θ of the interval starting there (0 ≤ θ ≤ π/2: the shorter arc) and ±1/sin θ
+;; (negative when the end keyframe is negated to take the shorter arc; ±1 below θ = 1e-8), from
+;; the js slerp's own code in packClip.
 
   ;; keyframes.ts's findInterval after its hint failed: binary search for times[lo] ≤ t < times[lo + 1].
   (func $search (param $tb i32) (param $n i32) (param $t f64) (result i32)
