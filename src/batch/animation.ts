@@ -232,7 +232,7 @@ export function sampleClip(
   scales: Float32Array,
   cursors?: Int32Array,
 ): void {
-  if (clip.channels === 0) return;
+  if (!(clip.channels > 0)) return;
   if (useWasm(worthWasm(clip, 1))) {
     const hinted = cursors !== undefined && cursors.length >= clip.channels ? 1 : 0;
     wasmSample(clip, [t], 0, 1, cursors, hinted, rotations, translations, scales);
@@ -270,7 +270,7 @@ export function sampleClipInstances(
     Math.floor(translations.length / (3 * per)),
     Math.floor(scales.length / (3 * per)),
   );
-  if (n < 1 || clip.channels === 0) return;
+  if (n < 1 || !(clip.channels > 0)) return;
   if (useWasm(worthWasm(clip, n))) {
     const hinted = cursors === undefined ? 0 : Math.min(n, Math.floor(cursors.length / clip.channels));
     wasmSample(clip, times, per, n, cursors, hinted, rotations, translations, scales);
