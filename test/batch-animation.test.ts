@@ -291,6 +291,29 @@ describe("batch.sampleClip, wasm backend: channels that share their times", () =
   });
 });
 
+describe("batch.sampleClip, wasm backend: buffers longer than the clip's nodes", () => {
+  it("writes the clip's nodes as the js backend does and leaves the rest of the buffers alone", () => {
+    if (!batch.hasWasmSimd()) return;
+    const channels = randomClip(30);
+    const clip = batch.packClip(channels);
+    const make = () => [
+      new Float32Array(4 * 1000).fill(7),
+      new Float32Array(3 * 1000).fill(7),
+      new Float32Array(3 * 1000 + 1).fill(7),
+    ];
+    for (const t of [0.3, 1.7, 4.2]) {
+      const [r, tr, s] = make();
+      const [r2, tr2, s2] = make();
+      batch.setBackend("wasm");
+      batch.sampleClip(clip, t, r!, tr!, s!);
+      batch.setBackend("js");
+      batch.sampleClip(clip, t, r2!, tr2!, s2!);
+      expect(sameBits(tr!, tr2!) && sameBits(s!, s2!) && worstUlps(r!, r2!) <= BOUND).toBe(true);
+      expect(r!.subarray(4 * 30).every((x) => x === 7) && s!.subarray(3 * 30).every((x) => x === 7)).toBe(true);
+    }
+  });
+});
+
 describe("batch.sampleClip, wasm backend: LINEAR rotations", () => {
   it(`within ANIMATION_WASM_MAX_ULPS = ${BOUND} of the js backend and within 1 ulp32 of a 40-digit slerp: random, near-0 θ, near-π, duplicate-sign keyframes`, () => {
     if (!batch.hasWasmSimd()) return;

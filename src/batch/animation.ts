@@ -315,7 +315,7 @@ function drivesAll(clip: PackedClip, path: number, per: number): boolean {
 
 /**
  * Runs the wasm kernel through the scratch memory on `n` instances of `per` nodes each (0: one
- * instance, its targets as nodes, the pose buffers whole): the clip copied in once, then the
+ * instance, its targets as nodes, the buffers' first `clip.nodes` nodes): the clip copied in once, then the
  * instances in chunks of about CHUNK floats (so that copies and kernel stay in cache): their
  * times (as float64), cursors (the first `hinted` instances have some) and pose buffers copied
  * in (a buffer whose every node the clip drives is not: it is written whole), then back out.
@@ -335,7 +335,10 @@ function wasmSample(
   const m = per === 0 ? 1 : Math.min(n, Math.max(1, Math.floor(CHUNK / (10 * per + c + 2))));
   const poses = [rotations, translations, scales];
   const widths = [4, 3, 3];
-  const floats = poses.map((p, i) => (per === 0 ? p.length : (widths[i] as number) * per * m));
+  // one instance: only the nodes its targets can reach (below clip.nodes), however long the buffers
+  const floats = poses.map((p, i) =>
+    per === 0 ? Math.min(p.length, (widths[i] as number) * clip.nodes) : (widths[i] as number) * per * m,
+  );
   const sizes = [
     4 * clip.header.length,
     4 * clip.times.length,
@@ -366,7 +369,9 @@ function wasmSample(
     for (let j = 0; j < count; j++) t[j] = times[i + j] as number;
     if (h > 0) cur.set((cursors as Int32Array).subarray(c * i, c * (i + h)));
     const spans = poses.map((p, j) =>
-      per === 0 ? p : p.subarray((widths[j] as number) * per * i, (widths[j] as number) * per * (i + count)),
+      per === 0
+        ? p.subarray(0, floats[j])
+        : p.subarray((widths[j] as number) * per * i, (widths[j] as number) * per * (i + count)),
     );
     spans.forEach((p, j) => {
       if (copyIn[j]) (views[j] as Float32Array).set(p);
