@@ -1,8 +1,10 @@
 /**
  * glmx/batch's animation kernels (src/batch/animation.ts): a packed clip sampled at one time and
  * for a crowd, channel by channel bit for bit `animation.sampleVec3` / `sampleQuat` into
- * Float32Arrays (on both backends: they are JavaScript on both); cursors; buffers never written
- * past; K-pose blends against a float64 reference and three.js's AnimationMixer; the additive layer.
+ * Float32Arrays (js backend; the wasm backend the same bits but LINEAR rotations, within
+ * ANIMATION_WASM_MAX_ULPS of the js backend and measured against a 40-digit decimal.js slerp);
+ * cursors; buffers never written past; K-pose blends against a float64 reference and three.js's
+ * AnimationMixer; the additive layer.
  */
 import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack } from "three";
 import { afterEach, describe, expect, it } from "vitest";
@@ -10,8 +12,9 @@ import * as animation from "../src/animation.js";
 import * as batchAnimation from "../src/batch/animation.js";
 import * as batch from "../src/batch.js";
 import { sameBits } from "./harness/bits.js";
+import { D, type Dec, dec } from "./harness/precise.js";
 import { seeded } from "./harness/seeded.js";
-import { ulp } from "./harness/ulp.js";
+import { ulp, ulpDistance } from "./harness/ulp.js";
 
 const rand = seeded(4242);
 const MODES = ["STEP", "LINEAR", "CUBICSPLINE"] as const;
@@ -74,9 +77,69 @@ function expected(
 
 afterEach(() => batch.setBackend("auto"));
 
+const BOUND = batch.ANIMATION_WASM_MAX_ULPS;
+
+/** The largest float32 ulp distance between a and b, component by component. */
+function worstUlps(a: Float32Array, b: Float32Array): number {
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, ulpDistance(a[i]!, b[i]!, "f32"));
+  return worst;
+}
+
+/** The slerp of float inputs at 40 digits, along the shorter arc of the exact a·b. */
+function slerpExact(a: ArrayLike<number>, b: ArrayLike<number>, t: number): Dec[] {
+  const A = Array.from(a, dec);
+  let B = Array.from(b, dec);
+  let d = A.reduce((s, x, i) => s.plus(x.times(B[i]!)), new D(0));
+  if (d.isNegative()) {
+    B = B.map((x) => x.neg());
+    d = d.neg();
+  }
+  let w = new D(0);
+  for (let i = 0; i < 4; i++)
+    for (let j = i + 1; j < 4; j++) {
+      const m = A[i]!.times(B[j]!).minus(A[j]!.times(B[i]!));
+      w = w.plus(m.times(m));
+    }
+  const theta = D.atan2(w.sqrt(), d);
+  const T = dec(t);
+  const one = new D(1);
+  const [s0, s1] = theta.isZero()
+    ? [one.minus(T), T]
+    : [D.sin(one.minus(T).times(theta)).div(D.sin(theta)), D.sin(T.times(theta)).div(D.sin(theta))];
+  return A.map((x, i) => s0.times(x).plus(s1.times(B[i]!)));
+}
+
+/** |x − exact| in float32 ulps of the exact value (2^(e−23), e its exponent; 2^-149 at least). */
+function ulps32(x: number, exact: Dec): number {
+  const err = dec(x).minus(exact).abs();
+  if (err.isZero()) return 0;
+  const e = exact.abs();
+  const exp = e.isZero() ? -149 : Math.max(-126, Math.floor(Math.log2(e.toNumber())));
+  return err.div(new D(2).pow(exp - 23)).toNumber();
+}
+
+/** A float32 unit quaternion turned by `angle` (quaternion-space radians) from a, times `sign`. */
+function turned(a: number[], angle: number, sign: number): number[] {
+  // a direction orthogonal to a, then cos·a + sin·that
+  const r = unitQuat();
+  const d = r.reduce((s, x, i) => s + x * a[i]!, 0);
+  const o = r.map((x, i) => x - d * a[i]!);
+  const n = Math.hypot(...o);
+  return Array.from(new Float32Array(a.map((x, i) => sign * (Math.cos(angle) * x + (Math.sin(angle) * o[i]!) / n))));
+}
+
 describe("exports", () => {
   it("src/batch/animation.ts exports exactly the functions tested here, all re-exported by glmx/batch", () => {
-    const tested = ["addPoseLayer", "blendPoses", "createClipCursors", "packClip", "sampleClip", "sampleClipInstances"];
+    const tested = [
+      "ANIMATION_WASM_MAX_ULPS",
+      "addPoseLayer",
+      "blendPoses",
+      "createClipCursors",
+      "packClip",
+      "sampleClip",
+      "sampleClipInstances",
+    ];
     expect(Object.keys(batchAnimation).sort()).toEqual(tested);
     for (const name of tested)
       expect((batch as Record<string, unknown>)[name], name).toBe((batchAnimation as Record<string, unknown>)[name]);
@@ -102,12 +165,15 @@ describe("batch.sampleClip / sampleClipInstances", () => {
         batch.sampleClip(clip, t, r, tr, s, cursors);
         batch.sampleClip(clip, t, r2, tr2, s2);
         expected(channels, t, r3, tr3, s3);
-        expect(sameBits(r, r3) && sameBits(tr, tr3) && sameBits(s, s3), `t = ${t}`).toBe(true);
-        expect(sameBits(r2, r3) && sameBits(tr2, tr3) && sameBits(s2, s3)).toBe(true);
+        expect(sameBits(tr, tr3) && sameBits(s, s3), `t = ${t}`).toBe(true);
+        expect(sameBits(tr2, tr3) && sameBits(s2, s3)).toBe(true);
+        if (backend === "js") expect(sameBits(r, r3) && sameBits(r2, r3)).toBe(true);
+        else expect(worstUlps(r, r3) <= BOUND && worstUlps(r2, r3) <= BOUND, `t = ${t}`).toBe(true);
       }
     });
   }
-  it("a crowd: instance i at times[i] into nodes i·nodes…, as sampleClip at that offset; cursors per instance", () => {
+  it("js: a crowd: instance i at times[i] into nodes i·nodes…, as sampleClip at that offset; cursors per instance", () => {
+    batch.setBackend("js");
     const channels = randomClip(7);
     const clip = batch.packClip(channels);
     const instances = 13;
@@ -126,31 +192,34 @@ describe("batch.sampleClip / sampleClipInstances", () => {
     }
     expect(r[4 * 8]).toBe(0.25); // node 8 of instance 0: no channel
   });
-  it("never writes past a buffer: targets that do not fit are skipped, instances cut to what fits", () => {
-    const clip = batch.packClip(randomClip(5));
-    const r = new Float32Array(4 * 3 + 2);
-    const tr = new Float32Array(3 * 5);
-    const s = new Float32Array(3 * 2);
-    const guard = (a: Float32Array, from: number) => Array.from(a.subarray(from));
-    r.fill(9);
-    s.fill(9);
-    batch.sampleClip(clip, 0.5, r, tr, s);
-    expect(guard(r, 12)).toEqual([9, 9]);
-    const crowd = new Float32Array(4 * 5 * 2 + 3).fill(9);
-    batch.sampleClipInstances(
-      clip,
-      new Float32Array([0.1, 0.2, 0.3]),
-      5,
-      crowd,
-      new Float32Array(45),
-      new Float32Array(45),
-    );
-    expect(guard(crowd, 40)).toEqual([9, 9, 9]);
-    // fewer nodes per instance than the clip needs: nothing
-    const none = new Float32Array(40).fill(9);
-    batch.sampleClipInstances(clip, new Float32Array([0.1]), 4, none, new Float32Array(45), new Float32Array(45));
-    expect(none.every((x) => x === 9)).toBe(true);
-  });
+  for (const backend of ["js", "wasm"] as const)
+    it(`${backend}: never writes past a buffer: targets that do not fit are skipped, instances cut to what fits`, () => {
+      if (backend === "wasm" && !batch.hasWasmSimd()) return;
+      batch.setBackend(backend);
+      const clip = batch.packClip(randomClip(5));
+      const r = new Float32Array(4 * 3 + 2);
+      const tr = new Float32Array(3 * 5);
+      const s = new Float32Array(3 * 2);
+      const guard = (a: Float32Array, from: number) => Array.from(a.subarray(from));
+      r.fill(9);
+      s.fill(9);
+      batch.sampleClip(clip, 0.5, r, tr, s);
+      expect(guard(r, 12)).toEqual([9, 9]);
+      const crowd = new Float32Array(4 * 5 * 2 + 3).fill(9);
+      batch.sampleClipInstances(
+        clip,
+        new Float32Array([0.1, 0.2, 0.3]),
+        5,
+        crowd,
+        new Float32Array(45),
+        new Float32Array(45),
+      );
+      expect(guard(crowd, 40)).toEqual([9, 9, 9]);
+      // fewer nodes per instance than the clip needs: nothing
+      const none = new Float32Array(40).fill(9);
+      batch.sampleClipInstances(clip, new Float32Array([0.1]), 4, none, new Float32Array(45), new Float32Array(45));
+      expect(none.every((x) => x === 9)).toBe(true);
+    });
   it("packClip leaves out empty channels and unknown paths, takes unknown interpolations as LINEAR", () => {
     const clip = batch.packClip([
       { target: 0, path: "rotation", times: [], values: [], interpolation: "LINEAR" },
@@ -167,6 +236,193 @@ describe("batch.sampleClip / sampleClipInstances", () => {
     const tr = new Float32Array(9);
     batch.sampleClip(clip, 0.5, new Float32Array(12), tr, new Float32Array(9));
     expect(Array.from(tr.subarray(6))).toEqual([1, 2, 3]);
+  });
+});
+
+describe("batch.sampleClip, wasm backend: channels that share their times", () => {
+  it("reuse the previous channel's interval only where it is the same: the js backend's bits and cursors", () => {
+    if (!batch.hasWasmSimd()) return;
+    const shared = new Float32Array([0, 0.25, 0.5, 1, 2]);
+    const bad = new Float32Array([0, 0.5, 0.5, 0.25, 2]); // not increasing: never reused
+    const channels: batch.ClipChannel[] = [];
+    for (let j = 0; j < 12; j++) {
+      for (const path of PATHS) {
+        const interpolation = MODES[(j + path.length) % 3]!;
+        const times = j % 4 === 3 ? bad : j % 4 === 2 ? shared.slice() : shared; // equal content, or the same array
+        const width = path === "rotation" ? 4 : 3;
+        const per = interpolation === "CUBICSPLINE" ? 3 : 1;
+        const values = new Float32Array(5 * per * width);
+        for (let k = 0; k < 5 * per; k++)
+          values.set(path === "rotation" ? unitQuat() : [rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1], k * width);
+        channels.push({ target: j, path, times, values, interpolation });
+      }
+    }
+    const clip = batch.packClip(channels);
+    const instances = 40;
+    const nodes = 12;
+    // the rotations of nodes 10 and 11 do not fit: skipped channels inside a run of shared times
+    const make = () => [
+      new Float32Array(4 * nodes * (instances - 1) + 4 * 10),
+      new Float32Array(3 * nodes * instances),
+      new Float32Array(3 * nodes * instances),
+    ];
+    const single = () => [new Float32Array(4 * 10), new Float32Array(3 * nodes), new Float32Array(3 * nodes)];
+    const times = new Float32Array(instances).map(() => rand() * 2.4 - 0.2);
+    const cursors = batch.createClipCursors(clip, instances).map(() => Math.floor(rand() * 6) - 1);
+    const cursors2 = cursors.slice();
+    for (let frame = 0; frame < 40; frame++) {
+      for (let i = 0; i < instances; i++) times[i] = frame % 10 === 0 ? rand() * 2.4 - 0.2 : times[i]! + 0.04;
+      times[0] = shared[frame % 5]!; // exactly at a keyframe
+      const [r, tr, s] = make();
+      const [r2, tr2, s2] = make();
+      batch.setBackend("wasm");
+      batch.sampleClipInstances(clip, times, nodes, r!, tr!, s!, cursors);
+      batch.setBackend("js");
+      batch.sampleClipInstances(clip, times, nodes, r2!, tr2!, s2!, cursors2);
+      expect(sameBits(tr!, tr2!) && sameBits(s!, s2!) && sameBits(cursors, cursors2), `frame ${frame}`).toBe(true);
+      expect(worstUlps(r!, r2!)).toBeLessThanOrEqual(BOUND);
+      const [a, b, c] = single();
+      const [a2, b2, c2] = single();
+      batch.setBackend("wasm");
+      batch.sampleClip(clip, times[1]!, a!, b!, c!);
+      batch.setBackend("js");
+      batch.sampleClip(clip, times[1]!, a2!, b2!, c2!);
+      expect(sameBits(b!, b2!) && sameBits(c!, c2!) && worstUlps(a!, a2!) <= BOUND).toBe(true);
+    }
+  });
+});
+
+describe("batch.sampleClip, wasm backend: buffers longer than the clip's nodes", () => {
+  it("writes the clip's nodes as the js backend does and leaves the rest of the buffers alone", () => {
+    if (!batch.hasWasmSimd()) return;
+    const channels = randomClip(30);
+    const clip = batch.packClip(channels);
+    const make = () => [
+      new Float32Array(4 * 1000).fill(7),
+      new Float32Array(3 * 1000).fill(7),
+      new Float32Array(3 * 1000 + 1).fill(7),
+    ];
+    for (const t of [0.3, 1.7, 4.2]) {
+      const [r, tr, s] = make();
+      const [r2, tr2, s2] = make();
+      batch.setBackend("wasm");
+      batch.sampleClip(clip, t, r!, tr!, s!);
+      batch.setBackend("js");
+      batch.sampleClip(clip, t, r2!, tr2!, s2!);
+      expect(sameBits(tr!, tr2!) && sameBits(s!, s2!) && worstUlps(r!, r2!) <= BOUND).toBe(true);
+      expect(r!.subarray(4 * 30).every((x) => x === 7) && s!.subarray(3 * 30).every((x) => x === 7)).toBe(true);
+    }
+  });
+});
+
+describe("batch.sampleClip, wasm backend: LINEAR rotations", () => {
+  it(`within ANIMATION_WASM_MAX_ULPS = ${BOUND} of the js backend and within 1 ulp32 of a 40-digit slerp: random, near-0 θ, near-π, duplicate-sign keyframes`, () => {
+    if (!batch.hasWasmSimd()) return;
+    // two keyframes per channel: a, then b at a chosen angle (θ in quaternion space, so a
+    // rotation of 2θ: θ near π/2 is a rotation near π), either sign
+    // a·b exactly 0: the sign from the doubled-precision dot product
+    const orthogonal: [number[], number[]][] = [
+      [
+        [1, 0, 0, 0],
+        [0, 1, 0, 0],
+      ],
+      [
+        [0.5, 0.5, 0.5, 0.5],
+        [0.5, -0.5, 0.5, -0.5],
+      ],
+      [
+        [0.5, 0.5, 0.5, 0.5],
+        [-0.5, 0.5, -0.5, 0.5],
+      ],
+    ];
+    const kinds: [string, () => number][] = [
+      ["random", () => rand() * (Math.PI / 2)],
+      ["near 0", () => 10 ** (-9 + 6 * rand())],
+      ["near π", () => Math.PI / 2 - 10 ** (-7 + 5 * rand())],
+      ["zero", () => 0],
+    ];
+    const channels: batch.ClipChannel[] = [];
+    const pairs: [number[], number[], string][] = [];
+    for (const [kind, angle] of kinds) {
+      for (let i = 0; i < 60; i++) {
+        const a = Array.from(new Float32Array(unitQuat()));
+        const b = turned(a, angle(), rand() < 0.5 ? -1 : 1);
+        channels.push({
+          target: channels.length,
+          path: "rotation",
+          times: [0, 1],
+          values: [...a, ...b],
+          interpolation: "LINEAR",
+        });
+        pairs.push([a, b, kind]);
+      }
+    }
+    for (const [a, b] of orthogonal) {
+      channels.push({
+        target: channels.length,
+        path: "rotation",
+        times: [0, 1],
+        values: [...a, ...b],
+        interpolation: "LINEAR",
+      });
+      pairs.push([a, b, "a·b = 0"]);
+    }
+    const clip = batch.packClip(channels);
+    const worst: Record<string, { js: number; exact: number; jsExact: number; differ: number }> = {};
+    const r = new Float32Array(4 * channels.length);
+    const r2 = new Float32Array(4 * channels.length);
+    for (const t of [Math.fround(1e-6), 0.125, Math.fround(1 / 3), 0.5, Math.fround(0.7), Math.fround(1 - 1e-6)]) {
+      batch.setBackend("wasm");
+      batch.sampleClip(clip, t, r, new Float32Array(0), new Float32Array(0));
+      batch.setBackend("js");
+      batch.sampleClip(clip, t, r2, new Float32Array(0), new Float32Array(0));
+      pairs.forEach(([a, b, kind], j) => {
+        const exact = slerpExact(a, b, t);
+        worst[kind] ??= { js: 0, exact: 0, jsExact: 0, differ: 0 };
+        const w = worst[kind];
+        for (let c = 0; c < 4; c++) {
+          const x = r[4 * j + c]!;
+          const y = r2[4 * j + c]!;
+          w.js = Math.max(w.js, ulpDistance(x, y, "f32"));
+          if (x !== y) w.differ++;
+          w.exact = Math.max(w.exact, ulps32(x, exact[c]!));
+          w.jsExact = Math.max(w.jsExact, ulps32(y, exact[c]!));
+        }
+      });
+    }
+    console.log("wasm LINEAR rotations (worst ulp32 vs js, vs exact; js vs exact; components that differ):", worst);
+    for (const w of Object.values(worst)) {
+      expect(w.js).toBeLessThanOrEqual(BOUND);
+      expect(w.exact).toBeLessThanOrEqual(1);
+    }
+  });
+  it("a crowd in several chunks, cursors for only some instances, undriven nodes kept: as the js backend", () => {
+    if (!batch.hasWasmSimd()) return;
+    const channels = randomClip(20);
+    const clip = batch.packClip(channels);
+    for (const nodes of [20, 23]) {
+      const instances = 700; // more than one chunk of instances
+      const times = new Float32Array(instances).map(() => rand() * 8);
+      const make = () => [
+        new Float32Array(4 * nodes * instances).fill(0.25),
+        new Float32Array(3 * nodes * instances).fill(0.5),
+        new Float32Array(3 * nodes * instances).fill(2),
+      ];
+      const [r, tr, s] = make();
+      const [r2, tr2, s2] = make();
+      const cursors = new Int32Array(clip.channels * 400); // the first 400 instances only
+      const cursors2 = cursors.slice();
+      for (let frame = 0; frame < 5; frame++) {
+        for (let i = 0; i < instances; i++) times[i] = times[i]! + 1 / 30;
+        batch.setBackend("wasm");
+        batch.sampleClipInstances(clip, times, nodes, r!, tr!, s!, cursors);
+        batch.setBackend("js");
+        batch.sampleClipInstances(clip, times, nodes, r2!, tr2!, s2!, cursors2);
+        expect(sameBits(tr!, tr2!) && sameBits(s!, s2!) && sameBits(cursors, cursors2)).toBe(true);
+        expect(worstUlps(r!, r2!)).toBeLessThanOrEqual(BOUND);
+      }
+      if (nodes === 23) expect(r![4 * 22]).toBe(0.25);
+    }
   });
 });
 
@@ -289,6 +545,52 @@ describe("batch.blendPoses", () => {
       worst = Math.max(worst, angle);
     }
     console.log(`crossfade vs three.js AnimationMixer: worst angle ${worst.toExponential(2)} rad`);
+  });
+});
+
+describe("batch.blendPoses, wasm backend", () => {
+  it("the js backend's bits: K = 1…4, several chunks of nodes, weights summing to 0, opposite signs, in place", () => {
+    if (!batch.hasWasmSimd()) return;
+    for (const K of [1, 2, 3, 4]) {
+      const count = 1500; // more than one chunk
+      const r = new Float32Array(4 * K * count);
+      for (let j = 0; j < K * count; j++) r.set(rand() < 0.1 ? [0, 0, 0, 0] : unitQuat(), 4 * j);
+      for (let j = 0; j < count; j += 7)
+        if (K > 1)
+          r.set(
+            Array.from(r.subarray(4 * j, 4 * j + 4), (x) => -x),
+            4 * (count + j),
+          );
+      const t = new Float32Array(3 * K * count).map(() => rand() * 4 - 2);
+      const s = new Float32Array(3 * K * count).map(() => rand() + 0.5);
+      for (const w of [
+        new Float32Array(K).map(() => rand() * 2),
+        new Float32Array(K),
+        new Float32Array(K).map((_, k) => (k === 0 ? -1 : 0.5)),
+      ]) {
+        const outs = () => [
+          new Float32Array(4 * count + 5),
+          new Float32Array(3 * count + 5),
+          new Float32Array(3 * count + 5),
+        ];
+        const [a, b, c] = outs();
+        const [a2, b2, c2] = outs();
+        batch.setBackend("js");
+        batch.blendPoses(a!, b!, c!, r, t, s, w, count);
+        batch.setBackend("wasm");
+        batch.blendPoses(a2!, b2!, c2!, r, t, s, w, count);
+        expect(sameBits(a!, a2!) && sameBits(b!, b2!) && sameBits(c!, c2!), `K = ${K}`).toBe(true);
+        // in place into the first pose's buffers
+        const [r2, t2, s2] = [r.slice(), t.slice(), s.slice()];
+        batch.blendPoses(r2, t2, s2, r2, t2, s2, w, count);
+        expect(
+          sameBits(r2.subarray(0, 4 * count), a!.subarray(0, 4 * count)) &&
+            sameBits(t2.subarray(0, 3 * count), b!.subarray(0, 3 * count)) &&
+            sameBits(s2.subarray(0, 3 * count), c!.subarray(0, 3 * count)),
+        ).toBe(true);
+        expect(Array.from(a2!.subarray(4 * count))).toEqual([0, 0, 0, 0, 0]); // nothing past count
+      }
+    }
   });
 });
 
