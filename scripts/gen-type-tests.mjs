@@ -300,7 +300,7 @@ function outTypesFile() {
     ...preamble("glmx").map((l) =>
       l.replace(
         "{ mat2, mat2d, mat3, mat4, quat, quat2, type ReadonlyMat2,",
-        "{ animation, batch, geometry, type IndexedCollection, mat2, mat2d, mat3, mat4, quat, quat2,",
+        "{ animation, batch, geometry, mat2, mat2d, mat3, mat4, quat, quat2,",
       ),
     ),
     "/** A user's subclass of Float32Array, told apart from Float32Array by its brand. */",

@@ -164,7 +164,8 @@ function owns(ex: number, ey: number, sign: number): boolean {
  *
  * Degenerate input: a zero direction, a degenerate triangle (collinear or coincident
  * vertices, as seen along the ray), a ray in the triangle's plane, a hit behind the origin,
- * or NaN gives `null`, and `outBarycentric` is not written.
+ * NaN, or an infinite coordinate that leaves no finite distance gives `null`, and
+ * `outBarycentric` is not written.
  * @param outBarycentric receives the hit's weights `[u, v, w]` of `a`, `b`, `c` (u + v + w = 1)
  * @param origin the ray origin
  * @param direction the ray direction
@@ -225,10 +226,13 @@ export function rayTriangle(
   if (w === 0 && !owns(bx - ax, by - ay, sign)) return null;
   const tScaled = sz * (u * akz + v * bkz + w * ckz);
   if (det > 0 ? !(tScaled >= 0) : !(tScaled <= 0)) return null;
+  const t = tScaled / det;
+  // an infinite coordinate can leave ∞ / ∞: no hit rather than a NaN t
+  if (!(t < Number.POSITIVE_INFINITY)) return null;
   outBarycentric[0] = u / det;
   outBarycentric[1] = v / det;
   outBarycentric[2] = w / det;
-  return tScaled / det;
+  return t;
 }
 
 /**

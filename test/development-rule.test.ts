@@ -96,10 +96,20 @@ interface Outcome {
 /** A glmx TypeError of the development build. */
 const devThrow = (e: unknown): e is TypeError => e instanceof TypeError && e.message.startsWith("glmx: ");
 
+/** The reason of the domain checks' throws on degenerate input. */
+const DEGENERATE = "degenerate input (domain check)";
+
 /** The listed reasons a development call may throw where production does not (issue 19). */
 const REASONS: Array<[string, RegExp]> = [
   ["typed-array out too short", /: a typed array cannot grow/],
-  ["input array too short", / has \d+ elements(, a \w+ needs|: the vector at)/],
+  ["input array too short", / has \d+ elements(, a \w+ needs|: the vector at|: six planes need 24)/],
+  // src/development/domain/*.ts: degenerate input whose production result is meaningless (NaN
+  // window coordinates from a zero-size viewport, no hit from a zero ray direction or a negative
+  // radius); each check has its own test in test/domain-geometry.test.ts
+  [
+    DEGENERATE,
+    /: (viewport \[.*\] has a zero (width|height)|direction is the zero vector|sphere radius \S+ is negative)/,
+  ],
   ["not an array", / must be an array/],
   ["non-numeric element or value", / must be a number, got/],
   ["required argument missing", / is missing \(/],
@@ -177,7 +187,7 @@ function fixedArgument(kind: string, name: string): unknown {
   const base = baseKind(kind);
   const fill = (a: Float32Array | Float64Array) => a.map((_, i) => 0.5 + 0.25 * i - 0.0625 * i * i);
   if (base in NEEDS) return fill(new Float64Array(NEEDS[base]!));
-  if (base === "numbers" || base.startsWith("strided:")) return fill(new Float64Array(12));
+  if (base === "numbers" || base.startsWith("strided:")) return fill(new Float64Array(24)); // 24: six planes
   if (base === "f32") return fill(new Float32Array(48));
   if (kind === "number|falsy") return 0;
   if (kind === "number" || kind === "number|null") return name === "count" ? 2 : 1;
@@ -272,7 +282,7 @@ describe("the rule over every export: the oracle's inputs through both builds", 
       (n) =>
         !n.startsWith("batch.") &&
         !n.startsWith("animation.") && // keyframe arrays: CONSISTENT_CALLS, the idioms and test/animation.test.ts
-        !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|\w*Euler\w*|\w*Padded\w*|EnableSwizzles|LDU)$/.test(
+        !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|getFrustumPlanes\w*|\w*Euler\w*|\w*Padded\w*|EnableSwizzles|LDU)$/.test(
           n,
         ),
     );
@@ -280,7 +290,9 @@ describe("the rule over every export: the oracle's inputs through both builds", 
     expect(totals.oracle.calls).toBeGreaterThan(0); // run after the oracle's tests, not alone
     console.log(`oracle: no kinds for ${skipped.length} exports: ${skipped.join(", ")}`);
     console.log(`oracle through both builds: ${totals.oracle.summary()}`);
-    expect(totals.oracle.devOnly).toEqual({}); // valid inputs, NaN and Infinity included: never a throw
+    // valid inputs, NaN and Infinity included: never a throw, but a domain check's on degenerate
+    // geometry (the oracle's special values include zero-size viewports and zero directions)
+    expect(Object.keys(totals.oracle.devOnly).filter((r) => r !== DEGENERATE)).toEqual([]);
   });
 });
 

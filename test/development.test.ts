@@ -85,7 +85,7 @@ function validArgument(kind: string, name = ""): unknown {
   if (name === "type") return Float32Array; // setMatrixArrayType
   const base = baseKind(kind);
   if (base in NEEDS) return new Float64Array(NEEDS[base]!).fill(0.5);
-  if (base === "numbers" || base.startsWith("strided:")) return new Float64Array(9).fill(0.5);
+  if (base === "numbers" || base.startsWith("strided:")) return new Float64Array(24).fill(0.5); // 24: six planes
   if (base === "f32") return new Float32Array(12).fill(0.5);
   if (kind === "number" || kind === "number|null" || kind === "number|falsy") return 1;
   if (kind.startsWith("string:")) return kind.slice(7).split("|")[0];

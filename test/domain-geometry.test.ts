@@ -25,9 +25,11 @@ describe("domain checks: picking and visibility", () => {
     const p = vec3.unprojectNO([0, 0, 0], [1, 2, 0.5], inv, [0, 0, 0, 600])!;
     expect(Number.isFinite(p[0])).toBe(false);
   });
-  it("frustum planes: an out shorter than 24 is rejected", () => {
+  it("frustum planes: a typed-array out shorter than 24 is rejected; a plain Array of any length passes", () => {
     expect(check("mat4.getFrustumPlanesNO", new Float32Array(20), mat4.create())).toMatch(/need 24/);
     expect(check("mat4.getFrustumPlanesZO", new Float32Array(24), mat4.create())).toBeUndefined();
+    // a plain Array grows: production writes all 24, so it passes
+    expect(check("mat4.getFrustumPlanesNO", [], mat4.create())).toBeUndefined();
   });
   it("rays: a zero direction is rejected; a tiny one is not", () => {
     expect(check("geometry.rayPlane", [0, 0, 0], [0, 0, 0], [0, 0, 1, 0])).toMatch(/zero vector/);
@@ -42,14 +44,8 @@ describe("domain checks: picking and visibility", () => {
       check("geometry.rayTriangle", [0, 0, 0], [0, 0, 0], [0, 0, 1], [1, 0, 0], [0, 1, 0], [0, 0, 1]),
     ).toBeUndefined();
   });
-  it("transformAABB: a projective matrix is rejected (production ignores its last row); affine passes", () => {
-    const box = [0, 0, 0, 1, 1, 1];
-    expect(
-      check("geometry.transformAABB", [0, 0, 0, 0, 0, 0], box, mat4.perspectiveNO(mat4.create(), 1, 1, 0.1, 10)),
-    ).toMatch(/affine/);
-    expect(
-      check("geometry.transformAABB", [0, 0, 0, 0, 0, 0], box, mat4.fromTranslation(mat4.create(), [1, 2, 3])),
-    ).toBeUndefined();
+  it("transformAABB: a projective matrix passes (production ignores its last row, as documented)", () => {
+    expect(domainChecks["geometry.transformAABB"]).toBeUndefined();
   });
   it("culling: planes shorter than 24 are rejected", () => {
     expect(check("batch.cullSpheres", new Uint8Array(1), new Float32Array(4), new Float32Array(12))).toMatch(/need 24/);

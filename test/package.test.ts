@@ -479,6 +479,10 @@ function differentialCases(namespaces: Record<string, Record<string, unknown>>, 
               kind === "f32" || kind === "out:f32" ? "f32" : ["f32", "f64", "arr"][Math.floor(random() * 3)]!;
             return [container, Array.from({ length: sizes[base]! }, number)];
           }
+          if (base === "numbers" || base === "in:numbers") {
+            // an array of any length (points, six planes): 24 numbers
+            return [["f32", "f64", "arr"][Math.floor(random() * 3)]!, Array.from({ length: 24 }, number)];
+          }
           if (name === "offset") return ["num", String(Math.floor(random() * 4))];
           if (kind.startsWith("string:")) {
             const options = kind.slice(7).split("|");

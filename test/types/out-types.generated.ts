@@ -4,7 +4,7 @@
 // biome-ignore-all lint: generated code
 // biome-ignore-all format: generated code
 
-import { animation, batch, geometry, type IndexedCollection, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
+import { animation, batch, geometry, mat2, mat2d, mat3, mat4, quat, quat2, vec2, vec3, vec4 } from "glmx";
 
 /** Keeps every result used (noUnusedLocals). */
 declare function sink(...values: unknown[]): void;

@@ -46,18 +46,11 @@ function all(...checks: Check[]): Check {
   };
 }
 
+/** A typed-array out too short for six planes (a plain Array grows, as in production). */
 const planesOut: Check = (args) => {
   const out = args[0];
-  if (isArrayLike(out) && out.length < 24) return `out has ${out.length} elements: six planes need 24`;
-  return undefined;
-};
-
-const affineCheck: Check = (args) => {
-  const m = args[2];
-  if (!isArrayLike(m) || m.length < 16) return undefined;
-  if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) {
-    return `m's last row is [${m[3]}, ${m[7]}, ${m[11]}, ${m[15]}], not [0, 0, 0, 1]: transformAABB is for affine matrices (move the eight corners with vec3.transformMat4 for a projective one)`;
-  }
+  if (ArrayBuffer.isView(out) && isArrayLike(out) && out.length < 24)
+    return `out has ${out.length} elements: six planes need 24, and a typed array cannot grow`;
   return undefined;
 };
 
@@ -86,7 +79,6 @@ export const domainChecks: Readonly<Record<string, Check>> = {
   "geometry.rayPlane": directionCheck(1),
   "geometry.raySphere": all(directionCheck(1), sphereRadius),
   "geometry.rayTriangle": directionCheck(2),
-  "geometry.transformAABB": affineCheck,
   "batch.cullSpheres": cullPlanes(2),
   "batch.cullBoxes": cullPlanes(2),
 };
