@@ -264,6 +264,7 @@ if (batch.length) {
 }
 if (!batchOnly && onlyRe === null) await (await import("./development.mjs")).benchDevelopment({ quick });
 if (!batchOnly && onlyRe === null) await (await import("./picking.mjs")).runPickingBench({ quick });
+if (!batchOnly && onlyRe === null) await (await import("./animation.mjs")).runAnimationBench({ quick });
 if (batchOnly || onlyRe !== null) process.exit(0);
 writeFileSync(join(root, "bench", "results.json"), `${JSON.stringify(results, null, 2)}\n`);
 renderDocs(results, root);

@@ -134,8 +134,9 @@ class Tally {
       this.devOnly[reason] = (this.devOnly[reason] ?? 0) + 1;
       this.examples[reason] ??= `${label}: ${dev.threw.message}`;
       this.devOnlyCases.push(`${label}: ${dev.threw.message.replace(/, at .*$/, "")}`);
-      // before the throw, the same calls with the same results
-      expect(dev.log, label).toEqual(prod.log.slice(0, dev.log.length));
+      // before the throw, the same calls with the same results (run() logs the throwing call itself last)
+      const before = dev.log.at(-1)?.startsWith("threw |") ? dev.log.slice(0, -1) : dev.log;
+      expect(before, label).toEqual(prod.log.slice(0, before.length));
       return;
     }
     expect(dev.log, label).toEqual(prod.log);
@@ -276,13 +277,14 @@ describe("the rule over every export: the oracle's inputs through both builds", 
 
   it("covers every export but those whose parameters the oracle has no kinds for (run by the idioms and the named tests)", () => {
     // forEach (a callback), batch (Float32Array buffers), the Euler sequences, random, the
-    // array-type setter, perspectiveFromFieldOfView, mat2.LDU (its D passes unchecked, as "any"):
+    // array-type setter, perspectiveFromFieldOfView, mat2.LDU (its D passes unchecked, as "any"), the
+    // six-plane outs and the AABB and point arrays of picking (arrays of any length):
     // the idiom calls and the tests below run them
     const unexpected = skipped.filter(
       (n) =>
         !n.startsWith("batch.") &&
         !n.startsWith("animation.") && // keyframe arrays: CONSISTENT_CALLS, the idioms and test/animation.test.ts
-        !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|getFrustumPlanes\w*|\w*Euler\w*|\w*Padded\w*|EnableSwizzles|LDU)$/.test(
+        !/\.(forEach|random|setMatrixArrayType|perspectiveFromFieldOfView|getFrustumPlanes\w*|\w*AABB\w*|aabb\w*|boundingSphereFromPoints|\w*Euler\w*|\w*Padded\w*|EnableSwizzles|LDU)$/.test(
           n,
         ),
     );

@@ -408,6 +408,13 @@ describe("rayTriangle", () => {
     expect(geometry.rayTriangle(a, [0.25, 0.5, 2], [0, 0, -1], a, [1, 0, 0], [0, 1, 0])).toBe(2);
     expect(a).toEqual([0.25, 0.25, 0.5]);
   });
+  it("an infinite vertex that leaves ∞ / ∞ gives null, not a NaN t (a fast-check counterexample from a merged run)", () => {
+    const bary = new Float64Array(3);
+    expect(
+      geometry.rayTriangle(bary, [-1e30, 1, 0], [Number.MAX_VALUE, 0, 0], [0, 0, 0], [0, 1e30, 0], [0, 0, Infinity]),
+    ).toBeNull();
+    expect(Array.from(bary)).toEqual([0, 0, 0]);
+  });
   it("special values never throw and give null or a finite t ≥ 0 with barycentrics summing to 1", () => {
     fc.assert(
       fc.property(anyV3, anyV3, anyV3, anyV3, anyV3, (o, d, a, b, c) => {
