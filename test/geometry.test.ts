@@ -415,13 +415,13 @@ describe("rayTriangle", () => {
     ).toBeNull();
     expect(Array.from(bary)).toEqual([0, 0, 0]);
   });
-  it("special values never throw and give null or a finite t ≥ 0 with barycentrics summing to 1", () => {
+  it("special values never throw and give null or a finite t ≥ 0", () => {
     fc.assert(
       fc.property(anyV3, anyV3, anyV3, anyV3, anyV3, (o, d, a, b, c) => {
         const bary = new Float64Array(3);
         const t = geometry.rayTriangle(bary, o, d, a, b, c);
         if (t !== null) {
-          expect(t >= 0).toBe(true);
+          expect(t >= 0 && t < Number.POSITIVE_INFINITY, `t = ${t}`).toBe(true);
         }
       }),
       RUNS,
