@@ -317,7 +317,11 @@ export function transformPlane<T extends vec4>(out: T, plane: ReadonlyVec4, m: R
   return out as Out<T, vec4>;
 }
 
-/** The inverse of a 4×4 matrix in float64 (gl-matrix's cofactor formula), or null if singular. */
+/**
+ * The inverse of a 4×4 matrix in float64 (gl-matrix's cofactor formula), or null if singular.
+ * Not `mat4.invert`: that also inverts an infinite determinant (to zeros and NaN), where
+ * `transformPlane` gives null.
+ */
 function inverseMatrix(m: ReadonlyMat4): Float64Array | null {
   const a00 = m[0];
   const a01 = m[1];
