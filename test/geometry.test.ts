@@ -661,9 +661,14 @@ describe("transformPlane", () => {
       RUNS,
     );
   });
-  it("a singular matrix gives null and writes nothing; out may be the plane", () => {
+  it("a singular matrix (or an infinite determinant) gives null and writes nothing; out may be the plane", () => {
     const out = [7, 7, 7, 7];
     expect(geometry.transformPlane(out, [0, 0, 1, 0], new Float64Array(16))).toBeNull();
+    expect(out).toEqual([7, 7, 7, 7]);
+    // an infinite determinant from finite entries too (mat4.invert gives zeros and NaN there, not null)
+    const infinite = mat4.fromScaling(new Float64Array(16), [1e200, 1e200, 1e200]); // det = 1e600 = ∞
+    expect(mat4.invert(new Float64Array(16), infinite)).not.toBeNull();
+    expect(geometry.transformPlane(out, [0, 0, 1, 0], infinite)).toBeNull();
     expect(out).toEqual([7, 7, 7, 7]);
     const p = [0, 0, 1, -2];
     expect(geometry.transformPlane(p, p, mat4.fromTranslation(new Float64Array(16), [0, 0, 3]))).toBe(p);
