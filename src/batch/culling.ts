@@ -23,6 +23,7 @@
  * its memory in chunks (16 bytes a sphere, 24 a box) and the bytes back.
  * @module
  */
+import { boxVisible, cullSlack, planeScales } from "../box-tests.js";
 import { memoryOf, PARAMETERS, put, relaxedKernels, scratchMemory, span, store, useWasm } from "./backend.js";
 import { objectCount, worldObjectCount } from "./counts.js";
 
@@ -36,15 +37,7 @@ import { objectCount, worldObjectCount } from "./counts.js";
  */
 export const CULL_WASM_SLACK = 2 ** -20;
 
-/**
- * The js backend's widening, as {@link CULL_WASM_SLACK} in float64 (plus 2⁻¹⁰⁰⁰), on the planes
- * as given, with M the sum of the components' magnitudes (|x| + |y| + |z|; for a box, of its
- * centre's and extent's six), which is at least their largest; the world-matrix variants take the
- * moved sphere's |r|, and for M the largest sum of the transform's absolute terms (of the moved
- * centre's, plus the moved extent's for a box). It is computed only for objects the plain test
- * culls.
- */
-export const CULL_JS_SLACK = 2 ** -48;
+export { CULL_JS_SLACK } from "../box-tests.js";
 
 /**
  * The culling kernels of the module (culling.wat): the planes' 24 floats at `planes`, for boxes
@@ -122,23 +115,6 @@ function runWasm(boxes: boolean, out: Uint8Array, src: Float32Array, planes: Arr
   return visible;
 }
 
-/** N and D of {@link CULL_WASM_SLACK}: the largest |a| + |b| + |c| and |d| of the six planes (NaN if one is NaN). */
-function planeScales(p: ArrayLike<number>): [number, number] {
-  let n = 0;
-  let d = 0;
-  for (let j = 0; j < 24; j += 4) {
-    const s = Math.abs(p[j] as number) + Math.abs(p[j + 1] as number) + Math.abs(p[j + 2] as number);
-    const e = Math.abs(p[j + 3] as number);
-    // written so that NaN wins
-    n = s > n || Number.isNaN(s) ? s : n;
-    d = e > d || Number.isNaN(e) ? e : d;
-  }
-  return [n, d];
-}
-
-/** The js backend's widening for terms of magnitude `t`: CULL_JS_SLACK · t (∞ where 4t overflows) + 2⁻¹⁰⁰⁰. */
-const slack = (t: number): number => t * 4 * (CULL_JS_SLACK / 4) + 2 ** -1000;
-
 function jsCullSpheres(out: Uint8Array, s: Float32Array, p: ArrayLike<number>, n: number): number {
   const [N, D] = planeScales(p);
   let visible = 0;
@@ -158,7 +134,7 @@ function jsCullSpheres(out: Uint8Array, s: Float32Array, p: ArrayLike<number>, n
       if (dist < r) {
         if (!widened) {
           widened = true;
-          r -= slack(Math.abs(radius) + N * (Math.abs(x) + Math.abs(y) + Math.abs(z)) + D);
+          r -= cullSlack(Math.abs(radius) + N * (Math.abs(x) + Math.abs(y) + Math.abs(z)) + D);
           if (!(dist < r)) continue;
         }
         v = 0;
@@ -175,35 +151,8 @@ function jsCullBoxes(out: Uint8Array, s: Float32Array, p: ArrayLike<number>, n: 
   const [N, D] = planeScales(p);
   let visible = 0;
   for (let i = 0; i < n; i++) {
-    const x = s[6 * i]!;
-    const y = s[6 * i + 1]!;
-    const z = s[6 * i + 2]!;
-    const ex = s[6 * i + 3]!;
-    const ey = s[6 * i + 4]!;
-    const ez = s[6 * i + 5]!;
-    // the plain test's bound, 0, until a plane culls; then the widened one for this and the
-    // later planes (the earlier ones passed the plain test, so they pass it too; a NaN bound
-    // keeps the box)
-    let w = 0;
-    let widened = false;
-    let v = 1;
-    for (let j = 0; j < 24; j += 4) {
-      const a = p[j] as number;
-      const b = p[j + 1] as number;
-      const c = p[j + 2] as number;
-      const dist =
-        a * x + b * y + c * z + (p[j + 3] as number) + (Math.abs(a) * ex + Math.abs(b) * ey + Math.abs(c) * ez);
-      if (dist < w) {
-        if (!widened) {
-          widened = true;
-          const m = Math.abs(x) + Math.abs(y) + Math.abs(z) + Math.abs(ex) + Math.abs(ey) + Math.abs(ez);
-          w = -slack(N * m + D);
-          if (!(dist < w)) continue;
-        }
-        v = 0;
-        break;
-      }
-    }
+    // the test of bvh.cullBoxes' leaves too (src/box-tests.ts)
+    const v = boxVisible(p, N, D, s[6 * i]!, s[6 * i + 1]!, s[6 * i + 2]!, s[6 * i + 3]!, s[6 * i + 4]!, s[6 * i + 5]!);
     out[i] = v;
     visible += v;
   }
@@ -375,7 +324,7 @@ export function cullSpheresWorld(
       Math.abs(m1) * ax + Math.abs(m5) * ay + Math.abs(m9) * az + Math.abs(m13),
       Math.abs(m2) * ax + Math.abs(m6) * ay + Math.abs(m10) * az + Math.abs(m14),
     );
-    const r = -radius - slack(Math.abs(radius) + N * M + D);
+    const r = -radius - cullSlack(Math.abs(radius) + N * M + D);
     let v = 1;
     for (let j = 0; j < 24; j += 4) {
       if (
@@ -443,7 +392,7 @@ export function cullBoxesWorld(
       mc = sc > mc || Number.isNaN(sc) ? sc : mc;
       me = se > me || Number.isNaN(se) ? se : me;
     }
-    const w = -slack(N * (mc + me) + D);
+    const w = -cullSlack(N * (mc + me) + D);
     let v = 1;
     for (let j = 0; j < 24; j += 4) {
       const a = planes[j] as number;
