@@ -218,7 +218,30 @@ describe("cullBoxes", () => {
     // exactly (every operation exact), within the band 2⁻⁴⁸ · (N · M + D) ≥ 2⁻⁴⁴: the plain test
     // culls it, batch.cullBoxes keeps it, and so must the tree, whose subtree tests cull by a margin
     const planes = new Float64Array([
-      1, 0, 0, 8 - 2 ** -45, -1, 0, 0, 64, 0, 1, 0, 64, 0, -1, 0, 64, 0, 0, 1, 64, 0, 0, -1, 64,
+      1,
+      0,
+      0,
+      8 - 2 ** -45,
+      -1,
+      0,
+      0,
+      64,
+      0,
+      1,
+      0,
+      64,
+      0,
+      -1,
+      0,
+      64,
+      0,
+      0,
+      1,
+      64,
+      0,
+      0,
+      -1,
+      64,
     ]);
     const rnd = seeded(15);
     const n = 4000;
