@@ -14,7 +14,7 @@ import { DEFAULT_LEAF_SIZE } from "../src/bvh/build.js";
 import * as bvh from "../src/bvh.js";
 import * as geometry from "../src/geometry.js";
 import * as mat4 from "../src/mat4.js";
-import { checkTree, type ItemBox } from "./harness/bvh.js";
+import { bandScene, checkTree, type ItemBox } from "./harness/bvh.js";
 import { seeded } from "./harness/seeded.js";
 
 beforeAll(() => batch.setBackend("js"));
@@ -214,54 +214,11 @@ describe("cullBoxes", () => {
     expect(visible).toBeLessThan(n);
   });
   it("keeps boxes outside a plane by less than the js backend's band (CULL_JS_SLACK), as batch.cullBoxes does", () => {
-    // plane 0, x + 8 − 2⁻⁴⁵ ≥ 0; a box whose positive vertex is at x = −8 is outside it by 2⁻⁴⁵
-    // exactly (every operation exact), within the band 2⁻⁴⁸ · (N · M + D) ≥ 2⁻⁴⁴: the plain test
-    // culls it, batch.cullBoxes keeps it, and so must the tree, whose subtree tests cull by a margin
-    const planes = new Float64Array([
-      1,
-      0,
-      0,
-      8 - 2 ** -45,
-      -1,
-      0,
-      0,
-      64,
-      0,
-      1,
-      0,
-      64,
-      0,
-      -1,
-      0,
-      64,
-      0,
-      0,
-      1,
-      64,
-      0,
-      0,
-      -1,
-      64,
-    ]);
-    const rnd = seeded(15);
-    const n = 4000;
-    const b = new Float32Array(6 * n);
-    for (let i = 0; i < n; i++) {
-      const q = 6 * i;
-      const ex = Math.round(rnd() * 64) / 64;
-      // a quarter in the band, a quarter culled by far, half visible by far
-      b[q] = i % 4 === 0 ? -8 - ex : i % 4 === 1 ? -20 - rnd() * 20 : rnd() * 40 - 6;
-      b[q + 1] = rnd() * 40 - 20;
-      b[q + 2] = rnd() * 40 - 20;
-      b[q + 3] = ex;
-      b[q + 4] = rnd();
-      b[q + 5] = rnd();
-    }
-    const want = new Uint8Array(n);
+    const { planes, boxes: b, inBand } = bandScene();
+    const want = new Uint8Array(b.length / 6);
     batch.cullBoxes(want, b, planes);
-    for (let i = 0; i < n; i += 4) expect(want[i]).toBe(1);
-    const t = bvh.buildBoxes(b);
-    expectCullsAsBatch(t, b, planes);
+    for (const i of inBand) expect(want[i]).toBe(1);
+    expectCullsAsBatch(bvh.buildBoxes(b), b, planes);
   });
   it("2% visible, all visible, none visible", () => {
     const view = mat4.lookAt(new Float64Array(16), [0, 0, 0], [1, 0, 0], [0, 1, 0]);

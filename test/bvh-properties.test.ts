@@ -280,6 +280,56 @@ const PROPERTIES: Record<string, () => void> = {
       }),
       RUNS,
     ),
+  placeMesh: () =>
+    fc.assert(
+      fc.property(
+        mesh,
+        fc.array(fc.tuple(vec3, vec3), { minLength: 1, maxLength: 6 }),
+        fc.boolean(),
+        (m, rays, leaf) => {
+          const tree = bvh.buildMesh(m.positions, m.indices);
+          const before = [m.positions.slice(), m.indices.slice()];
+          batch.setBackend("auto");
+          try {
+            const placed = bvh.placeMesh(tree, m.positions, m.indices, { leafTriangles: leaf });
+            expect([m.positions, m.indices]).toEqual(before);
+            expect(Array.from(placed.positions)).toEqual(Array.from(m.positions));
+            // the placed arrays' queries (wasm where the engine has SIMD) give brute force's answers
+            for (const [o, d] of rays) {
+              const want = bruteRay(m, o, d);
+              const out = new Float64Array(4);
+              expect(bvh.raycast(out, o, d, placed.tree, placed.positions, placed.indices)).toBe(want.tri);
+              if (want.tri >= 0) expect(Array.from(out)).toEqual(Array.from(want.out));
+              const c = bruteClosest(m, o);
+              expect(bvh.closestPoint(out, o, placed.tree, placed.positions, placed.indices)).toBe(c.tri);
+            }
+          } finally {
+            batch.setBackend("js");
+          }
+        },
+      ),
+      { numRuns: Math.ceil(RUNS.numRuns / 3) },
+    ),
+  placeBoxes: () =>
+    fc.assert(
+      fc.property(boxesArb, planesArb, (boxes, planes) => {
+        const tree = bvh.buildBoxes(boxes);
+        const before = boxes.slice();
+        const want = new Uint8Array(tree.itemCount);
+        const b = batch.cullBoxes(want, boxes, planes, tree.itemCount);
+        batch.setBackend("auto");
+        try {
+          const placed = bvh.placeBoxes(tree, boxes);
+          expect(boxes).toEqual(before);
+          const got = new Uint8Array(tree.itemCount);
+          expect(bvh.cullBoxes(got, placed.tree, placed.boxes, planes)).toBe(b);
+          expect(Array.from(got)).toEqual(Array.from(want));
+        } finally {
+          batch.setBackend("js");
+        }
+      }),
+      { numRuns: Math.ceil(RUNS.numRuns / 3) },
+    ),
   raycastBoxes: () =>
     fc.assert(
       fc.property(boxesArb, vec3, vec3, container, (boxes, o0, d0, c) => {

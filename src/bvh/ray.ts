@@ -24,6 +24,7 @@ import type { ReadonlyVec3, vec4 } from "../types.js";
 import { hitWeights, ray, shearedHit, shearRay } from "../watertight.js";
 import { CHILD_WORDS, NODE_WORDS, rootScale, type Tree } from "./layout.js";
 import { fitsMesh, type TriangleIndices } from "./mesh.js";
+import { CAST_IN_JS, raycastAnyResident, raycastManyResident, raycastResident, residentOf } from "./wasm.js";
 
 /** The box widening, relative to the ray's scale: 2⁻⁴⁰, far above the 2⁻⁵⁰ the triangle test can stray. */
 const WIDEN = 2 ** -40;
@@ -335,6 +336,12 @@ export function raycast(
   indices?: TriangleIndices,
   tMax: number = Number.POSITIVE_INFINITY,
 ): number {
+  // arrays from bvh.placeMesh: the wasm traversal (src/bvh/wasm.ts), the same bits
+  const r = residentOf(tree, positions, indices);
+  if (r !== undefined) {
+    const tri = raycastResident(r, outHit, origin, direction, tMax);
+    if (tri !== CAST_IN_JS) return tri;
+  }
   if (!fitsMesh(tree, positions, indices)) return -1;
   const nt = tree.itemCount;
   cast(
@@ -381,6 +388,11 @@ export function raycastAny(
   indices?: TriangleIndices,
   tMax: number = Number.POSITIVE_INFINITY,
 ): boolean {
+  const r = residentOf(tree, positions, indices);
+  if (r !== undefined) {
+    const any = raycastAnyResident(r, origin, direction, tMax);
+    if (any !== CAST_IN_JS) return any === 1;
+  }
   if (!fitsMesh(tree, positions, indices)) return false;
   cast(
     origin[0],
@@ -435,6 +447,9 @@ export function raycastMany(
     outTriangles.fill(-1, 0, Math.max(n, 0));
     return 0;
   }
+  const resident = residentOf(tree, positions, indices);
+  if (resident !== undefined)
+    return raycastManyResident(resident, outHits, outTriangles, origins, directions, n, raycast);
   const nt = tree.itemCount;
   let hits = 0;
   for (let r = 0; r < n; r++) {

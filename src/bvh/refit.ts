@@ -16,6 +16,7 @@
  */
 import { CHILD_WORDS, EMPTY, LEAF, NODE_WORDS, type Tree } from "./layout.js";
 import { fitsMesh, type TriangleIndices } from "./mesh.js";
+import { refitResident, residentOf } from "./wasm.js";
 
 /**
  * Per tree: for each leaf (numbered as the pass from the last node's first slot meets them), its
@@ -105,6 +106,9 @@ function listVertices(tree: Tree, indices: TriangleIndices | undefined): LeafVer
  * @returns true, or false if the positions do not fit the tree
  */
 export function refit(tree: Tree, positions: Float32Array, indices?: TriangleIndices): boolean {
+  // arrays from bvh.placeMesh: the wasm refit (src/bvh/wasm.ts), the same boxes
+  const r = residentOf(tree, positions, indices);
+  if (r !== undefined) return refitResident(r);
   if (!fitsMesh(tree, positions, indices)) return false;
   const list = listVertices(tree, indices);
   const { nodes, links } = tree;

@@ -3,6 +3,7 @@
  * text, not from the builder: used by the build, refit and box tests.
  */
 import type { Tree } from "../../src/bvh/layout.js";
+import { seeded } from "./seeded.js";
 
 /** The bounds `[minX, minY, minZ, maxX, maxY, maxZ]` of one item, exactly as the layout defines them. */
 export type ItemBox = (item: number) => readonly number[];
@@ -111,4 +112,54 @@ export function triangleBox(positions: Float32Array, indices: ArrayLike<number> 
     for (let a = 0; a < 3; a++) b[a + 3] = Math.max(coords[a]!, coords[a + 3]!, coords[a + 6]!);
     return b;
   };
+}
+
+/**
+ * Boxes for the js culling band: plane 0 is x + 8 − 2⁻⁴⁵ ≥ 0, and a quarter of the boxes (`inBand`)
+ * have their positive vertex at x = −8, outside it by 2⁻⁴⁵ exactly (every operation exact),
+ * within the band 2⁻⁴⁸ · (N · M + D) ≥ 2⁻⁴⁴: the plain test culls them, batch.cullBoxes' js
+ * backend keeps them. A quarter are culled by far, half visible by far.
+ */
+export function bandScene(n = 4000): { planes: Float64Array; boxes: Float32Array; inBand: number[] } {
+  const planes = new Float64Array([
+    1,
+    0,
+    0,
+    8 - 2 ** -45,
+    -1,
+    0,
+    0,
+    64,
+    0,
+    1,
+    0,
+    64,
+    0,
+    -1,
+    0,
+    64,
+    0,
+    0,
+    1,
+    64,
+    0,
+    0,
+    -1,
+    64,
+  ]);
+  const rnd = seeded(15);
+  const boxes = new Float32Array(6 * n);
+  const inBand: number[] = [];
+  for (let i = 0; i < n; i++) {
+    const q = 6 * i;
+    const ex = Math.round(rnd() * 64) / 64;
+    if (i % 4 === 0) inBand.push(i);
+    boxes[q] = i % 4 === 0 ? -8 - ex : i % 4 === 1 ? -20 - rnd() * 20 : rnd() * 40 - 6;
+    boxes[q + 1] = rnd() * 40 - 20;
+    boxes[q + 2] = rnd() * 40 - 20;
+    boxes[q + 3] = ex;
+    boxes[q + 4] = rnd();
+    boxes[q + 5] = rnd();
+  }
+  return { planes, boxes, inBand };
 }
