@@ -17,6 +17,7 @@
  *   4-entry stack (the linear-scan fallback taken all the time);
  * - bvhRaycastAny agrees with the nearest hit's t, and degenerate rays miss.
  */
+import { readFileSync } from "node:fs";
 import { type Browser, chromium, type Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { scannedBlob, unindexed } from "../../docs/playground/src/bvh-meshes.js";
@@ -847,6 +848,18 @@ describe("bvh.WGSL_RAYCAST in WebGPU (headless Chromium, SwiftShader)", () => {
     );
     expect(unsure).toBeGreaterThan(500);
     expect(wrong).toBe(0);
+    expect(errors).toEqual([]);
+  });
+
+  it("the compute shader of docs/bvh-webgpu.md, as it is there, gives bvhRaycast's hits", async () => {
+    const doc = readFileSync(new URL("../../docs/bvh-webgpu.md", import.meta.url), "utf8");
+    const example = doc.match(/```wgsl\n([\s\S]*?)```/)![1]!;
+    expect(example).toContain("bvhRaycast(ray.origin, ray.direction, ray.tMax)");
+    const mesh = MESHES[0]!;
+    const { tree, rays, gpu } = await cast(mesh);
+    expect(rays.kinds.length).toBeLessThanOrEqual(4096); // one dispatch: the example has no first-ray offset
+    const hits = await gpuHits(mesh, tree, rays, bvh.wgslBindings(0, 0) + bvh.WGSL_RAYCAST + example);
+    expect(sameBits(hits, gpu)).toBe(0);
     expect(errors).toEqual([]);
   });
 });
