@@ -9,6 +9,7 @@ import * as quat from "../../../src/quat.js";
 import type { mat4 as Mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 as Vec3 } from "../../../src/types.js";
 import * as vec3 from "../../../src/vec3.js";
 import { mountAnimationStep } from "./animation.js";
+import { mountBvhStep } from "./bvh-step.js";
 import { drawDepthView } from "./depth-view.js";
 import { mountPickingStep } from "./picking.js";
 import { drawSpeedPlot } from "./plot.js";
@@ -745,6 +746,7 @@ ui.canvas.addEventListener("dblclick", () => {
 new ResizeObserver(() => update({ hash: false })).observe(ui.stage);
 ui.depthBox.addEventListener("toggle", () => requestFrame(compose(state.steps)));
 mountPickingStep();
+mountBvhStep();
 
 state.selected = state.steps.length ? 0 : -1;
 renderSteps();
