@@ -121,7 +121,7 @@ describe("wgslArrays", () => {
 
   it("pads Uint16 indices of odd length with one 0, and gives one 0 for a mesh without indices or a tree of nothing", () => {
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: 40 }), fc.boolean(), (triangles, indexed) => {
+      fc.property(fc.oneof(fc.constant(0), fc.integer({ min: 0, max: 40 })), fc.boolean(), (triangles, indexed) => {
         const sphere = uvSphere(8, 6);
         const indices = indexed ? Uint16Array.from(sphere.indices.subarray(0, 3 * triangles)) : undefined;
         const positions = indexed ? sphere.positions : sphere.positions.subarray(0, 9 * triangles);
@@ -132,9 +132,9 @@ describe("wgslArrays", () => {
           expect(array.byteLength).toBeGreaterThanOrEqual(4);
         }
         expect(a.indexFormat).toBe(indexed ? 16 : 0);
-        if (indices) expect(Array.from(a.indices.subarray(0, indices.length))).toEqual(Array.from(indices));
+        if (indices?.length) expect(Array.from(a.indices.subarray(0, indices.length))).toEqual(Array.from(indices));
         if (indices && indices.length % 2 === 1) expect(a.indices[indices.length]).toBe(0);
-        if (!indices) expect(Array.from(a.indices)).toEqual([0]);
+        if (!indices?.length) expect(Array.from(a.indices)).toEqual([0]);
         expect(Array.from(a.items)).toEqual(triangles === 0 ? [0] : Array.from(tree.items));
       }),
     );

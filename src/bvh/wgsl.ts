@@ -45,7 +45,7 @@ export interface WgslArrays {
   /**
    * The indices themselves (a Uint32Array, or a Uint16Array of even length), or a copy of a
    * Uint16Array of odd length with one 0 added (`writeBuffer` takes multiples of 4 bytes), or one
-   * 0 for a mesh without indices.
+   * 0 (a Uint32Array) for a mesh without indices or with none.
    */
   readonly indices: Uint32Array | Uint16Array;
   /** The pipeline constant `bvhIndexFormat`: 32, 16, or 0 without indices. */
@@ -66,7 +66,7 @@ export interface WgslArrays {
 export function wgslArrays(tree: Tree, positions: Float32Array, indices?: TriangleIndices): WgslArrays {
   if (!fitsMesh(tree, positions, indices))
     throw new TypeError("bvh.wgslArrays: tree is not a triangle tree built over these positions and indices");
-  let index: Uint32Array | Uint16Array = indices ?? new Uint32Array(1);
+  let index: Uint32Array | Uint16Array = indices === undefined || indices.length === 0 ? new Uint32Array(1) : indices;
   if (index instanceof Uint16Array && index.length % 2 === 1) {
     const padded = new Uint16Array(index.length + 1);
     padded.set(index);

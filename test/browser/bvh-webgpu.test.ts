@@ -862,4 +862,36 @@ describe("bvh.WGSL_RAYCAST in WebGPU (headless Chromium, SwiftShader)", () => {
     expect(sameBits(hits, gpu)).toBe(0);
     expect(errors).toEqual([]);
   });
+
+  it("an empty mesh misses everything; one triangle, and all triangles in one point, give the CPU's answers", async () => {
+    const one = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+    const point = new Float32Array(27).fill(0.25);
+    const meshes: Mesh[] = [
+      { name: "empty", positions: new Float32Array(0), indices: new Uint32Array(0) },
+      { name: "one triangle", positions: one, indices: undefined },
+      { name: "one triangle, Uint16", positions: one, indices: new Uint16Array([0, 1, 2]) },
+      { name: "three triangles in one point", positions: point, indices: undefined },
+    ];
+    const rays: Rays = { kinds: [], data: new Float32Array(0) };
+    const data: number[] = [];
+    const random = seeded(21);
+    for (let k = 0; k < 64; k++) {
+      rays.kinds.push("random");
+      const target = [random(), random(), 0];
+      data.push(0.25, 0.25, 2, 3.4e38, target[0]! - 0.25, target[1]! - 0.25, -2, 0);
+    }
+    rays.data = Float32Array.from(data);
+    for (const mesh of meshes) {
+      const tree = bvh.buildMesh(mesh.positions, mesh.indices);
+      const gpu = await gpuHits(mesh, tree, rays, shader("nearest"));
+      const cpu = cpuHits(mesh, tree, rays);
+      expect(
+        gpu.map((h) => h.triangle),
+        mesh.name,
+      ).toEqual(cpu.map((h) => h.triangle));
+      if (mesh.name === "empty" || mesh.name.startsWith("three")) expect(gpu.every((h) => h.triangle < 0)).toBe(true);
+      else expect(gpu.some((h) => h.triangle === 0)).toBe(true);
+    }
+    expect(errors).toEqual([]);
+  });
 });
