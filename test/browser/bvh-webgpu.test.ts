@@ -17,19 +17,25 @@
  *   4-entry stack (the linear-scan fallback taken all the time);
  * - bvhRaycastAny agrees with the nearest hit's t, and degenerate rays miss.
  */
-import { readFileSync } from "node:fs";
+import { mkdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
 import { type Browser, chromium, type Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { scannedBlob, unindexed } from "../../docs/playground/src/bvh-meshes.js";
+import { BVH_MESHES, BVH_VIEW_H, BVH_VIEW_W, bvhCamera, bvhPick } from "../../docs/playground/src/bvh-step.js";
+import { buildPlayground } from "../../scripts/build-playground.mjs";
 import { serve } from "../../scripts/serve.mjs";
 import type { Tree } from "../../src/bvh/layout.js";
 import * as bvh from "../../src/bvh.js";
+import * as vec3 from "../../src/vec3.js";
 import { exact, mul, sub } from "../harness/exact.js";
 import { scanned, torusKnot, withDegenerates } from "../harness/meshes.js";
 import { seeded } from "../harness/seeded.js";
 import { browserLaunchOptions, WEBGPU_ARGS } from "./chromium.js";
 
 const HERE = new URL(".", import.meta.url).pathname;
+const RESULTS = fileURLToPath(new URL("../../test-results", import.meta.url));
 
 let browser: Browser;
 let server: Awaited<ReturnType<typeof serve>>;
@@ -893,5 +899,67 @@ describe("bvh.WGSL_RAYCAST in WebGPU (headless Chromium, SwiftShader)", () => {
       else expect(gpu.some((h) => h.triangle === 0)).toBe(true);
     }
     expect(errors).toEqual([]);
+  });
+
+  it("the playground's BVH step casts each pick on the GPU too: the CPU's triangle where the hit is clear of edges", async () => {
+    await buildPlayground();
+    const docs = await serve({ port: 0 });
+    const p = await browser.newPage({ viewport: { width: 1440, height: 1000 } });
+    const pageErrors: string[] = [];
+    p.on("pageerror", (e) => pageErrors.push(String(e)));
+    try {
+      await p.goto(`${docs.url}playground/`);
+      await p.click("#bvh-open");
+      const state = () => p.$eval("#bvh-step", (e) => ({ ...(e as HTMLElement).dataset }) as Record<string, string>);
+      await p.waitForFunction(() => document.querySelector<HTMLElement>("#bvh-step")!.dataset.gpu, null, {
+        timeout: 120_000,
+      });
+      expect((await state()).gpu).toBe("ready");
+      const knot = BVH_MESHES.knot.make();
+      const tree = bvh.buildMesh(knot.positions, knot.indices);
+      const cam = bvhCamera(Number((await state()).yaw));
+      const box = (await p.locator("#bvh-overlay").boundingBox())!;
+      let same = 0;
+      let clear = 0;
+      for (let k = 0; k < 12; k++) {
+        const v = Math.floor(((k + 0.5) / 12) * (knot.positions.length / 3));
+        const w = vec3.projectNO(
+          vec3.create(),
+          knot.positions.subarray(3 * v, 3 * v + 3) as never,
+          cam.viewProjection,
+          cam.viewport,
+        );
+        if (!w || w[0] < 20 || w[0] > BVH_VIEW_W - 20 || w[1] < 20 || w[1] > BVH_VIEW_H - 20) continue;
+        const before = Number((await state()).gpuPicks ?? 0);
+        await p.mouse.move(box.x + w[0], box.y + BVH_VIEW_H - w[1]);
+        await p.waitForFunction(
+          (n) => Number(document.querySelector<HTMLElement>("#bvh-step")!.dataset.gpuPicks ?? 0) > n,
+          before,
+        );
+        const d = await state();
+        if (d.gpuWindow !== d.window) continue; // a later move overtook this cast
+        const [x, y] = JSON.parse(d.window!) as [number, number];
+        const cpu = bvhPick(cam, tree, knot, x, y)!;
+        expect(Number(d.triangle)).toBe(cpu.triangle);
+        if (cpu.triangle < 0) continue;
+        if (Math.min(cpu.hit[1]!, cpu.hit[2]!, cpu.hit[3]!) > 1e-3) {
+          clear++;
+          expect(Number(d.gpuTriangle)).toBe(cpu.triangle);
+          const t = (JSON.parse(d.gpuHit!) as number[])[0]!;
+          expect(Math.abs(t - cpu.hit[0]!)).toBeLessThan(1e-5 * cpu.hit[0]!);
+        }
+        if (Number(d.gpuTriangle) === cpu.triangle) same++;
+      }
+      console.log(
+        `playground BVH step on WebGPU: ${same} GPU picks the CPU's triangle, ${clear} of them clear of edges`,
+      );
+      expect(clear).toBeGreaterThan(3);
+      expect(await p.textContent("#bvh-gpu")).toContain("On the GPU (bvh.WGSL_RAYCAST, float32): triangle");
+      mkdirSync(RESULTS, { recursive: true });
+      await p.locator("#bvh-step").screenshot({ path: join(RESULTS, "playground-bvh-webgpu.png") });
+      expect(pageErrors).toEqual([]);
+    } finally {
+      await docs.close();
+    }
   });
 });

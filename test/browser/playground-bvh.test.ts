@@ -96,6 +96,10 @@ describe("playground: the BVH step", () => {
     expect(text).toContain("1,000,000 triangles");
     expect(text).toContain("bvh.buildMesh:");
     console.log(`playground BVH step: ${text}`);
+    // this browser has no WebGPU adapter: the step says so (test/browser/bvh-webgpu.test.ts has one)
+    await page.waitForFunction(() => document.querySelector<HTMLElement>("#bvh-step")!.dataset.gpu);
+    expect((await dataset()).gpu).toBe("none");
+    expect(await page.textContent("#bvh-gpu")).toContain("On the GPU (bvh.WGSL_RAYCAST): not here");
     expect(errors).toEqual([]);
   });
 

@@ -1,9 +1,11 @@
+/// <reference types="@webgpu/types" />
 /**
  * The playground's BVH step (issue 25): a mesh of a million triangles made in the page (a torus
  * knot, or a scanned-looking blob), its tree built with bvh.buildMesh (timed), picked at every
  * mouse move with bvh.raycast (the hit's triangle, point and weights, and the time per ray), and
  * the tree's boxes drawn to a chosen depth, with the boxes that hold the picked triangle in red.
- * The mesh is drawn with WebGL 2 (flat shading from screen-space derivatives), the boxes and the
+ * Where the browser has WebGPU, each pick is cast on the GPU as well, by bvh.WGSL_RAYCAST over the
+ * tree's own arrays, and both answers are shown. The mesh is drawn with WebGL 2 (flat shading from screen-space derivatives), the boxes and the
  * hit on a 2D canvas over it, projected with vec3.projectNO. The camera and the box lists are pure
  * functions, so the browser test recomputes them; main.ts mounts the step as an overlay.
  */
@@ -212,6 +214,112 @@ class MeshView {
   }
 }
 
+/** The GPU's answer for one ray: bvhRaycast's BvhHit. */
+export interface GpuHit {
+  triangle: number;
+  t: number;
+  u: number;
+  v: number;
+  w: number;
+}
+
+/** The compute shader of the GPU pick: one ray from a uniform, its BvhHit into a buffer. */
+const PICK_SHADER = `
+struct PickRay { origin: vec3f, tMax: f32, direction: vec3f, unused: f32 }
+@group(1) @binding(0) var<uniform> pickRay: PickRay;
+@group(1) @binding(1) var<storage, read_write> pickHit: BvhHit;
+@compute @workgroup_size(1) fn main() {
+  pickHit = bvhRaycast(pickRay.origin, pickRay.direction, pickRay.tMax);
+}`;
+
+/** Casts single rays on the GPU with bvh.WGSL_RAYCAST (docs/bvh-webgpu.md), one at a time. */
+class GpuCaster {
+  private pipeline: GPUComputePipeline | null = null;
+  private meshGroup: GPUBindGroup | null = null;
+  private buffers: GPUBuffer[] = [];
+  private ray: GPUBuffer;
+  private hit: GPUBuffer;
+  private staging: GPUBuffer;
+  private rayGroup: GPUBindGroup | null = null;
+  private busy = false;
+  private constructor(private device: GPUDevice) {
+    this.ray = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.hit = device.createBuffer({ size: 20, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
+    this.staging = device.createBuffer({ size: 20, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+  }
+  /** A caster, or why there is none. */
+  static async create(): Promise<GpuCaster | string> {
+    if (typeof navigator === "undefined" || !navigator.gpu) return "this browser has no WebGPU";
+    const adapter = await navigator.gpu.requestAdapter();
+    if (!adapter) return "WebGPU gave no adapter";
+    return new GpuCaster(
+      await adapter.requestDevice({
+        requiredLimits: { maxStorageBufferBindingSize: adapter.limits.maxStorageBufferBindingSize },
+      }),
+    );
+  }
+  /** Uploads the tree's and the mesh's own arrays (bvh.wgslArrays) and makes the pipeline for their index format. */
+  upload(tree: bvh.Tree, mesh: Mesh): void {
+    const device = this.device;
+    for (const b of this.buffers) b.destroy();
+    const arrays = bvh.wgslArrays(tree, mesh.positions, mesh.indices);
+    this.buffers = [arrays.nodes, arrays.items, arrays.positions, arrays.indices].map((array) => {
+      const buffer = device.createBuffer({
+        size: array.byteLength,
+        usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST,
+      });
+      // the typed array's own buffer (its type allows a SharedArrayBuffer, which writeBuffer's does not)
+      device.queue.writeBuffer(buffer, 0, array.buffer as ArrayBuffer, array.byteOffset, array.byteLength);
+      return buffer;
+    });
+    const module = device.createShaderModule({ code: bvh.wgslBindings(0, 0) + bvh.WGSL_RAYCAST + PICK_SHADER });
+    this.pipeline = device.createComputePipeline({
+      layout: "auto",
+      compute: { module, entryPoint: "main", constants: { bvhIndexFormat: arrays.indexFormat } },
+    });
+    this.meshGroup = device.createBindGroup({
+      layout: this.pipeline.getBindGroupLayout(0),
+      entries: this.buffers.map((buffer, binding) => ({ binding, resource: { buffer } })),
+    });
+    this.rayGroup = device.createBindGroup({
+      layout: this.pipeline.getBindGroupLayout(1),
+      entries: [
+        { binding: 0, resource: { buffer: this.ray } },
+        { binding: 1, resource: { buffer: this.hit } },
+      ],
+    });
+  }
+  /** The nearest hit of one ray, or null while the previous cast is still under way. */
+  async cast(origin: ArrayLike<number>, direction: ArrayLike<number>): Promise<GpuHit | null> {
+    if (this.busy || !this.pipeline) return null;
+    this.busy = true;
+    try {
+      const device = this.device;
+      device.queue.writeBuffer(
+        this.ray,
+        0,
+        new Float32Array([origin[0]!, origin[1]!, origin[2]!, 3.4e38, direction[0]!, direction[1]!, direction[2]!, 0]),
+      );
+      const enc = device.createCommandEncoder();
+      const pass = enc.beginComputePass();
+      pass.setPipeline(this.pipeline);
+      pass.setBindGroup(0, this.meshGroup);
+      pass.setBindGroup(1, this.rayGroup);
+      pass.dispatchWorkgroups(1);
+      pass.end();
+      enc.copyBufferToBuffer(this.hit, 0, this.staging, 0, 20);
+      device.queue.submit([enc.finish()]);
+      await this.staging.mapAsync(GPUMapMode.READ);
+      const bytes = this.staging.getMappedRange().slice(0);
+      this.staging.unmap();
+      const f = new Float32Array(bytes);
+      return { t: f[0]!, u: f[1]!, v: f[2]!, w: f[3]!, triangle: new Int32Array(bytes)[4]! };
+    } finally {
+      this.busy = false;
+    }
+  }
+}
+
 /** Canvas coordinates (CSS pixels, y down) of a world point, or null behind the camera. */
 function toCanvas(cam: BvhCamera, p: ArrayLike<number>): [number, number] | null {
   const w = vec3.projectNO(vec3.create(), p as Vec3, cam.viewProjection, cam.viewport);
@@ -270,7 +378,8 @@ export function mountBvhStep(): void {
     Each triangle is tested watertight (Woop, Benthin and Wald): a ray through a shared edge or vertex hits exactly
     one triangle; every box is widened by more than rounding can move a point, so no hit is lost in the tree.
     Move the mouse over the mesh: every move casts the ray under the cursor. The slider draws the tree's boxes down
-    to a depth; the boxes that hold the picked triangle are red.</p>
+    to a depth; the boxes that hold the picked triangle are red. Where the browser has WebGPU, the same ray is cast
+    on the GPU too, by <code>bvh.WGSL_RAYCAST</code> over the tree's own arrays, in float32.</p>
     <div class="picking-controls">
       <label>Mesh <select id="bvh-mesh">${options}</select></label>
       <label>Turn <input type="range" id="bvh-yaw" min="-3.14" max="3.14" step="0.01" value="0.5"></label>
@@ -281,7 +390,8 @@ export function mountBvhStep(): void {
       <canvas id="bvh-gl" width="${BVH_VIEW_W}" height="${BVH_VIEW_H}" aria-hidden="true"></canvas>
       <canvas id="bvh-overlay" width="${BVH_VIEW_W}" height="${BVH_VIEW_H}" aria-label="The mesh: move the mouse to pick"></canvas>
     </div>
-    <p id="bvh-result" class="bvh-result">Move the mouse over the mesh.</p>`;
+    <p id="bvh-result" class="bvh-result">Move the mouse over the mesh.</p>
+    <p id="bvh-gpu" class="bvh-result">On the GPU (bvh.WGSL_RAYCAST): looking for WebGPU…</p>`;
   document.body.append(section);
   const open = document.createElement("button");
   open.type = "button";
@@ -302,6 +412,9 @@ export function mountBvhStep(): void {
   const depthValue = section.querySelector<HTMLOutputElement>("#bvh-depth-value")!;
   const info = section.querySelector<HTMLElement>("#bvh-info")!;
   const result = section.querySelector<HTMLElement>("#bvh-result")!;
+  const gpuLine = section.querySelector<HTMLElement>("#bvh-gpu")!;
+  let gpu: GpuCaster | null = null;
+  let gpuWanted: BvhPick | null = null;
 
   let view: MeshView | null = null;
   let viewError = "";
@@ -407,6 +520,29 @@ export function mountBvhStep(): void {
       picks: String(Number(section.dataset.picks ?? 0) + 1),
     });
     drawOverlay();
+    gpuWanted = picked;
+    void castOnGpu();
+  };
+
+  /** Casts the latest pick's ray on the GPU, one cast at a time, and shows the answer beside the CPU's. */
+  const castOnGpu = async () => {
+    const want = gpuWanted;
+    if (!gpu || !want) return;
+    const h = await gpu.cast(want.origin, want.direction);
+    if (!h) return; // a cast is under way; it casts the latest ray when it ends
+    const same = h.triangle === want.triangle;
+    gpuLine.textContent =
+      h.triangle < 0
+        ? `On the GPU (bvh.WGSL_RAYCAST): no hit${same ? ", as on the CPU" : ""}.`
+        : `On the GPU (bvh.WGSL_RAYCAST, float32): triangle ${h.triangle}${same ? " (the CPU's)" : ""}, t = ${h.t.toFixed(5)}, ` +
+          `weights (${h.u.toFixed(3)}, ${h.v.toFixed(3)}, ${h.w.toFixed(3)}).`;
+    Object.assign(section.dataset, {
+      gpuWindow: section.dataset.window ?? "",
+      gpuTriangle: String(h.triangle),
+      gpuHit: JSON.stringify([h.t, h.u, h.v, h.w]),
+      gpuPicks: String(Number(section.dataset.gpuPicks ?? 0) + 1),
+    });
+    if (gpuWanted !== want) void castOnGpu();
   };
 
   const build = (name: BvhMeshName) => {
@@ -479,6 +615,23 @@ export function mountBvhStep(): void {
       picked = null;
       setBoxes();
       drawAll();
+      void GpuCaster.create().then(
+        (caster) => {
+          if (typeof caster === "string") {
+            gpuLine.textContent = `On the GPU (bvh.WGSL_RAYCAST): not here, ${caster}.`;
+            section.dataset.gpu = "none";
+            return;
+          }
+          gpu ??= caster;
+          gpu.upload(tree!, mesh!);
+          gpuLine.textContent = "On the GPU (bvh.WGSL_RAYCAST): ready; move the mouse over the mesh.";
+          section.dataset.gpu = "ready";
+        },
+        (error) => {
+          gpuLine.textContent = `On the GPU (bvh.WGSL_RAYCAST): WebGPU failed (${String(error)}).`;
+          section.dataset.gpu = "none";
+        },
+      );
     }, 30);
   };
 
