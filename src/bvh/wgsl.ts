@@ -28,9 +28,11 @@ export const WGSL_STACK_SIZE = 32;
 
 /**
  * How far `bvhRaycast`'s t may be from `bvh.raycast`'s (float64) when both report the same
- * triangle, in float32 ulps (2⁻²⁴) of the ray's scale: with L = ‖origin‖∞ + the largest
- * |coordinate| of the triangle, and cos the cosine between the ray and the triangle's normal,
- * |Δt| ≤ this · 2⁻²⁴ · L / (‖direction‖∞ · cos). test/browser/bvh-webgpu.test.ts measures it.
+ * triangle, in float32 ulps (2⁻²⁴) of the ray's scale: with δ = this · 2⁻²⁴ · L, L = ‖origin‖∞ +
+ * the triangle's largest |coordinate|, |Δt| ≤ δ / (‖direction‖∞ · cos), cos the cosine between the
+ * ray and the triangle's normal less δ / h (the angle the normal of a triangle of least height h can
+ * turn by), and never more than (longest edge + 2δ) / ‖direction‖ (a near-degenerate triangle's t
+ * is known only to its size). test/browser/bvh-webgpu.test.ts measures it.
  */
 export const WGSL_RAYCAST_MAX_ULPS = 8;
 

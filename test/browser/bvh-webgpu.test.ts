@@ -279,7 +279,7 @@ function corners(mesh: Mesh, triangle: number): number[][] {
   });
 }
 
-const KINDS = ["interior", "vertex", "edge", "random", "inside", "axis"] as const;
+const KINDS = ["interior", "vertex", "edge", "random", "inside", "axis", "insideVertex", "insideEdge"] as const;
 type Kind = (typeof KINDS)[number];
 
 interface Rays {
@@ -346,7 +346,23 @@ function makeRays(mesh: Mesh, count: Record<Kind, number>, seed: number): Rays {
           kind,
           [0, 1, 2].map(() => 3 * random() - 1.5),
         );
-      else if (kind === "inside") {
+      else if (kind === "insideVertex" || kind === "insideEdge") {
+        // from inside a closed mesh through a vertex or an edge: a watertight test hits every one
+        if (!mesh.inside) continue;
+        const o = mesh.inside().map(Math.fround);
+        const s = random();
+        const [p, q] = [
+          [a, b],
+          [b, c],
+          [c, a],
+        ][Math.floor(random() * 3)]!;
+        const target = kind === "insideVertex" ? p! : p!.map((x, k) => x + s * (q![k]! - x));
+        push(
+          kind,
+          o,
+          target.map((x, k) => Math.fround(x - o[k]!)),
+        );
+      } else if (kind === "inside") {
         if (!mesh.inside) continue;
         const z = 2 * random() - 1;
         const an = 2 * Math.PI * random();
@@ -433,8 +449,8 @@ async function gpuHits(mesh: Mesh, tree: Tree, rays: Rays, code: string): Promis
 
 const ULP = 2 ** -24;
 
-/** The triangle's unit normal, its least height, and the largest |coordinate| of its corners. */
-function shape(mesh: Mesh, triangle: number): { n: number[]; h: number; size: number } {
+/** The triangle's unit normal, its least height and longest edge, and the largest |coordinate| of its corners. */
+function shape(mesh: Mesh, triangle: number): { n: number[]; h: number; longest: number; size: number } {
   const [a, b, c] = corners(mesh, triangle) as [number[], number[], number[]];
   const e1 = b.map((x, k) => x - a[k]!);
   const e2 = c.map((x, k) => x - a[k]!);
@@ -445,19 +461,29 @@ function shape(mesh: Mesh, triangle: number): { n: number[]; h: number; size: nu
   return {
     n: n.map((x) => x / area2),
     h: area2 / longest,
+    longest,
     size: Math.max(...a.map(Math.abs), ...b.map(Math.abs), ...c.map(Math.abs)),
   };
 }
 
-/** |Δt| and |Δweight| allowed for ray r on triangle: WGSL_RAYCAST_MAX_ULPS · 2⁻²⁴ · L / (‖d‖∞ cos), and / (h cos). */
+/**
+ * |Δt| and |Δweight| allowed for ray r on triangle, as WGSL_RAYCAST_MAX_ULPS states them: with
+ * δ = WGSL_RAYCAST_MAX_ULPS · 2⁻²⁴ · L, |Δt| ≤ δ / (‖d‖∞ · cos'), cos' the cosine between the ray and
+ * the normal less the angle δ / h the normal can turn by (h the least height), and never more than
+ * the triangle's size, (longest edge + 2δ) / ‖d‖; |Δweight| ≤ δ / (h · cos').
+ */
 function bounds(mesh: Mesh, rays: Rays, r: number, triangle: number): { t: number; weight: number } {
   const d = rays.data.subarray(8 * r, 8 * r + 8);
   const o = [d[0]!, d[1]!, d[2]!];
   const dir = [d[4]!, d[5]!, d[6]!];
-  const { n, h, size } = shape(mesh, triangle);
-  const cos = Math.abs(n[0]! * dir[0]! + n[1]! * dir[1]! + n[2]! * dir[2]!) / Math.hypot(...dir);
-  const scale = bvh.WGSL_RAYCAST_MAX_ULPS * ULP * (Math.max(...o.map(Math.abs)) + size);
-  return { t: scale / (Math.max(...dir.map(Math.abs)) * cos), weight: scale / (h * cos) };
+  const { n, h, longest, size } = shape(mesh, triangle);
+  const delta = bvh.WGSL_RAYCAST_MAX_ULPS * ULP * (Math.max(...o.map(Math.abs)) + size);
+  const cos = Math.abs(n[0]! * dir[0]! + n[1]! * dir[1]! + n[2]! * dir[2]!) / Math.hypot(...dir) - delta / h;
+  const t = cos > 0 ? delta / (Math.max(...dir.map(Math.abs)) * cos) : Number.POSITIVE_INFINITY;
+  return {
+    t: Math.min(t, (longest + 2 * delta) / Math.hypot(...dir)),
+    weight: cos > 0 ? delta / (h * cos) : Number.POSITIVE_INFINITY,
+  };
 }
 
 /** Whether triangles a and b share a corner (within 2⁻²⁰ of its size: seams repeat vertices a rounding apart). */
@@ -614,7 +640,16 @@ const MESHES: Mesh[] = [
   },
 ];
 
-const COUNTS: Record<Kind, number> = { interior: 800, vertex: 400, edge: 400, random: 400, inside: 200, axis: 200 };
+const COUNTS: Record<Kind, number> = {
+  interior: 800,
+  vertex: 400,
+  edge: 400,
+  random: 400,
+  inside: 200,
+  axis: 200,
+  insideVertex: 300,
+  insideEdge: 300,
+};
 
 /** Each mesh's tree, rays, and the CPU's and the GPU's nearest hits, computed once. */
 interface Cast {
@@ -662,7 +697,8 @@ describe("bvh.WGSL_RAYCAST in WebGPU (headless Chromium, SwiftShader)", () => {
       report(mesh, tree, counts);
       // rays aimed at interiors, and from inside a closed mesh, hit where the CPU does
       expect(counts.interior!.same).toBeGreaterThan(0.95 * counts.interior!.cpuHits);
-      if (mesh.inside) expect(gpu.filter((g, r) => rays.kinds[r] === "inside" && g.triangle < 0)).toEqual([]);
+      // from inside a closed mesh, every ray hits: through vertices and edges too (watertight)
+      if (mesh.inside) expect(gpu.filter((g, r) => rays.kinds[r]!.startsWith("inside") && g.triangle < 0)).toEqual([]);
       expect(errors).toEqual([]);
     });
   }
