@@ -305,6 +305,49 @@ const PROPERTIES: Record<string, () => void> = {
       }),
       RUNS,
     ),
+  // the GPU side (src/bvh/wgsl.ts; the WGSL itself runs in test/browser/bvh-webgpu.test.ts)
+  wgslArrays: () =>
+    fc.assert(
+      fc.property(mesh, fc.constantFrom("u32", "u16", "none"), (m, kind) => {
+        const indices = kind === "u32" ? m.indices : kind === "u16" ? Uint16Array.from(m.indices) : undefined;
+        const tree = bvh.buildMesh(m.positions, indices);
+        const a = bvh.wgslArrays(tree, m.positions, indices);
+        for (const array of [a.nodes, a.items, a.positions, a.indices]) {
+          expect(array.byteLength % 4).toBe(0);
+          expect(array.byteLength).toBeGreaterThanOrEqual(4);
+        }
+        expect(a.nodes).toBe(tree.nodes);
+        expect(a.positions).toBe(m.positions);
+        expect(Array.from(a.items.subarray(0, tree.itemCount))).toEqual(Array.from(tree.items));
+        expect(a.indexFormat).toBe(kind === "u32" ? 32 : kind === "u16" ? 16 : 0);
+        if (indices?.length) expect(Array.from(a.indices.subarray(0, indices.length))).toEqual(Array.from(indices));
+        // a tree built over other positions is refused
+        expect(() => bvh.wgslArrays(tree, m.positions.subarray(3), indices)).toThrow(TypeError);
+      }),
+      RUNS,
+    ),
+  wgslBindings: () =>
+    fc.assert(
+      fc.property(
+        fc.nat(64),
+        fc.nat(64),
+        fc.constantFrom(-1, 0.5, Number.NaN, Number.POSITIVE_INFINITY),
+        (g, b, bad) => {
+          const lines = bvh.wgslBindings(g, b).trim().split("\n");
+          expect(
+            lines.map((l) =>
+              l
+                .match(/^@group\((\d+)\) @binding\((\d+)\)/)!
+                .slice(1)
+                .map(Number),
+            ),
+          ).toEqual([0, 1, 2, 3].map((k) => [g, b + k]));
+          expect(() => bvh.wgslBindings(bad, b)).toThrow(RangeError);
+          expect(() => bvh.wgslBindings(g, bad)).toThrow(RangeError);
+        },
+      ),
+      RUNS,
+    ),
 };
 
 /** The layout's bounds of box b, from its text: c ∓ |e| rounded outward; infinite where a bound is NaN. */

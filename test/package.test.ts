@@ -425,6 +425,7 @@ const NOT_RUN: Record<string, string> = {
       "refitBoxes",
       "cullBoxes",
       "raycastBoxes",
+      "wgslArrays",
     ].map((f) => [`bvh.${f}`, "takes or makes a tree: the glMatrix.bvh test below runs it"]),
   ),
 };
@@ -552,6 +553,8 @@ describe("the script-tag files", () => {
       out.push(bvh.cullBoxes(vis, bt, boxes, [1, 0, 0, 20, -1, 0, 0, 20, 0, 1, 0, 20, 0, -1, 0, 20, 0, 0, 1, 20, 0, 0, -1, 20]), ...vis);
       out.push(bvh.raycastBoxes(hit, [0, 0, -80], [0.01, 0.02, 1], bt, boxes), ...hit);
       out.push(bvh.refit(tree, positions.map((x) => 2 * x), indices), bvh.refitBoxes(bt, boxes));
+      const gpu = bvh.wgslArrays(tree, positions, indices);
+      out.push(gpu.indexFormat, gpu.nodes === tree.nodes, gpu.indices === indices, bvh.WGSL_RAYCAST, bvh.wgslBindings(1, 2));
       return JSON.stringify([out, Array.from(new Uint32Array(tree.nodes.buffer)), Array.from(tree.items)]);
     }`;
     const theirs = vm.runInContext(`(${scenario})(glMatrix.bvh)`, context) as string;

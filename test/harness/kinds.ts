@@ -402,5 +402,9 @@ function bvhCalls(): Record<string, () => unknown[]> {
       const x = boxes();
       return [new Float64Array(4), [0.5, 0.5, 9], [0, 0, -1], x.tree, x.b];
     },
+    "bvh.wgslArrays": () => {
+      const m = mesh();
+      return [m.tree, m.positions, m.indices];
+    },
   };
 }
