@@ -25,3 +25,11 @@ export {
   type ResidentBoxes,
   type ResidentMesh,
 } from "./bvh/wasm.js";
+export {
+  WGSL_RAYCAST,
+  WGSL_RAYCAST_MAX_ULPS,
+  WGSL_STACK_SIZE,
+  type WgslArrays,
+  wgslArrays,
+  wgslBindings,
+} from "./bvh/wgsl.js";
