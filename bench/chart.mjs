@@ -292,10 +292,89 @@ function rowsSection(results, byRuntime) {
   return L;
 }
 
+/** glmx/bvh's JavaScript path (bench/bvh-suite.js): per mesh, each row's glmx and three-mesh-bvh figures and their ratio, per runtime. */
+function bvhSection(results, byRuntime) {
+  const L = [];
+  const rts = runtimesOf(results, byRuntime);
+  L.push(`## ${byRuntime[rts[0].key].title}`, "");
+  L.push(provenance(results, byRuntime), "");
+  L.push(
+    "bench/bvh-suite.js: glmx's trees on the caller's arrays (no `placeMesh`), three-mesh-bvh 0.9.17 with `indirect: true` where it leaves the index alone, the variants in rotating order, medians over rounds; each row's unit is in its name; a ratio above 1 is glmx ahead (docs/bvh.md).",
+    "",
+  );
+  for (const mesh of byRuntime[rts[0].key].meshes) {
+    L.push(`### ${mesh.mesh}`, "");
+    L.push(`| what | ${rts.map((r) => `${r.label}: glmx | three-mesh-bvh | ratio`).join(" | ")} |`);
+    L.push(`| --- | ${rts.map(() => "---: | ---: | ---:").join(" | ")} |`);
+    for (const row of mesh.rows) {
+      const cells = rts.map((r) => {
+        const x = byRuntime[r.key].meshes.find((m) => m.mesh === mesh.mesh)?.rows.find((y) => y.what === row.what);
+        return x ? `${fmt(x.glmx, 2)} | ${fmt(x.three, 2)} | ${fmt(x.ratio, 2)}×` : "— | — | —";
+      });
+      L.push(`| ${row.what} | ${cells.join(" | ")} |`);
+    }
+    L.push("");
+  }
+  return L;
+}
+
+/** glmx/bvh on wasm SIMD (bench/bvh-wasm-suite.js): per mesh, three-mesh-bvh's time and glmx's, per runtime; then the instance boxes. */
+function bvhWasmSection(results, byRuntime) {
+  const L = [];
+  const rts = runtimesOf(results, byRuntime);
+  const first = byRuntime[rts[0].key];
+  L.push(`## ${first.title}`, "");
+  L.push(provenance(results, byRuntime), "");
+  L.push(
+    `bench/bvh-wasm-suite.js: \`bvh.placeMesh\` (arrays resident in wasm memory; "leafTriangles" also keeps the triangles in leaf order), three-mesh-bvh 0.9.17 with \`indirect: true\`, the variants in rotating order, ${first.rounds} rounds, medians; times per call (per ray for the rays), × = three-mesh-bvh's time over glmx's (docs/bvh-wasm.md).`,
+    "",
+  );
+  const variants = [
+    ["js", "glmx js"],
+    ["wasm", "glmx wasm"],
+    ["copied", "wasm, leafTriangles"],
+  ];
+  for (const mesh of first.meshes) {
+    L.push(`### ${mesh.mesh} (${mesh.triangles.toLocaleString("en-US")} triangles)`, "");
+    L.push(
+      `| what | ${rts.map((r) => `${r.label}: three-mesh-bvh | ${variants.map(([, v]) => v).join(" | ")}`).join(" | ")} |`,
+    );
+    L.push(`| --- | ${rts.map(() => ["---:", ...variants.map(() => "---:")].join(" | ")).join(" | ")} |`);
+    for (const row of mesh.rows) {
+      const cells = rts.map((r) => {
+        const x = byRuntime[r.key].meshes.find((m) => m.mesh === mesh.mesh)?.rows.find((y) => y.what === row.what);
+        if (!x) return ["—", ...variants.map(() => "—")].join(" | ");
+        const cell = (k) =>
+          x[k] === undefined ? "—" : `${perCall(x[k])}${x.three === undefined ? "" : ` (${fmt(x.three / x[k], 2)}×)`}`;
+        return [x.three === undefined ? "—" : perCall(x.three), ...variants.map(([k]) => cell(k))].join(" | ");
+      });
+      L.push(`| ${row.what} | ${cells.join(" | ")} |`);
+    }
+    L.push("");
+  }
+  L.push("### Instance boxes (1M; 200k with --quick): `bvh.cullBoxes` against `batch.cullBoxes` (wasm, copying the boxes in)", "");
+  L.push(
+    `| view | ${rts.map((r) => `${r.label}: visible | batch.cullBoxes | bvh js | bvh wasm (placeBoxes)`).join(" | ")} |`,
+  );
+  L.push(`| --- | ${rts.map(() => "---: | ---: | ---: | ---:").join(" | ")} |`);
+  for (const row of first.boxes) {
+    const cells = rts.map((r) => {
+      const x = byRuntime[r.key].boxes.find((y) => y.what === row.what);
+      return x
+        ? `${x.visible.toLocaleString("en-US")} | ${perCall(x.batch)} | ${perCall(x.js)} (${fmt(x.batch / x.js, 2)}×) | ${perCall(x.wasm)} (${fmt(x.batch / x.wasm, 2)}×)`
+        : "— | — | — | —";
+    });
+    L.push(`| ${row.what} | ${cells.join(" | ")} |`);
+  }
+  return L;
+}
+
 const SECTIONS = {
   calls: perCallSection,
   matrices: matricesSection,
   classes: classesSection,
+  bvh: bvhSection,
+  "bvh-wasm": bvhWasmSection,
   development: developmentSection,
 };
 

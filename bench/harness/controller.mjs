@@ -32,7 +32,7 @@ function parseFlags(argv) {
     write: argv.includes("--write"),
   };
   if (flags.only !== null || flags.batchOnly) flags.suites ??= ["calls"];
-  for (const name of ["classes", "animation", "picking", "matrices", "development"]) {
+  for (const name of ["classes", "animation", "picking", "bvh", "bvh-wasm", "matrices", "development"]) {
     if (argv.includes(`--${name}`)) flags.suites = [...(flags.suites ?? []), name];
   }
   for (const r of flags.runtimes) if (!RUNTIMES.includes(r)) throw new Error(`--runtime=${r}: one of ${RUNTIMES}`);
