@@ -352,7 +352,10 @@ function bvhWasmSection(results, byRuntime) {
     }
     L.push("");
   }
-  L.push("### Instance boxes (1M; 200k with --quick): `bvh.cullBoxes` against `batch.cullBoxes` (wasm, copying the boxes in)", "");
+  L.push(
+    "### Instance boxes (1M; 200k with --quick): `bvh.cullBoxes` against `batch.cullBoxes` (wasm, copying the boxes in)",
+    "",
+  );
   L.push(
     `| view | ${rts.map((r) => `${r.label}: visible | batch.cullBoxes | bvh js | bvh wasm (placeBoxes)`).join(" | ")} |`,
   );
