@@ -17,12 +17,17 @@
 //   development/[<name>/]package.json       stubs for resolvers without `exports` (node10)
 // The table is derived once, from the declarations in src/ through the TypeScript compiler
 // API: each parameter's name and declared type (ReadonlyVec3, T extends mat4, number, …).
+// Beside it, each module gets what its functions read and write of their arrays where that
+// differs from the declaration (mat3.fromMat4 reads 9 of its mat4's 16): the committed
+// src/development/reads.generated.json, which scripts/gen-reads.mjs probes from the production
+// build; the build fails where the file is not what the probes give.
 // Usage: node scripts/build-development.mjs
 import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
 import { build } from "esbuild";
 import ts from "typescript";
+import { generateReads } from "./gen-reads.mjs";
 import { requireCore, scriptTagEntries, scriptTagKeys } from "./script-tag.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
@@ -317,20 +322,35 @@ for (const format of ["esm", "cjs"]) {
 
 const table = {};
 const classTable = {};
-for (const [m, { functions, namespaces, values, classes }] of modules) {
+/** Each class export's first name with the same entry: aliases (`mat4` for `Mat4`) name the same class. */
+const classFirsts = new Map();
+for (const [m, { functions, classes }] of modules) {
   table[m] = functions;
-  const names = Object.keys(functions);
-  const tableText = JSON.stringify(functions);
-  // one entry per class; aliases (`mat4` for `Mat4`) name the same class
-  const classKeys = Object.keys(classes);
   const classFirst = new Map();
-  for (const name of classKeys) {
+  for (const name of Object.keys(classes)) {
     const json = JSON.stringify(classes[name]);
     if (!classFirst.has(json)) classFirst.set(json, name);
   }
-  const classOwn = Object.fromEntries([...classFirst].map(([json, name]) => [name, JSON.parse(json)]));
-  if (classKeys.length > 0) classTable[m] = classOwn;
+  classFirsts.set(m, classFirst);
+  if (classFirst.size > 0)
+    classTable[m] = Object.fromEntries([...classFirst].map(([json, name]) => [name, JSON.parse(json)]));
+}
+writeFileSync(join(dist, "esm", "development", "signatures.json"), `${JSON.stringify(table, null, 1)}\n`);
+writeFileSync(join(dist, "esm", "development", "classes.json"), `${JSON.stringify(classTable, null, 1)}\n`);
+writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.stringify(unchecked, null, 1)}\n`);
+// What each function reads and writes of its arrays, as the production build does (probed; the
+// committed src/development/reads.generated.json must be what the probes give).
+const reads = await generateReads(table, classTable, { check: true });
+
+for (const [m, { functions, namespaces, values, classes }] of modules) {
+  const names = Object.keys(functions);
+  const tableText = JSON.stringify(functions);
+  const classKeys = Object.keys(classes);
+  const classFirst = classFirsts.get(m);
+  const classOwn = classTable[m] ?? {};
   const classOfName = (name) => classFirst.get(JSON.stringify(classes[name]));
+  const readsText = reads.functions[m] ? `, ${JSON.stringify(reads.functions[m])}` : "";
+  const classReadsText = reads.classes[m] ? `, ${JSON.stringify(reads.classes[m])}` : "";
   for (const format of ["esm", "cjs"]) {
     const file = join(dist, format, "development", `${m}.js`);
     const production = specifier(file, join(dist, format, `${m}.js`));
@@ -350,10 +370,10 @@ for (const [m, { functions, namespaces, values, classes }] of modules) {
       if (names.length > 0) text += `import * as self from "${self}";\n`;
       for (const [name, n] of Object.entries(namespaces)) text += `import * as ${name} from "${dev(n)}";\n`;
       if (names.length > 0)
-        text += `const checked = checkedFunctions(${namespace}, production, ${tableText}, self, domains);\n`;
+        text += `const checked = checkedFunctions(${namespace}, production, ${tableText}, self, domains${readsText});\n`;
       for (const name of names) text += `export const ${name} = checked.${name};\n`;
       if (classKeys.length > 0)
-        text += `const classes = checkedClasses(production, ${JSON.stringify(classOwn)}, domains);\n`;
+        text += `const classes = checkedClasses(production, ${JSON.stringify(classOwn)}, domains${classReadsText});\n`;
       for (const name of classKeys) text += `export const ${name} = classes.${classOfName(name)};\n`;
       if (values.length > 0) text += `export { ${values.join(", ")} } from "${production}";\n`;
       if (Object.keys(namespaces).length > 0) text += `export { ${Object.keys(namespaces).join(", ")} };\n`;
@@ -363,11 +383,11 @@ for (const [m, { functions, namespaces, values, classes }] of modules) {
       if (imports.length > 0) text += `const { ${imports.join(", ")} } = require("${check}");\n`;
       if (imports.length > 0) text += `const { domains } = require("${domain}");\n`;
       if (names.length > 0) {
-        text += `const checked = checkedFunctions(${namespace}, production, ${tableText}, exports, domains);\n`;
+        text += `const checked = checkedFunctions(${namespace}, production, ${tableText}, exports, domains${readsText});\n`;
       }
       for (const name of names) text += `exports.${name} = checked.${name};\n`;
       if (classKeys.length > 0)
-        text += `const classes = checkedClasses(production, ${JSON.stringify(classOwn)}, domains);\n`;
+        text += `const classes = checkedClasses(production, ${JSON.stringify(classOwn)}, domains${classReadsText});\n`;
       for (const name of classKeys) text += `exports.${name} = classes.${classOfName(name)};\n`;
       // getters, so that ARRAY_TYPE stays the production module's live value
       for (const name of values) {
@@ -379,9 +399,6 @@ for (const [m, { functions, namespaces, values, classes }] of modules) {
     writeFileSync(file, text);
   }
 }
-writeFileSync(join(dist, "esm", "development", "signatures.json"), `${JSON.stringify(table, null, 1)}\n`);
-writeFileSync(join(dist, "esm", "development", "classes.json"), `${JSON.stringify(classTable, null, 1)}\n`);
-writeFileSync(join(dist, "esm", "development", "unchecked.json"), `${JSON.stringify(unchecked, null, 1)}\n`);
 // A domain check or read extent keyed by a name no module exports never runs: say so (the feature
 // may not have landed yet); a file that exports neither registers nothing.
 const publicNames = new Set(

@@ -16,6 +16,7 @@
  * The ray queries return the hit distance `t ≥ 0`, or `null` for no hit.
  * @module geometry
  */
+import { pointCount } from "./internal.js";
 import type { IndexedCollection, Out, ReadonlyMat4, ReadonlyVec3, ReadonlyVec4, vec3, vec4 } from "./types.js";
 
 /**
@@ -372,14 +373,6 @@ function inverseMatrix(m: ReadonlyMat4): Float64Array | null {
   o[14] = (a31 * b01 - a30 * b03 - a32 * b00) * id;
   o[15] = (a20 * b03 - a21 * b01 + a22 * b00) * id;
   return o;
-}
-
-/** Number of whole points in `points`, or `count` if smaller (floored; negative or NaN: 0). */
-function pointCount(points: ArrayLike<number>, count: number | undefined): number {
-  const n = Math.floor(points.length / 3);
-  if (count === undefined) return n;
-  const c = Math.floor(count);
-  return c >= 0 && c < n ? c : c >= n ? n : 0;
 }
 
 /**

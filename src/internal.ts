@@ -133,3 +133,19 @@ export function cofactorColumns(
   out[2 * outStride + 1] = az * bx - ax * bz;
   out[2 * outStride + 2] = ax * by - ay * bx;
 }
+
+/**
+ * Number of whole points `[x, y, z]` in `points`, or `count` if smaller (floored; negative or
+ * NaN: 0): the points geometry's bounds read (and the development build checks).
+ */
+export function pointCount(points: ArrayLike<number>, count: number | undefined): number {
+  const n = Math.floor(points.length / 3);
+  if (count === undefined) return n;
+  const c = Math.floor(count);
+  return c >= 0 && c < n ? c : c >= n ? n : 0;
+}
+
+/** Whether `offset` is a valid index with `floats` elements from it in `a` (the WGSL padded layouts). */
+export function fits(a: { readonly length: number }, offset: number, floats: number): boolean {
+  return Number.isInteger(offset) && offset >= 0 && offset + floats <= a.length;
+}

@@ -1600,7 +1600,7 @@ describe("domain checks (src/development/domain/*.ts)", () => {
     const cjs = readFileSync(join(dist, "cjs/development/domain.js"), "utf8");
     expect([...cjs.matchAll(/require\("\.\/domain\/([\w-]+)\.js"\)/g)].map((m) => m[1])).toEqual(files);
     for (const m of ["vec3", "mat4", "batch", "classes/index"]) {
-      expect(readFileSync(join(dist, "esm/development", `${m}.js`), "utf8"), m).toMatch(/, domains\)/);
+      expect(readFileSync(join(dist, "esm/development", `${m}.js`), "utf8"), m).toMatch(/, domains[,)]/);
     }
   });
 

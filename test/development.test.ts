@@ -14,6 +14,7 @@ import vm from "node:vm";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
 import { ARRAY_SIZES, CONSISTENT_CALLS } from "./harness/kinds.js";
 import type { AnyFunction } from "./harness/oracle.js";
+import { extentOf, READS } from "./harness/reads.js";
 
 const repo = fileURLToPath(new URL("..", import.meta.url));
 const dist = join(repo, "dist");
@@ -250,11 +251,14 @@ describe("development build: three bad calls for every export", () => {
       const params = entry[0];
       const args = CONSISTENT_CALLS[`${m}.${name}`]?.() ?? params.map((p) => validArgument(p[1], p[0]));
       expect(() => dev(...args), `${m}.${name} with valid arguments`).not.toThrow();
+      const reads = READS.functions[m]?.[name];
       const short = params.findIndex((p) => baseKind(p[1]) in NEEDS);
       if (short >= 0) {
         applied.short++;
         const bad = args.slice();
-        bad[short] = new Float32Array(NEEDS[baseKind(params[short]![1])]! - 1);
+        // one element short of the last the call reads (or, an out, writes): mat2.LDU writes L[2] only
+        const extent = extentOf(params[short]![1], reads?.[params[short]![0]])!;
+        bad[short] = new Float32Array(extent.at(-1)!);
         expectNamed(() => dev(...bad), prod, m, name, `${params[short]![0]} has`);
       }
       const required = params.filter((p) => p[2] !== 1).length;
@@ -265,13 +269,21 @@ describe("development build: three bad calls for every export", () => {
       }
       // a string for a number: for a number parameter, else for an element of an array the function reads
       const numeric = params.findIndex((p) => p[1] === "number" || p[1] === "number|null");
-      const element = params.findIndex((p) => p[1] in NEEDS || baseKind(p[1]) === "numbers");
+      // (an out that is only written, as mat4.getFrustumPlanesNO's, is not read)
+      const element = params.findIndex(
+        (p) => (p[1] in NEEDS || baseKind(p[1]) === "numbers") && reads?.[p[0]]?.reads !== "",
+      );
       if (numeric >= 0 || element >= 0) {
         applied.string++;
         const bad = args.slice();
         const at = numeric >= 0 ? numeric : element;
-        bad[at] = numeric >= 0 ? "one" : ["one", ...Array.from(args[at] as Float64Array).slice(1)];
-        const expected = numeric >= 0 ? `${params[at]![0]} must be a number` : `${params[at]![0]}[0] must be a number`;
+        // the first element the call reads (mat4.getTranslation reads 12 to 14)
+        const first = numeric >= 0 ? 0 : (extentOf(params[at]![1], reads?.[params[at]![0]])?.[0] ?? 0);
+        const values: unknown[] = numeric >= 0 ? [] : Array.from(args[at] as Float64Array);
+        values[first] = "one";
+        bad[at] = numeric >= 0 ? "one" : values;
+        const expected =
+          numeric >= 0 ? `${params[at]![0]} must be a number` : `${params[at]![0]}[${first}] must be a number`;
         expectNamed(() => dev(...bad), prod, m, name, expected);
       }
       if (short < 0 && required === 0 && numeric < 0 && element < 0) none.push(`${m}.${name}`);

@@ -82,6 +82,27 @@ export type ReadExtents = Readonly<Record<string, ReadExtent>>;
 /** One function's entry in {@link ReadExtents}. */
 export type ReadExtent = (args: readonly unknown[]) => ReadonlyArray<readonly number[] | undefined>;
 
+/**
+ * What a function reads and writes of one array argument where that differs from its declaration
+ * (src/development/reads.generated.json, found by scripts/gen-reads.mjs on the production build):
+ * `reads`, the elements read before the call writes them, as ranges (`"0-2,4-6,8-10"`; `""`: none,
+ * an out of kind `"numbers"` that is only written); `writes`, the elements an out writes;
+ * `varies`, what is read depends on the values or the lengths (`reads` is then the union over
+ * every call probed).
+ */
+export interface ParamReads {
+  readonly reads?: string;
+  readonly writes?: string;
+  readonly varies?: boolean;
+}
+/** A function's {@link ParamReads}, by parameter name. */
+export type FunctionReads = Readonly<Record<string, ParamReads>>;
+/** A class's {@link FunctionReads}: of its static and instance methods, by name. */
+export interface ClassReads {
+  readonly statics?: Readonly<Record<string, FunctionReads>>;
+  readonly methods?: Readonly<Record<string, FunctionReads>>;
+}
+
 /** What a src/development/domain/*.ts file exports: domain checks, read extents, or both. */
 export interface DomainModule {
   domainChecks?: DomainChecks;
@@ -499,6 +520,30 @@ function checkElements(w: Wrapper, self: unknown, name: string, a: ArrayLike<unk
   }
 }
 
+/** {@link checkElements} at the elements `at` (sorted) inside `a`. */
+function checkElementsAt(w: Wrapper, self: unknown, name: string, a: ArrayLike<unknown>, at: readonly number[]): void {
+  for (let k = 0; k < at.length; k++) {
+    const i = at[k] as number;
+    if (i >= a.length) break;
+    if (typeof a[i] !== "number") checkElements(w, self, name, a, i, i + 1);
+  }
+}
+
+/** The first NaN or ±Infinity among the elements `at` (sorted) inside `a`, named as `where(i)` says (an input: converted). */
+function firstNonFiniteAt(
+  a: ArrayLike<unknown>,
+  at: readonly number[],
+  where: (i: number) => string,
+): Found | undefined {
+  for (let k = 0; k < at.length; k++) {
+    const i = at[k] as number;
+    if (i >= a.length) break;
+    const v = a[i] as number;
+    if (nonFinite(v)) return { value: v, where: where(i) };
+  }
+  return undefined;
+}
+
 /** Checks a number argument: a numeric value passes, a converted one is warned about, others throw. */
 function checkNumber(w: Wrapper, self: unknown, name: string, x: unknown): void {
   const sort = numberish(x);
@@ -567,10 +612,12 @@ function firstNonFinite(
 
 /**
  * Checks one array argument against its kind: an array, typed array or indexed collection;
- * an input at least `need` long, holding numbers; an out of any length if it can grow (a
- * plain Array), at least `need` if it cannot (a typed array, whose writes past the end are
- * lost). Of an input of any length, the elements the call reads (`runs`, where its read extents
- * say) or all. Returns the first NaN or ±Infinity among the elements checked if `scan`.
+ * an input long enough for the elements the call reads (`need`, or fewer where the reads table
+ * says: mat3.fromMat4 reads 11 of a mat4), holding numbers there; an out of any length if it can
+ * grow (a plain Array), long enough for its writes if it cannot (a typed array, whose writes past
+ * the end are lost). The elements checked: those the call reads (`runs`, where its read extents
+ * say, else those of the reads table), or all `need` (all of an array of any length). Returns the
+ * first NaN or ±Infinity among them if `scan`.
  */
 function checkArray(
   w: Wrapper,
@@ -590,7 +637,8 @@ function checkArray(
   }
   const a = x as ArrayLike<unknown>;
   const typed = ArrayBuffer.isView(a);
-  if (a.length < need && (p.input || typed)) {
+  // too short where the call reads (or, a typed out, writes) past the end: the kind's length, in words
+  if (a.length < p.least && (p.input || typed)) {
     const problem = lengthProblem(name, a.length, kind, need, classStyle(w, self));
     fail(
       w,
@@ -608,6 +656,11 @@ function checkArray(
       return undefined;
     });
     return found;
+  }
+  if (p.at !== undefined) {
+    // the elements the reads table says the call reads (those inside an array of any length)
+    if (!typed) checkElementsAt(w, self, name, a, p.at);
+    return scan ? firstNonFiniteAt(a, p.at, where) : undefined;
   }
   const n = need > 0 ? need : a.length;
   // A typed array holds numbers by construction; anything else is checked element by element.
@@ -688,10 +741,28 @@ function partialVector(
   );
 }
 
-/** The first NaN or ±Infinity in an array result: the elements the call wrote (`runs`), or its first `n` (all for n = 0). */
-function scanResult(a: ArrayLike<unknown>, n: number, name: string, runs?: readonly number[]): Found | undefined {
+/**
+ * The first NaN or ±Infinity in an array result: the elements the call wrote (`runs` of its read
+ * extents, or `written` of the reads table), or its first `n` (all for n = 0).
+ */
+function scanResult(
+  a: ArrayLike<unknown>,
+  n: number,
+  name: string,
+  runs?: readonly number[],
+  written?: readonly number[],
+): Found | undefined {
   const where = (i: number) => `${name}[${i}]`;
   if (runs !== undefined) return eachRange(runs, a.length, (from, to) => firstNonFinite(a, from, to, where));
+  if (written !== undefined) {
+    for (let k = 0; k < written.length; k++) {
+      const i = written[k] as number;
+      if (i >= a.length) break;
+      const v = a[i];
+      if (typeof v === "number" && nonFinite(v)) return { value: v, where: where(i) };
+    }
+    return undefined;
+  }
   return firstNonFinite(a, 0, n > 0 && n < a.length ? n : a.length, where);
 }
 
@@ -708,6 +779,12 @@ interface ParsedParam {
   out: boolean;
   /** read by the function, scanned for NaN before the call */
   input: boolean;
+  /** array: the elements read, where the reads table narrows them (else the kind's `need`, or all of any length) */
+  at: readonly number[] | undefined;
+  /** array: the elements an out writes, where the reads table narrows them */
+  written: readonly number[] | undefined;
+  /** array: the length below which a read (an input) or a write (an out) falls past the end: `need`, or 1 + the last */
+  least: number;
   /** number: null allowed (perspective's far) */
   nullable: boolean;
   /** number: null, undefined, false and 0 allowed (forEach's stride, offset, count) */
@@ -717,7 +794,16 @@ interface ParsedParam {
   fields: readonly string[];
 }
 
-function parse([name, kind, optional]: Param): ParsedParam {
+/** The indices of ranges `"0-2,4"` ({@link ParamReads}). */
+function indices(ranges: string): number[] {
+  if (ranges === "") return [];
+  return ranges.split(",").flatMap((part) => {
+    const [from, to = from] = part.split("-").map(Number) as [number, number?];
+    return Array.from({ length: to - from + 1 }, (_, k) => from + k);
+  });
+}
+
+function parse([name, kind, optional]: Param, reads?: ParamReads): ParsedParam {
   const p: ParsedParam = {
     name,
     optional: optional === 1,
@@ -726,6 +812,9 @@ function parse([name, kind, optional]: Param): ParsedParam {
     need: 0,
     out: false,
     input: true,
+    at: undefined,
+    written: undefined,
+    least: 0,
     nullable: false,
     falsy: false,
     choices: undefined,
@@ -738,6 +827,12 @@ function parse([name, kind, optional]: Param): ParsedParam {
     p.need = LENGTHS[base] ?? 0;
     p.out = kind.startsWith("out:") || kind === "numbers";
     p.input = !kind.startsWith("out:");
+    if (reads?.reads !== undefined && p.input) p.at = indices(reads.reads);
+    if (reads?.writes !== undefined && p.out) p.written = indices(reads.writes);
+    // an out of any length that is only written (mat4.getFrustumPlanesNO's): not read, so not checked
+    if (p.out && p.at?.length === 0) [p.input, p.at] = [false, undefined];
+    const last = p.input ? p.at : p.written;
+    p.least = last === undefined ? p.need : last.length > 0 ? (last[last.length - 1] as number) + 1 : 0;
   } else if (kind.startsWith("strided:")) {
     p.type = "strided";
     p.need = Number(kind.slice(8));
@@ -922,9 +1017,12 @@ function adopt(result: unknown): void {
   }
 }
 
-/** Wraps one production function (or method, as `this` passes through) in the checks of its entry. */
-function wrap(production: AnyFunction, entry: Entry, owners: Owner[]): Wrapper {
-  const params = entry[0].map(parse);
+/**
+ * Wraps one production function (or method, as `this` passes through) in the checks of its entry,
+ * narrowed to the elements it reads and writes where its reads (see {@link ParamReads}) say.
+ */
+function wrap(production: AnyFunction, entry: Entry, owners: Owner[], reads?: FunctionReads): Wrapper {
+  const params = entry[0].map((param) => parse(param, reads?.[param[0]]));
   // the arguments a call needs: up to the last required parameter (forEach's fn is its fifth)
   let required = 0;
   params.forEach((p, i) => {
@@ -955,7 +1053,8 @@ function wrap(production: AnyFunction, entry: Entry, owners: Owner[]): Wrapper {
     }
     for (let i = 0; i < params.length && bad === undefined; i++) {
       const p = params[i] as ParsedParam;
-      if (p.out && isArrayLike(args[i])) bad = scanResult(args[i] as ArrayLike<unknown>, p.need, p.name, extents?.[i]);
+      if (p.out && isArrayLike(args[i]))
+        bad = scanResult(args[i] as ArrayLike<unknown>, p.need, p.name, extents?.[i], p.written);
     }
     // a class's instance method writes `this` (a typed array; a namespace object is none)
     if (bad === undefined && ArrayBuffer.isView(this))
@@ -990,10 +1089,10 @@ function ownName(owner: Record<string, unknown>, fn: AnyFunction, name: string):
 }
 
 /** The checked function of `fn`, registered under one more owner (one wrapper per production function). */
-function checkedOnce(fn: AnyFunction, entry: Entry, owner: Owner): AnyFunction {
+function checkedOnce(fn: AnyFunction, entry: Entry, owner: Owner, reads?: FunctionReads): AnyFunction {
   let known = checkedOf.get(fn);
   if (known === undefined) {
-    const w = wrap(fn, entry, [owner]);
+    const w = wrap(fn, entry, [owner], reads);
     known = { checked: w.checked, owners: w.owners };
     checkedOf.set(fn, known);
   } else {
@@ -1016,6 +1115,7 @@ function checkedOnce(fn: AnyFunction, entry: Entry, owner: Owner): AnyFunction {
  * @param table each function's parameters, from the declarations
  * @param self the development module's own namespace object (`this` in `vec4.fromValues(…)`)
  * @param domains the exports of src/development/domain/*.ts: domain checks and read extents (registered once each)
+ * @param reads what functions read and write of their arrays, where that differs from their entry (by name)
  * @returns the checked functions, by name
  */
 export function checkedFunctions(
@@ -1024,6 +1124,7 @@ export function checkedFunctions(
   table: Record<string, Entry>,
   self?: object,
   domains: readonly DomainModule[] = [],
+  reads: Readonly<Record<string, FunctionReads>> = {},
 ): Record<string, AnyFunction> {
   registerDomains(domains);
   const out: Record<string, AnyFunction> = {};
@@ -1035,7 +1136,7 @@ export function checkedFunctions(
     const keys = Object.keys(table)
       .filter((n) => production[n] === fn)
       .map((n) => `${namespace}.${n}`);
-    out[name] = checkedOnce(fn as AnyFunction, entry, { self, title, keys, classes: false });
+    out[name] = checkedOnce(fn as AnyFunction, entry, { self, title, keys, classes: false }, reads[name]);
   }
   return out;
 }
@@ -1106,7 +1207,7 @@ function checkConstruct(w: Wrapper, kind: string, need: number, values: readonly
 }
 
 /** One development class over a production class: the same class, checked (see {@link checkedClasses}). */
-function checkedClass(exportName: string, production: AnyFunction, entry: ClassEntry): AnyFunction {
+function checkedClass(exportName: string, production: AnyFunction, entry: ClassEntry, reads?: ClassReads): AnyFunction {
   const known = classOf.get(production);
   if (known !== undefined) return known;
   const name = entry.name || exportName;
@@ -1129,12 +1230,12 @@ function checkedClass(exportName: string, production: AnyFunction, entry: ClassE
     const fn = statics[key];
     if (typeof fn !== "function") continue;
     const title = `${name}.${ownName(statics, fn as AnyFunction, key)}(${e[0].map((p) => p[0]).join(", ")})`;
-    const checked = checkedOnce(fn as AnyFunction, e, {
-      self: Development,
-      title,
-      keys: [`${name}.${key}`],
-      classes: true,
-    });
+    const checked = checkedOnce(
+      fn as AnyFunction,
+      e,
+      { self: Development, title, keys: [`${name}.${key}`], classes: true },
+      reads?.statics?.[key],
+    );
     Object.defineProperty(Development, key, { value: checked, writable: true, configurable: true });
   }
   const proto = production.prototype as Record<string, unknown>;
@@ -1142,9 +1243,12 @@ function checkedClass(exportName: string, production: AnyFunction, entry: ClassE
     const fn = proto[key];
     if (typeof fn !== "function") continue;
     const title = `${name}#${key}(${e[0].map((p) => p[0]).join(", ")})`;
-    const { checked } = wrap(fn as AnyFunction, e, [
-      { self: undefined, title, keys: [`${name}#${key}`], classes: true },
-    ]);
+    const { checked } = wrap(
+      fn as AnyFunction,
+      e,
+      [{ self: undefined, title, keys: [`${name}#${key}`], classes: true }],
+      reads?.methods?.[key],
+    );
     Object.defineProperty(Development.prototype, key, { value: checked, writable: true, configurable: true });
   }
   for (const [key, e] of Object.entries(entry.setters)) {
@@ -1178,19 +1282,21 @@ function checkedClass(exportName: string, production: AnyFunction, entry: ClassE
  * @param production the production module
  * @param table each class export's entry, by export name
  * @param domains the exports of src/development/domain/*.ts: domain checks and read extents (registered once each)
+ * @param reads what the classes' methods read and write of their arrays, where that differs from their entries
  * @returns the development classes, by export name
  */
 export function checkedClasses(
   production: Record<string, unknown>,
   table: Record<string, ClassEntry>,
   domains: readonly DomainModule[] = [],
+  reads: Readonly<Record<string, ClassReads>> = {},
 ): Record<string, AnyFunction> {
   registerDomains(domains);
   const out: Record<string, AnyFunction> = {};
   for (const [name, entry] of Object.entries(table)) {
     const cls = production[name];
     if (typeof cls !== "function") throw new Error(`glmx development build: class ${name} is not a function`);
-    out[name] = checkedClass(name, cls as AnyFunction, entry);
+    out[name] = checkedClass(name, cls as AnyFunction, entry, reads[name]);
   }
   return out;
 }

@@ -8,16 +8,12 @@
  * than `offset + 12` elements gives null and is left as it was.
  * @module
  */
+import { fits } from "../internal.js";
 import { normalFromMat4 } from "../normal-matrix.js";
 import type { mat3, Out, ReadonlyMat3, ReadonlyMat4 } from "../types.js";
 
 /** Floats in a WGSL `mat3x3<f32>`: three columns of vec3, each padded to 4. */
 export const WGSL_MAT3_FLOATS = 12;
-
-/** Whether `offset` is a valid index with `floats` elements from it in `a`. */
-function fits(a: { readonly length: number }, offset: number, floats: number): boolean {
-  return Number.isInteger(offset) && offset >= 0 && offset + floats <= a.length;
-}
 
 /** mat3.normalFromMat4's result, before it is padded (float64: `out` rounds once). */
 const normalScratch = /*@__PURE__*/ new Float64Array(9);

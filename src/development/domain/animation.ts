@@ -101,3 +101,16 @@ export const domainChecks: Readonly<Record<string, (args: readonly unknown[], wa
     return channel(args[1], args[2], width, args[5]);
   },
 };
+
+/**
+ * What sampleScalars writes of its out: `min(width, out.length)` values from 0 (none for a width
+ * below 1), so that a NaN past them is no result of the call.
+ */
+export const readExtents: Readonly<Record<string, (args: readonly unknown[]) => ReadonlyArray<number[] | undefined>>> =
+  {
+    "animation.sampleScalars": (args) => {
+      const width = Math.floor(args[3] as number);
+      const n = width >= 1 ? Math.min(width, (args[0] as ArrayLike<unknown>).length) : 0;
+      return [n > 0 ? [0, n, n, 1] : []];
+    },
+  };

@@ -6,7 +6,8 @@
  * for no screen ray is a documented answer, not an error.
  * @module
  */
-import { readExtents } from "./batch-reads.js";
+import { pointCount } from "../../internal.js";
+import { readExtents as batchReads } from "./batch-reads.js";
 
 type Check = (args: readonly unknown[]) => string | undefined;
 
@@ -65,7 +66,7 @@ const sphereRadius: Check = (args) => {
 function cullPlanes(key: string, at: number): Check {
   return (args) => {
     const p = args[at];
-    if (isArrayLike(p) && p.length < 24 && (readExtents[key]?.(args)[at]?.length ?? 0) > 0)
+    if (isArrayLike(p) && p.length < 24 && (batchReads[key]?.(args)[at]?.length ?? 0) > 0)
       return `planes has ${p.length} elements: six planes need 24 (mat4.getFrustumPlanesNO/ZO)`;
     return undefined;
   };
@@ -87,3 +88,19 @@ export const domainChecks: Readonly<Record<string, Check>> = {
   "batch.cullSpheresWorld": cullPlanes("batch.cullSpheresWorld", 3),
   "batch.cullBoxesWorld": cullPlanes("batch.cullBoxesWorld", 3),
 };
+
+/**
+ * The packed points that the bounds read: production's own count of them (the whole points, or
+ * `count` if fewer), so that an array may hold anything past them, as production ignores it.
+ */
+const points = (args: readonly unknown[]) => {
+  const n = pointCount(args[1] as ArrayLike<number>, args[2] as number | undefined);
+  return [undefined, n > 0 ? [0, 3, 3, n] : []];
+};
+
+/** The elements that calls read, where a count decides (see src/development/check.ts, ReadExtents). */
+export const readExtents: Readonly<Record<string, (args: readonly unknown[]) => ReadonlyArray<number[] | undefined>>> =
+  {
+    "geometry.aabbFromPoints": points,
+    "geometry.boundingSphereFromPoints": points,
+  };
