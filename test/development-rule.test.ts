@@ -27,6 +27,7 @@ import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
 import { BATCH_WITHOUT_ARRAYS, type BatchPacking, batchCalls } from "./harness/batch-calls.js";
 import { ARRAY_SIZES, argumentsFor, CONSISTENT_CALLS, type Kind, MODES } from "./harness/kinds.js";
 import { type AnyFunction, aliasPairs, CONTAINERS, materialize } from "./harness/oracle.js";
+import { indices, type ParamReads, READS } from "./harness/reads.js";
 import { seeded } from "./harness/seeded.js";
 
 const repo = fileURLToPath(new URL("..", import.meta.url));
@@ -1650,5 +1651,422 @@ describe("domain checks (src/development/domain/*.ts)", () => {
     options.glmxDevelopment = { suspicious: "silent" };
     vec4!.scale!([], [1, 2, 3, 4], SENTINEL);
     expect(warn).toHaveBeenCalledTimes(1);
+  });
+});
+
+// --- every function and array parameter: checked where production reads it, not elsewhere ---
+// (src/development/reads.generated.json, scripts/gen-reads.mjs; docs/debugging.md, "What every call checks")
+
+/** Functions that change global state (the array type, the backend, relaxed SIMD, the class prototypes): not called here. */
+const GLOBAL_STATE = /^(setMatrixArrayType|setBackend|setRelaxedSimd|EnableSwizzles)$/;
+
+/** One function or class method: its parameters, its entry of the reads table, and a call through either build. */
+interface ReadTarget {
+  /** "mat3.fromMat4", "f64/mat4.getTranslation", "classes/index Mat4.getTranslation", "… Mat4#multiply" */
+  label: string;
+  /** the public name domain read extents are keyed by ("mat3.fromMat4", "batch.transformPoints") */
+  key: string;
+  module: string;
+  name: string;
+  params: Param[];
+  reads: Record<string, ParamReads> | undefined;
+  /** `this` of a class method: the values of the instance it is called on (a fresh one per call) */
+  self?: number[];
+  /** a class's elements (a static's rest parameter takes as many numbers) */
+  size?: number;
+  call(build: "production" | "development", args: unknown[]): unknown;
+}
+
+/** Every function of the signature table and every class static and method, each production function once. */
+function readTargets(): ReadTarget[] {
+  const targets: ReadTarget[] = [];
+  const seen = new Set<unknown>();
+  const publicName = (m: string) => m.split("/").pop()!;
+  for (const [m, fns] of Object.entries(table)) {
+    for (const [name, entry] of Object.entries(fns)) {
+      const fn = production[m]![name];
+      if (GLOBAL_STATE.test(name) || seen.has(fn)) continue;
+      seen.add(fn);
+      targets.push({
+        label: `${m}.${name}`,
+        key: `${publicName(m)}.${name}`,
+        module: m,
+        name,
+        params: entry[0],
+        reads: READS.functions[m]?.[name],
+        call: (build, args) => {
+          const ns = (build === "production" ? production : development)[m]!;
+          return (ns[name] as AnyFunction).apply(ns, args);
+        },
+      });
+    }
+  }
+  const classTable: Record<string, Record<string, ClassEntryJson>> = JSON.parse(
+    readFileSync(join(dist, "esm/development/classes.json"), "utf8"),
+  );
+  for (const [m, classes] of Object.entries(classTable)) {
+    for (const [cls, entry] of Object.entries(classes)) {
+      const P = production[m]![cls] as Record<string, AnyFunction> & { prototype: Record<string, AnyFunction> };
+      const D = development[m]![cls] as typeof P;
+      const size = NEEDS[entry.kind]!;
+      for (const [name, e] of Object.entries(entry.statics)) {
+        if (GLOBAL_STATE.test(name) || seen.has(P[name])) continue;
+        seen.add(P[name]);
+        targets.push({
+          label: `${m} ${cls}.${name}`,
+          key: `${cls}.${name}`,
+          module: m,
+          name,
+          params: e[0],
+          reads: READS.classes[m]?.[cls]?.statics?.[name],
+          size,
+          call: (build, args) => {
+            const C = build === "production" ? P : D;
+            return C[name]!.apply(C, args);
+          },
+        });
+      }
+      for (const [name, e] of Object.entries(entry.methods)) {
+        if (seen.has(P.prototype[name])) continue;
+        seen.add(P.prototype[name]);
+        const target: ReadTarget = {
+          label: `${m} ${cls}#${name}`,
+          key: `${cls}#${name}`,
+          module: m,
+          name,
+          params: e[0],
+          reads: READS.classes[m]?.[cls]?.methods?.[name],
+          self: baseValues(entry.kind, seeded(size)),
+          call: (build, args) => {
+            const C = (build === "production" ? P : D) as unknown as new () => number[];
+            const self = new C();
+            target.self!.forEach((v, i) => {
+              self[i] = v;
+            });
+            return (self as unknown as Record<string, AnyFunction>)[name]!.apply(self, args);
+          },
+        };
+        targets.push(target);
+      }
+    }
+  }
+  return targets;
+}
+type ClassEntryJson = { kind: string; statics: Record<string, Entry>; methods: Record<string, Entry> };
+
+/** Values of a fixed kind: a matrix near the identity (invertible, well conditioned), others in [0.2, 0.8]. */
+function baseValues(kind: string, rand: () => number): number[] {
+  const base = baseKind(kind);
+  const n = NEEDS[base]!;
+  const side = { mat2: 2, mat2d: 2, mat3: 3, mat4: 4 }[base];
+  return Array.from({ length: n }, (_, i) =>
+    side !== undefined ? (i % (side + 1) === 0 && i < side * side ? 1 : 0) + 0.2 * (rand() - 0.5) : 0.2 + 0.6 * rand(),
+  );
+}
+
+/** A plain-Array copy of an argument (typed arrays too), so that a test can put holes and strings in it. */
+const plain = (a: unknown) => (ArrayBuffer.isView(a) || Array.isArray(a) ? Array.from(a as ArrayLike<unknown>) : a);
+/** A fresh copy of a call's arguments: arrays and typed arrays copied, other values as they are. */
+const freshArgs = (args: readonly unknown[]) =>
+  args.map((a) => (Array.isArray(a) ? a.slice() : ArrayBuffer.isView(a) ? (a as Float32Array).slice() : a));
+
+/** The array parameters the element test covers: every one but batch's buffers and integer arrays (their own tests above). */
+function elementParams(target: ReadTarget): number[] {
+  return target.params.flatMap(([, kind], i) => {
+    const base = baseKind(kind);
+    const array = base in NEEDS || base === "numbers" || base === "f32" || base.startsWith("strided:");
+    const batchBuffer = target.module === "batch" && (kind === "f32" || kind === "in:numbers");
+    return array && !batchBuffer ? [i] : [];
+  });
+}
+
+/**
+ * Valid arguments of a target, every array parameter the test covers a plain Array: a fixed kind
+ * 2 elements longer than needed, any length 26 (6 planes and 2; a box's min below its max);
+ * counts 2, offsets 1; the harness's calls for batch and animation.
+ */
+function baseArguments(target: ReadTarget, rand: () => number): unknown[] {
+  const covered = new Set(elementParams(target));
+  const given =
+    target.module === "batch"
+      ? batchCalls(production.batch as unknown as BatchModule, rand, 5)[target.name]?.().args
+      : CONSISTENT_CALLS[target.label]?.();
+  if (given !== undefined) {
+    return given.map((a, i) => {
+      if (!covered.has(i)) return a;
+      const p = plain(a) as number[];
+      return baseKind(target.params[i]![1]) in NEEDS ? [...p, 0.25, -0.5] : p;
+    });
+  }
+  return target.params.flatMap(([name, kind]) => {
+    // a class's set and fromValues: one number per element
+    if (kind === "rest:number") return Array.from({ length: target.size ?? 0 }, () => 0.2 + 0.6 * rand());
+    return [argumentOf(name, kind)];
+  });
+  function argumentOf(name: string, kind: string): unknown {
+    const base = baseKind(kind);
+    if (base in NEEDS) return [...baseValues(kind, rand), 0.25, -0.5];
+    // a box's min below its max (an inverted box transforms to ±Infinity, reported in the development build)
+    if (name === "aabb") return Array.from({ length: 26 }, (_, k) => (k < 3 ? 0.2 : k < 6 ? 0.6 : 0.2) + 0.2 * rand());
+    if (base === "numbers" || base === "f32" || base.startsWith("strided:"))
+      return Array.from({ length: 26 }, () => 0.2 + 0.6 * rand());
+    if (kind === "number|falsy") return { stride: 4, offset: 1, count: 3 }[name] ?? 0;
+    if (kind === "number" || kind === "number|null")
+      return name === "count" ? 2 : name === "offset" ? 1 : 0.2 + 0.6 * rand();
+    if (kind.startsWith("string:")) return kind.slice(7).split("|")[0];
+    if (kind === "function")
+      return (out: number[], a: number[]) => {
+        for (let i = 0; i < a.length; i++) out[i] = 2 * a[i]! + 1;
+      };
+    if (kind.startsWith("object:"))
+      return Object.fromEntries(
+        kind
+          .slice(7)
+          .split(",")
+          .map((f, k) => [f, 20 + 5 * k]),
+      );
+    if (kind === "any") return [];
+    if (kind === "boolean") return true;
+    return undefined;
+  }
+}
+
+/** A Proxy over `a` recording the indices read before the call writes them (as scripts/gen-reads.mjs does). */
+function readRecorder(a: unknown[]): { proxy: unknown[]; reads: Set<number> } {
+  const reads = new Set<number>();
+  const written = new Set<number>();
+  const index = (key: string | symbol) => (typeof key === "string" && /^\d+$/.test(key) ? Number(key) : undefined);
+  const proxy = new Proxy(a, {
+    get(t, key, r) {
+      const i = index(key);
+      if (i !== undefined && !written.has(i)) reads.add(i);
+      return Reflect.get(t, key, r);
+    },
+    set(t, key, v, r) {
+      const i = index(key);
+      if (i !== undefined) written.add(i);
+      return Reflect.set(t, key, v, r);
+    },
+  });
+  return { proxy, reads };
+}
+
+/** The elements in `runs` ([start, stride, width, items, …], see src/development/check.ts) below `length`. */
+function runElements(runs: readonly number[], length: number): Set<number> {
+  const out = new Set<number>();
+  for (let r = 0; r < runs.length; r += 4) {
+    const [start, stride, width, items] = runs.slice(r, r + 4) as [number, number, number, number];
+    for (let i = 0; i < items; i++)
+      for (let k = 0; k < width; k++) if (start + i * stride + k < length) out.add(start + i * stride + k);
+  }
+  return out;
+}
+
+/**
+ * Whether production's result of a call is NaN or ±Infinity somewhere the development build looks:
+ * the returned number or new array, or an out other than argument `probed` (its written elements).
+ */
+function nonFiniteResult(target: ReadTarget, probed: number, args: unknown[]): boolean {
+  const before = freshArgs(args);
+  const r = target.call("production", args);
+  const bad = (x: unknown) => typeof x === "number" && !Number.isFinite(x);
+  if (bad(r)) return true;
+  if (typeof r === "object" && r !== null && !args.includes(r) && Array.from(r as ArrayLike<unknown>).some(bad))
+    return true;
+  return target.params.some(([, kind], j) => {
+    if (j === probed || !(kind.startsWith("out:") || kind === "numbers")) return false;
+    const a = args[j] as ArrayLike<unknown>;
+    // the elements the call changed
+    return Array.from(a).some((x, k) => bad(x) && !Object.is(x, (before[j] as ArrayLike<unknown>)[k]));
+  });
+}
+
+describe("every function and array parameter: an element production does not read passes silently, one it reads is checked as before", () => {
+  /** The read extents of src/development/domain/*.ts, by public name (what a call reads where a count or an offset decides). */
+  const extents: Record<string, (args: readonly unknown[]) => ReadonlyArray<readonly number[] | undefined>> = {};
+  beforeAll(async () => {
+    for (const f of readdirSync(join(dist, "esm/development/domain")).filter((f) => f.endsWith(".js"))) {
+      Object.assign(extents, (await import(join(dist, "esm/development/domain", f))).readExtents ?? {});
+    }
+  });
+
+  /**
+   * The elements the development build checks of argument i: a domain read extent's, else the
+   * reads table's, else the declaration's (a fixed kind's length; all of an array of any length,
+   * or of forEach's vectors those its stride, offset and count select); none of an out.
+   */
+  function checkedElements(target: ReadTarget, i: number, args: unknown[]): { set: Set<number>; by: string } {
+    const [pname, kind] = target.params[i]!;
+    const a = args[i] as unknown[];
+    const spec = target.reads?.[pname];
+    const out = kind.startsWith("out:") || ((kind === "numbers" || kind === "f32") && spec?.reads === "");
+    if (out) return { set: new Set(), by: "an out" };
+    const runs = extents[target.key]?.(args)[i];
+    if (runs !== undefined) return { set: runElements(runs, a.length), by: "a read extent" };
+    if (kind.startsWith("strided:")) {
+      const size = Number(kind.slice(8));
+      const [stride, offset, count] = [args[i + 1], args[i + 2], args[i + 3]] as number[];
+      const set = new Set<number>();
+      for (let v = 0; v < count; v++)
+        for (let k = 0; k < size; k++) if (offset + v * stride + k < a.length) set.add(offset + v * stride + k);
+      return { set, by: "forEach's vectors" };
+    }
+    if (spec?.reads !== undefined)
+      return { set: new Set(indices(spec.reads).filter((k) => k < a.length)), by: "the reads table" };
+    const n = NEEDS[baseKind(kind)] ?? a.length;
+    return { set: new Set(Array.from({ length: n }, (_, k) => k)), by: "the declaration" };
+  }
+
+  it("every element of every array parameter of every function, class static and method, in both builds (batch on js and wasm)", () => {
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => undefined);
+    const prodBatch = production.batch as unknown as BatchModule;
+    const wasm = prodBatch.hasWasmSimd();
+    const targets = readTargets();
+    const count = { targets: 0, params: 0, calls: 0, unread: 0, read: 0, nanReported: 0 };
+    /** Elements checked but not read by the call tested: where the reads depend on the values, by parameter. */
+    const elsewhere: Record<string, number> = {};
+    /** Parameters checked whole though the call reads part: their reads follow the values and nothing narrows them. */
+    const whole = new Set<string>();
+    const throwing = { nonFinite: "throw", suspicious: "throw" } as const;
+    /** A call's outcome in a build: the log (its result and every argument after it) and the exception. */
+    const outcome = (target: ReadTarget, build: "production" | "development", args: unknown[]) => {
+      if (build === "development") options.glmxDevelopment = throwing;
+      try {
+        return run((...a: unknown[]) => target.call(build, a), undefined, args);
+      } finally {
+        delete options.glmxDevelopment;
+      }
+    };
+    /**
+     * Outcomes as compared: a class instance by its declared name (the bundler names production's
+     * `_Vec3`, the development subclass is `Vec3`); random's values come from Math.random, so but
+     * for the numbers.
+     */
+    const masked = (o: Outcome, target: ReadTarget): Outcome => {
+      const log = o.log.map((l) => l.replace(/(#\d+ )_(?=[A-Z])/g, "$1"));
+      return {
+        ...o,
+        log: /^random/.test(target.name)
+          ? log.map((l) => l.replace(/(?<![#\w.])-?\d+(\.\d+)?(e[+-]?\d+)?|NaN/g, "n"))
+          : log,
+      };
+    };
+    const same = (label: string, p: Outcome, d: Outcome, target: ReadTarget) => {
+      expect(d.threw === undefined ? undefined : String(d.threw), label).toBe(
+        p.threw === undefined ? undefined : String(p.threw),
+      );
+      expect(masked(d, target).log, label).toEqual(masked(p, target).log);
+    };
+    try {
+      prodBatch.setBackend("js");
+      for (const target of targets) {
+        const params = elementParams(target);
+        if (params.length === 0) continue;
+        // valid arguments that both builds compute silently (a few seeds: random values may make an ortho of zero width)
+        let base: unknown[] | undefined;
+        for (let seed = 1; seed <= 8 && base === undefined; seed++) {
+          const args = baseArguments(target, seeded(seed));
+          const p = outcome(target, "production", freshArgs(args));
+          const d = outcome(target, "development", freshArgs(args));
+          if (p.threw === undefined && d.threw === undefined) base = args;
+        }
+        expect(base, `${target.label}: valid arguments computed silently`).toBeDefined();
+        count.targets++;
+        for (const i of params) {
+          const [pname, kind] = target.params[i]!;
+          const at = `${target.label}(${pname})`;
+          count.params++;
+          // what production reads of it (the js backend, for batch)
+          const recorded = freshArgs(base!);
+          const { proxy, reads } = readRecorder(recorded[i] as unknown[]);
+          recorded[i] = proxy;
+          target.call("production", recorded);
+          const need = NEEDS[baseKind(kind)];
+          const read = new Set([...reads].filter((k) => need === undefined || k < need)); // past a fixed kind: longer than needed, never checked
+          const { set: checked, by } = checkedElements(target, i, base!);
+          // every element production reads is checked
+          for (const k of read) expect(checked.has(k), `${at}: reads [${k}], checked by ${by}`).toBe(true);
+          const spec = target.reads?.[pname];
+          const extra = [...checked].filter((k) => !read.has(k));
+          if (extra.length > 0) {
+            // checked but not read by this call: only where the reads depend on the values, as the table says
+            expect(spec?.varies, `${at}: checks [${extra}] (${by}) that this call does not read`).toBe(true);
+            elsewhere[at] = extra.length;
+            if (by === "the declaration" && need === undefined) whole.add(at);
+          }
+          const length = (base![i] as unknown[]).length;
+          for (let k = 0; k < length; k++) {
+            for (const v of [undefined, "x", Number.NaN]) {
+              const label = `${at}[${k}] = ${String(v)}`;
+              const probed = () => {
+                const args = freshArgs(base!);
+                const a = args[i] as unknown[];
+                if (v === undefined) delete a[k];
+                else a[k] = v;
+                return args;
+              };
+              const p = outcome(target, "production", probed());
+              const d = outcome(target, "development", probed());
+              count.calls += 2;
+              if (!checked.has(k)) {
+                // not read: production's outcome, silently (on the wasm backend too)
+                same(label, p, d, target);
+                count.unread++;
+                if (target.module === "batch" && wasm) {
+                  prodBatch.setBackend("wasm");
+                  try {
+                    same(
+                      `${label} wasm`,
+                      outcome(target, "production", probed()),
+                      outcome(target, "development", probed()),
+                      target,
+                    );
+                  } finally {
+                    prodBatch.setBackend("js");
+                  }
+                }
+                continue;
+              }
+              count.read++;
+              if (Number.isNaN(v)) {
+                // a NaN read: named where the result is not finite (or by a domain check), else production's outcome
+                if (d.threw === undefined) {
+                  same(label, p, d, target);
+                  expect(nonFiniteResult(target, i, probed()), `${label}: production's result is not finite`).toBe(
+                    false,
+                  );
+                } else {
+                  expect(String(d.threw), label).toMatch(new RegExp(`(\`${pname}\`|\\b${pname})\\[${k}\\]`));
+                  count.nanReported++;
+                }
+                continue;
+              }
+              const what = v === undefined ? "undefined" : 'the string "x"';
+              expect(devThrow(d.threw) ? d.threw.message : String(d.threw), label).toMatch(
+                new RegExp(`: ${pname}\\[${k}\\] must be a number, got ${what}, at `),
+              );
+            }
+          }
+        }
+      }
+    } finally {
+      prodBatch.setBackend("auto");
+    }
+    console.log(
+      `array elements through both builds: ${count.targets} functions and methods, ${count.params} array parameters, ${count.calls} calls: ${count.unread} element values not read (production's outcome, silently), ${count.read} read (a hole and a string throw, ${count.nanReported} NaNs named)`,
+    );
+    console.log(
+      `  checked though this call does not read them (the reads depend on the values): ${Object.entries(elsewhere)
+        .map(([p, n]) => `${p} ${n}`)
+        .join(", ")}`,
+    );
+    // checked whole: animation's keyframe values, which its domain check reads whole (no NaN
+    // keyframe: production's interval search assumes them; the 3 times are all read here); every
+    // other array whose reads follow a count or an offset has a read extent
+    expect([...whole].sort()).toEqual(
+      ["sampleQuat", "sampleScalars", "sampleVec3"].map((f) => `animation.${f}(values)`),
+    );
+    expect(count.nanReported).toBeGreaterThan(1000);
+    expect(warn).not.toHaveBeenCalled();
   });
 });

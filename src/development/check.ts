@@ -668,12 +668,21 @@ function checkArray(
   return scan ? firstNonFinite(a, 0, n, where, true) : undefined;
 }
 
+/** forEach's layout as gl-matrix computes it: a falsy stride is the vector size, a falsy count all of the array. */
+function stridedLayout(size: number, length: number, args: readonly unknown[], at: number) {
+  const stride = Number(args[at + 1]) || size;
+  const offset = Number(args[at + 2]) || 0;
+  const count = Number(args[at + 3]) || 0;
+  const end = count ? Math.min(count * stride + offset, length) : length;
+  return { stride, offset, count, end };
+}
+
 /**
- * forEach's array: the vectors that stride, offset and count select (as gl-matrix computes
- * them: a falsy stride is the vector size, a falsy count all of the array) must hold numbers
- * where they lie inside it; the rest of the array is not read. A last vector that runs past
- * the end (a buffer padded to 16 bytes: 32 floats as vec3s) is computed as gl-matrix computes
- * it, so it is warned about (once per call site), not rejected: see {@link partialVector}.
+ * forEach's array: the vectors that stride, offset and count select must hold numbers where
+ * they lie inside it; the rest of the array is not read. A last vector that runs past the end
+ * (a buffer padded to 16 bytes: 32 floats as vec3s) is computed as gl-matrix computes it, so it
+ * is warned about (once per call site), not rejected: see {@link partialVector}. Returns the
+ * first NaN or ±Infinity among the elements read if `scan`.
  */
 function checkStrided(
   w: Wrapper,
@@ -682,18 +691,19 @@ function checkStrided(
   x: unknown,
   args: readonly unknown[],
   at: number,
-): void {
+  scan: boolean,
+): Found | undefined {
   if (!isArrayLike(x)) fail(w, self, `${p.name} must be an array, got ${describeValue(x)}`);
   const size = p.need;
-  const stride = Number(args[at + 1]) || size;
-  const offset = Number(args[at + 2]) || 0;
-  const count = Number(args[at + 3]) || 0;
-  const end = count ? Math.min(count * stride + offset, x.length) : x.length;
+  const { stride, offset, count, end } = stridedLayout(size, x.length, args, at);
   const typed = ArrayBuffer.isView(x);
+  const where = (i: number) => `argument \`${p.name}\`[${i}]`;
+  let found: Found | undefined;
   // stride ≥ 1 here (a negative or fractional one loops as production does, up to the end)
   for (let i = offset; i < end && stride > 0; i += stride) {
     const inside = Math.min(i + size, x.length);
     if (!typed) checkElements(w, self, p.name, x, i, inside);
+    if (scan && found === undefined) found = firstNonFinite(x, i, inside, where, true);
     if (inside < i + size) {
       partialVector(
         w,
@@ -707,6 +717,19 @@ function checkStrided(
       );
     }
   }
+  return found;
+}
+
+/**
+ * The whole vectors forEach writes, as runs (see {@link ReadExtents}): what its result scan
+ * covers (a vector past the end gets NaN from gl-matrix, warned by {@link partialVector}).
+ */
+function wholeVectors(size: number, a: ArrayLike<unknown>, args: readonly unknown[], at: number): number[] {
+  const { stride, offset, end } = stridedLayout(size, a.length, args, at);
+  const visited = stride > 0 && end > offset ? Math.max(1, Math.ceil((end - offset) / stride)) : 0;
+  const room = a.length - size - offset;
+  const whole = room < 0 ? 0 : Math.floor(room / stride) + 1;
+  return [offset, stride, size, Math.min(visited, whole)];
 }
 
 /**
@@ -924,7 +947,7 @@ function checkArguments(
     if (p.type === "array") {
       found = checkArray(w, self, p, x, inputNaN === undefined, extents?.[i]);
     } else if (p.type === "strided") {
-      checkStrided(w, self, p, x, args, i);
+      found = checkStrided(w, self, p, x, args, i, inputNaN === undefined);
     } else if (p.type === "number") {
       if (x === null && p.nullable) continue;
       if (p.falsy && !x) continue;
@@ -1002,19 +1025,24 @@ function registerDomains(domains: readonly DomainModule[]): void {
   }
 }
 
-/** Production prototypes of the classes, to their development prototypes (see {@link adopt}). */
-const adoptable = new Map<object, object>();
+/** Production prototypes of the classes, to their development prototypes and element counts (see {@link adopt}). */
+const adoptable = new Map<object, { prototype: object; need: number }>();
 
 /**
  * Gives a new instance that a production class method made (`Mat4.create()`, `clone`, a
  * swizzle) the development class's prototype, so that its methods are checked too. Its
- * elements, length and buffer are untouched.
+ * elements, length and buffer are untouched. Returns the class's element count (0: no class
+ * instance): a clone of a longer array copies it whole, the elements past are no result.
  */
-function adopt(result: unknown): void {
+function adopt(result: unknown): number {
   if (typeof result === "object" && result !== null) {
     const dev = adoptable.get(Object.getPrototypeOf(result));
-    if (dev !== undefined) Object.setPrototypeOf(result, dev);
+    if (dev !== undefined) {
+      Object.setPrototypeOf(result, dev.prototype);
+      return dev.need;
+    }
   }
+  return 0;
 }
 
 /**
@@ -1032,12 +1060,29 @@ function wrap(production: AnyFunction, entry: Entry, owners: Owner[], reads?: Fu
   const syncs = production.name === "EnableSwizzles";
   // arrays of any length, whose elements the call's read extents may narrow
   const extended = params.some((p) => p.type === "array" && p.need === 0);
+  const strided = params.findIndex((p) => p.type === "strided");
   const w: Wrapper = { checked: production, owners };
   // A rest parameter (Function.length is set below): a plain array, cheaper than `arguments`.
   const checked = function (this: unknown, ...args: unknown[]): unknown {
     const extents = extended && readExtents.size > 0 ? extentsOf(w, this, params, args) : undefined;
     const inputNaN = checkArguments(w, this, params, required, args, extents);
     if (domainChecks.size > 0) checkDomain(w, this, args);
+    // forEach's whole vectors, counted before the call lengthens a plain Array
+    const vectors =
+      strided >= 0 && isArrayLike(args[strided])
+        ? wholeVectors((params[strided] as ParsedParam).need, args[strided] as ArrayLike<unknown>, args, strided)
+        : undefined;
+    // finite inputs: an out's NaN or ±Infinity is the call's only where it changed the element (a
+    // batch inverse keeps a singular matrix's out, raycastMesh its out on a miss)
+    let kept: Array<ArrayLike<unknown> | undefined> | undefined;
+    for (let i = 0; i < params.length && inputNaN === undefined; i++) {
+      const p = params[i] as ParsedParam;
+      const a = args[i] as ArrayLike<unknown>;
+      if (p.out && isArrayLike(a) && scanResult(a, p.need, p.name, i === strided ? vectors : extents?.[i], p.written)) {
+        kept ??= [];
+        kept[i] = Array.from(a);
+      }
+    }
     const result = production.apply(this, args);
     if (syncs) syncAccessors();
     // The result: every array the function wrote, and a returned number or new array.
@@ -1048,13 +1093,21 @@ function wrap(production: AnyFunction, entry: Entry, owners: Owner[], reads?: Fu
       if (reportNull && options().reportNull) report(w, this, "returned null", options().nonFinite ?? "warn", "null");
       return result;
     } else if (typeof result === "object" && result !== this && !args.includes(result)) {
-      if (adoptable.size > 0) adopt(result);
-      if (isArrayLike(result)) bad = scanResult(result, 0, "the result");
+      const need = adoptable.size > 0 ? adopt(result) : 0;
+      if (isArrayLike(result)) bad = scanResult(result, need, "the result");
     }
     for (let i = 0; i < params.length && bad === undefined; i++) {
       const p = params[i] as ParsedParam;
-      if (p.out && isArrayLike(args[i]))
-        bad = scanResult(args[i] as ArrayLike<unknown>, p.need, p.name, extents?.[i], p.written);
+      const a = args[i] as ArrayLike<unknown>;
+      const before = kept?.[i];
+      if (p.out && isArrayLike(a))
+        bad = scanResult(
+          before === undefined ? a : Array.from(a, (v, k) => (Object.is(v, before[k]) ? 0 : v)),
+          p.need,
+          p.name,
+          i === strided ? vectors : extents?.[i],
+          p.written,
+        );
     }
     // a class's instance method writes `this` (a typed array; a namespace object is none)
     if (bad === undefined && ArrayBuffer.isView(this))
@@ -1265,7 +1318,7 @@ function checkedClass(exportName: string, production: AnyFunction, entry: ClassE
       enumerable: d.enumerable ?? false,
     });
   }
-  adoptable.set(production.prototype, Development.prototype);
+  adoptable.set(production.prototype, { prototype: Development.prototype, need });
   prototypes.push([production.prototype, Development.prototype]);
   classOf.set(production, Development as unknown as AnyFunction);
   syncAccessors();
