@@ -208,6 +208,19 @@ function probe(where, params, call) {
   return Object.keys(entry).length > 0 ? entry : undefined;
 }
 
+/**
+ * glmx/bvh's queries take a tree (an "object", which is not probed): what their traversal reads of
+ * the positions or boxes depends on the query and the tree, so those arrays are listed as varying.
+ */
+const TRAVERSALS = new Set([
+  "bvh.raycast",
+  "bvh.raycastAny",
+  "bvh.raycastMany",
+  "bvh.closestPoint",
+  "bvh.cullBoxes",
+  "bvh.raycastBoxes",
+]);
+
 /** Parameters that no probe read (inputs) or wrote (outs), so the table says nothing of them. */
 const unexercised = [];
 
@@ -233,7 +246,10 @@ export async function probeReads(table, classTable) {
       const own = {};
       for (const name of Object.keys(table[m]).sort()) {
         if (GLOBAL_STATE.has(name)) continue;
-        const entry = probe(`${m}.${name}`, table[m][name][0], (args) => production[name](...args));
+        const params = table[m][name][0];
+        const entry = TRAVERSALS.has(`${m}.${name}`)
+          ? Object.fromEntries(params.filter(([, kind]) => kind === "f32").map(([p]) => [p, { varies: true }]))
+          : probe(`${m}.${name}`, params, (args) => production[name](...args));
         if (entry !== undefined) own[name] = entry;
       }
       if (Object.keys(own).length > 0) functions[m] = own;

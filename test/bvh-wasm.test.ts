@@ -629,6 +629,41 @@ describe("placeMesh + the wasm traversal", () => {
     expect([...out]).toEqual([3, 3, 3, 3]);
   });
 
+  it("closestPoint: a zero-area triangle with a NaN vertex never counts, as on the js path (found by the placeMesh property)", () => {
+    // triangle 2 is [v1, v1, v0]: zero area, v0 has a NaN; its edge v1–v1 alone would be at distance 1
+    const positions = Float32Array.from([
+      Number.NaN,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      3.33e-16,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+      0,
+    ]);
+    const indices = Uint32Array.from([7, 0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0]);
+    const tree = bvh.buildMesh(positions, indices);
+    const p = placeMesh(tree, positions, indices);
+    expect(residentOf(p.tree, p.positions, p.indices)).toBeDefined();
+    const out = new Float64Array(4).fill(5);
+    expect(bvh.closestPoint(out, [0, 1, 0], tree, positions, indices)).toBe(-1);
+    expect(bvh.closestPoint(out, [0, 1, 0], p.tree, p.positions, p.indices)).toBe(-1);
+    expect([...out]).toEqual([5, 5, 5, 5]);
+  });
+
   it("placeMesh copies the inputs and leaves them alone; a tree of other lengths is refused; setBackend('js') takes the arrays off the wasm path", () => {
     const m = torusKnot(30, 6);
     const pos = m.positions.slice();

@@ -2062,11 +2062,14 @@ describe("every function and array parameter: an element production does not rea
         .join(", ")}`,
     );
     // checked whole: animation's keyframe values, which its domain check reads whole (no NaN
-    // keyframe: production's interval search assumes them; the 3 times are all read here); every
-    // other array whose reads follow a count or an offset has a read extent
-    expect([...whole].sort()).toEqual(
-      ["sampleQuat", "sampleScalars", "sampleVec3"].map((f) => `animation.${f}(values)`),
-    );
+    // keyframe: production's interval search assumes them; the 3 times are all read here), and
+    // the positions of glmx/bvh's traversals, whose reads follow the query (here raycastAny's,
+    // which stops at its first hit on this small mesh); every other array whose reads follow a
+    // count or an offset has a read extent
+    expect([...whole].sort()).toEqual([
+      ...["sampleQuat", "sampleScalars", "sampleVec3"].map((f) => `animation.${f}(values)`),
+      "bvh.raycastAny(positions)",
+    ]);
     expect(count.nanReported).toBeGreaterThan(1000);
     expect(warn).not.toHaveBeenCalled();
   });

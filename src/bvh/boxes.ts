@@ -10,6 +10,7 @@
  * enters it).
  * @module
  */
+import { objectCount } from "../batch/counts.js";
 import { boxVisibleMasked, planeScales, slabEntry } from "../box-tests.js";
 import type { ReadonlyVec3, vec4 } from "../types.js";
 import { allocateItemBounds, type BuildOptions, buildTree } from "./build.js";
@@ -94,9 +95,8 @@ function fitsBoxes(tree: Tree, boxes: Float32Array): boolean {
  * @throws RangeError for a leafSize or strategy outside those, or more than 2²⁷ boxes
  */
 export function buildBoxes(boxes: Float32Array, count?: number, options?: BuildOptions): Tree {
-  let n = Math.floor(boxes.length / 6);
-  if (count !== undefined) n = count < n ? Math.floor(count) : n;
-  if (!(n > 0)) n = 0;
+  // batch.cullBoxes' count of boxes (the development build reads it too)
+  const n = objectCount(Number.POSITIVE_INFINITY, boxes, 6, count);
   const items = allocateItemBounds(n);
   for (let b = 0; b < n; b++) {
     boxBounds(boxes, b, items.f, 8 * b);

@@ -820,7 +820,16 @@
       (local.set $sum (f64.add (f64.add (local.get $va) (local.get $vb)) (local.get $vc)))
       (if (i32.eqz (i32.and (f64.gt (local.get $sum) (f64.const 0)) (f64.lt (local.get $sum) (f64.const inf))))
         (then
-          ;; a zero-area triangle: the closest of its edges' points (the first among equals)
+          ;; a zero-area triangle: the closest of its edges' points (the first among equals);
+          ;; NaN where a vertex has a NaN coordinate (src/bvh/closest.ts, degenerateClosest)
+          (if (i32.or (i32.or
+                (f64.ne (f64.add (f64.add (local.get $ax) (local.get $ay)) (local.get $az))
+                  (f64.add (f64.add (local.get $ax) (local.get $ay)) (local.get $az)))
+                (f64.ne (f64.add (f64.add (local.get $bx) (local.get $by)) (local.get $bz))
+                  (f64.add (f64.add (local.get $bx) (local.get $by)) (local.get $bz))))
+                (f64.ne (f64.add (f64.add (local.get $cx) (local.get $cy)) (local.get $cz))
+                  (f64.add (f64.add (local.get $cx) (local.get $cy)) (local.get $cz))))
+            (then (return (f64.const nan) (local.get $px) (local.get $py) (local.get $pz))))
           (call $onSegment (local.get $px) (local.get $py) (local.get $pz)
             (local.get $ax) (local.get $ay) (local.get $az) (local.get $bx) (local.get $by) (local.get $bz))
           (local.set $z) (local.set $y) (local.set $x) (local.set $best)

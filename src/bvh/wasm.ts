@@ -13,7 +13,7 @@
  * indices, the nodes and the items, each 16-byte aligned.
  * @module
  */
-import { requestedBackend } from "../batch/backend.js";
+import { put, requestedBackend, span } from "../batch/backend.js";
 import { planeScales } from "../box-tests.js";
 import type { ReadonlyVec3, vec4 } from "../types.js";
 import { BVH_FORMAT, BVH_VERSION, CHILD_WORDS, EMPTY, isTree, LEAF, NODE_WORDS, type Tree } from "./layout.js";
@@ -99,6 +99,13 @@ function kernelModule(): WebAssembly.Module | null {
 
 const align16 = (n: number): number => Math.ceil(n / 16) * 16;
 
+/** The first `n` numbers of `a` (a typed array or any array of numbers) in a Float32Array of their own. */
+function float32Prefix(a: ArrayLike<number>, n: number): Float32Array {
+  const copy = new Float32Array(n);
+  put(copy, span(a, 0, n), 0);
+  return copy;
+}
+
 /**
  * Places a mesh and its tree in one WebAssembly memory of their own, made at its final size:
  * the queries given the returned `tree`, `positions` and `indices` (these very arrays) run on
@@ -137,7 +144,7 @@ export function placeMesh(
     });
     return {
       tree: copy(tree.nodes.slice().buffer),
-      positions: positions.slice(0, 3 * nv),
+      positions: float32Prefix(positions, 3 * nv),
       indices: indices?.slice(),
     };
   }
@@ -153,7 +160,7 @@ export function placeMesh(
   const kernels = new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as Kernels;
   const buffer = memory.buffer;
   const p = new Float32Array(buffer, positionsAt, 3 * nv);
-  p.set(positions.subarray(0, 3 * nv));
+  put(p, span(positions, 0, 3 * nv), 0);
   let ix: TriangleIndices | undefined;
   if (indices !== undefined) {
     ix =
@@ -440,7 +447,7 @@ export function placeBoxes(tree: Tree, boxes: Float32Array): ResidentBoxes {
     const nodes = tree.nodes.slice();
     return {
       tree: { ...tree, nodes, links: new Uint32Array(nodes.buffer), items: tree.items.slice() },
-      boxes: boxes.slice(0, 6 * n),
+      boxes: float32Prefix(boxes, 6 * n),
     };
   }
   const boxesAt = DATA;
@@ -455,7 +462,7 @@ export function placeBoxes(tree: Tree, boxes: Float32Array): ResidentBoxes {
   const kernels = new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as Kernels;
   const buffer = memory.buffer;
   const b = new Float32Array(buffer, boxesAt, 6 * n);
-  b.set(boxes.subarray(0, 6 * n));
+  put(b, span(boxes, 0, 6 * n), 0);
   const nodes = new Float32Array(buffer, nodesAt, tree.nodes.length);
   nodes.set(tree.nodes);
   const items = new Uint32Array(buffer, itemsAt, n);

@@ -10,6 +10,7 @@
  * @internal
  * @module development/domain/bvh
  */
+import { objectCount } from "../../batch/counts.js";
 
 type Check = (args: readonly unknown[]) => string | undefined;
 
@@ -68,16 +69,50 @@ function meshFits(tree: number, positions: number, indices: number): Check {
   };
 }
 
-/** NaN coordinates of the positions at `positions`, and indices past their end (at `indices`). */
+/**
+ * The vertices that buildMesh and refit read, as runs `[start, 3, 3, vertices]` of the positions
+ * (src/development/check.ts, ReadExtents): those of the triangles whose three indices are within
+ * the positions (src/bvh/mesh.ts, triangleBounds), or every vertex of a whole triangle without
+ * indices. A position no triangle reads may hold anything, as production ignores it.
+ */
+function verticesRead(p: ArrayLike<unknown>, idx: unknown): number[] {
+  const nv = Math.floor(p.length / 3);
+  if (!isArrayLike(idx)) {
+    const n = 3 * Math.floor(nv / 3);
+    return n > 0 ? [0, 3, 3, n] : [];
+  }
+  const used = new Uint8Array(nv);
+  const nt = Math.floor(idx.length / 3);
+  for (let t = 0; t < nt; t++) {
+    const a = idx[3 * t] as number;
+    const b = idx[3 * t + 1] as number;
+    const c = idx[3 * t + 2] as number;
+    if (a < nv && b < nv && c < nv) used[a] = used[b] = used[c] = 1;
+  }
+  const runs: number[] = [];
+  for (let v = 0; v < nv; v++) {
+    if (!used[v]) continue;
+    let end = v + 1;
+    while (end < nv && used[end]) end++;
+    runs.push(3 * v, 3, 3, end - v);
+    v = end;
+  }
+  return runs;
+}
+
+/** NaN in the positions that the triangles read, or an index past the positions' end. */
 function meshValues(positions: number, indices: number): Check {
   return (args) => {
     const p = args[positions];
     const idx = args[indices];
     if (!isArrayLike(p)) return undefined;
     const nv = Math.floor(p.length / 3);
-    for (let i = 0; i < 3 * nv; i++) {
-      if (Number.isNaN(p[i]))
-        return `positions[${i}] (vertex ${Math.floor(i / 3)}) is NaN: its triangles would never be hit`;
+    const runs = verticesRead(p, idx);
+    for (let r = 0; r < runs.length; r += 4) {
+      for (let i = runs[r]!; i < runs[r]! + 3 * runs[r + 3]!; i++) {
+        if (Number.isNaN(p[i]))
+          return `positions[${i}] (vertex ${Math.floor(i / 3)}) is NaN: its triangles would never be hit`;
+      }
     }
     if (isArrayLike(idx)) {
       const n = 3 * Math.floor(idx.length / 3);
@@ -121,12 +156,25 @@ function boxesFit(tree: number, boxes: number): Check {
   };
 }
 
-/** NaN in the boxes at `at` (such a box is kept by culling and missed by rays: no meaning). */
-function boxValues(at: number): Check {
+/** The boxes a call reads: buildBoxes' count (`countAt`), or the tree's (`treeAt`). */
+function boxesRead(args: readonly unknown[], b: ArrayLike<unknown>, countAt?: number, treeAt?: number): number {
+  if (treeAt !== undefined) {
+    const n = (args[treeAt] as TreeLike | undefined)?.itemCount;
+    return typeof n === "number" ? Math.min(n, Math.floor(b.length / 6)) : 0;
+  }
+  return objectCount(Number.POSITIVE_INFINITY, b, 6, countAt === undefined ? undefined : (args[countAt] as number));
+}
+
+/**
+ * NaN in the boxes at `at` that the call reads (such a box is kept by culling and missed by
+ * rays: no meaning); boxes past them may hold anything, as production ignores them.
+ */
+function boxValues(at: number, read: { countAt?: number; treeAt?: number }): Check {
   return (args) => {
     const b = args[at];
     if (!isArrayLike(b)) return undefined;
-    for (let i = 0; i < b.length; i++) {
+    const end = 6 * boxesRead(args, b, read.countAt, read.treeAt);
+    for (let i = 0; i < end; i++) {
       if (Number.isNaN(b[i])) return `boxes[${i}] (box ${Math.floor(i / 6)}) is NaN`;
     }
     return undefined;
@@ -159,8 +207,22 @@ export const domainChecks: Readonly<Record<string, Check>> = {
   "bvh.raycastMany": meshFits(4, 5, 6),
   "bvh.refit": all(meshFits(0, 1, 2), meshValues(1, 2)),
   "bvh.closestPoint": all(meshFits(2, 3, 4), notNaN(5, "maxDistance", "no distance would count")),
-  "bvh.buildBoxes": boxValues(0),
-  "bvh.refitBoxes": all(boxesFit(0, 1), boxValues(1)),
+  "bvh.buildBoxes": boxValues(0, { countAt: 1 }),
+  "bvh.refitBoxes": all(boxesFit(0, 1), boxValues(1, { treeAt: 0 })),
   "bvh.cullBoxes": all(boxesFit(1, 2), planes(3)),
   "bvh.raycastBoxes": boxesFit(3, 4),
 };
+
+/** The elements that calls read, where a count decides (see src/development/check.ts, ReadExtents). */
+export const readExtents: Readonly<Record<string, (args: readonly unknown[]) => ReadonlyArray<number[] | undefined>>> =
+  {
+    "bvh.buildMesh": (args) => [isArrayLike(args[0]) ? verticesRead(args[0], args[1]) : undefined],
+    "bvh.refit": (args) => [undefined, isArrayLike(args[1]) ? verticesRead(args[1], args[2]) : undefined],
+    // handed on for upload as they are: no element read
+    "bvh.wgslArrays": () => [undefined, []],
+    "bvh.buildBoxes": (args) => {
+      const b = args[0];
+      const n = isArrayLike(b) ? boxesRead(args, b, 1) : 0;
+      return [n > 0 ? [0, 6, 6, n] : []];
+    },
+  };
