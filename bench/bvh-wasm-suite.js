@@ -485,3 +485,142 @@ function runBoxes(n, rounds, minMs, now, log) {
   }
   return { rows, sink };
 }
+
+/**
+ * The relaxed-SIMD build of the box tests against the SIMD build (`node bench/bvh-wasm.mjs
+ * --relaxed [--chromium]`): the same resident mesh, `batch.setRelaxedSimd(true / false)` before
+ * each call, the two in alternating order in one process. Per mesh: one ray per call, 10k rays in
+ * one call, closest point; then bvh.cullBoxes on 1M placed boxes (2% and 99% visible). Each row:
+ * the medians, and the median, lowest and highest of the rounds' paired ratios plain / relaxed.
+ * Checks on the way that both builds give the same hits.
+ */
+export function runBvhRelaxed({ quick = false, now = () => performance.now(), log = console.log } = {}) {
+  const rounds = quick ? 5 : 15;
+  const minMs = quick ? 40 : 100;
+  log(`relaxed SIMD: ${batch.hasRelaxedSimd() ? "validates" : "missing (both rows run the SIMD build)"}`);
+  log("| mesh | what | SIMD | relaxed | plain / relaxed: median (lowest … highest of the rounds) |");
+  log("|---|---|--:|--:|--:|");
+  const paired = (variants) => {
+    const perRound = [];
+    const ms = { plain: [], relaxed: [] };
+    let sink = 0;
+    for (let r = 0; r < rounds; r++) {
+      const t = timeRounds(variants, 1, minMs, now);
+      sink += t.sink;
+      ms.plain.push(t.ms.plain);
+      ms.relaxed.push(t.ms.relaxed);
+      perRound.push(t.ms.plain / t.ms.relaxed);
+    }
+    const med = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+    return {
+      plain: med(ms.plain),
+      relaxed: med(ms.relaxed),
+      ratio: med(perRound),
+      lo: Math.min(...perRound),
+      hi: Math.max(...perRound),
+      sink,
+    };
+  };
+  const row = (mesh, what, r, per, unit) => {
+    const f = (ms) => (unit === "ms" ? `${ms.toFixed(3)} ms` : `${((ms * 1000) / per).toFixed(3)} µs`);
+    log(
+      `| ${mesh} | ${what} | ${f(r.plain)} | ${f(r.relaxed)} | ${r.ratio.toFixed(3)} (${r.lo.toFixed(3)} … ${r.hi.toFixed(3)}) |`,
+    );
+  };
+  const both = (f) => ({
+    plain: () => {
+      batch.setRelaxedSimd(false);
+      return f();
+    },
+    relaxed: () => {
+      batch.setRelaxedSimd(true);
+      return f();
+    },
+  });
+  let sink = 0;
+  try {
+    for (const mesh of makeMeshes(quick)) {
+      const { positions, indices } = mesh;
+      const nt = indices.length / 3;
+      const placed = bvh.placeMesh(bvh.buildMesh(positions, indices), positions, indices);
+      const N = 10_000;
+      const { origins, directions } = makeRays(positions, indices, N, nt);
+      const hitsA = new Float64Array(4 * N);
+      const trisA = new Int32Array(N);
+      const hitsB = new Float64Array(4 * N);
+      const trisB = new Int32Array(N);
+      batch.setRelaxedSimd(false);
+      bvh.raycastMany(hitsA, trisA, origins, directions, placed.tree, placed.positions, placed.indices);
+      batch.setRelaxedSimd(true);
+      bvh.raycastMany(hitsB, trisB, origins, directions, placed.tree, placed.positions, placed.indices);
+      for (let i = 0; i < N; i++)
+        if (
+          trisA[i] !== trisB[i] ||
+          (trisA[i] >= 0 && hitsA.subarray(4 * i, 4 * i + 4).some((x, k) => !Object.is(x, hitsB[4 * i + k])))
+        )
+          throw new Error(`${mesh.name}: ray ${i} differs between the builds`);
+      const hit = new Float64Array(4);
+      const o3 = new Float64Array(3);
+      const d3 = new Float64Array(3);
+      const BLOCK = 256;
+      let next = 0;
+      const one = paired(
+        both(() => {
+          let s = 0;
+          for (let b = 0; b < BLOCK; b++, next = (next + 1) % N) {
+            for (let k = 0; k < 3; k++) {
+              o3[k] = origins[3 * next + k];
+              d3[k] = directions[3 * next + k];
+            }
+            s += bvh.raycast(hit, o3, d3, placed.tree, placed.positions, placed.indices);
+          }
+          return s;
+        }),
+      );
+      row(mesh.name, "nearest hit, one ray per call", one, BLOCK);
+      const many = paired(
+        both(() => bvh.raycastMany(hitsA, trisA, origins, directions, placed.tree, placed.positions, placed.indices)),
+      );
+      row(mesh.name, "nearest hit, 10k rays in one call", many, N);
+      const queries = closestQueries(positions, 4096, nt + 1);
+      const CLOSEST_BLOCK = 64;
+      const closest = paired(
+        both(() => {
+          let s = 0;
+          for (let b = 0; b < CLOSEST_BLOCK; b++, next = (next + 1) % 4096) {
+            o3[0] = queries[3 * next];
+            o3[1] = queries[3 * next + 1];
+            o3[2] = queries[3 * next + 2];
+            s += bvh.closestPoint(hit, o3, placed.tree, placed.positions, placed.indices);
+          }
+          return s;
+        }),
+      );
+      row(mesh.name, "closest point", closest, CLOSEST_BLOCK);
+      sink += one.sink + many.sink + closest.sink;
+    }
+    const n = quick ? 200_000 : 1_000_000;
+    const rnd = seeded(1);
+    const boxes = new Float32Array(6 * n);
+    for (let i = 0; i < n; i++) {
+      for (let a = 0; a < 3; a++) boxes[6 * i + a] = rnd() * 1000 - 500;
+      for (let a = 3; a < 6; a++) boxes[6 * i + a] = 0.5 + rnd();
+    }
+    const placed = bvh.placeBoxes(bvh.buildBoxes(boxes), boxes);
+    const out = new Uint8Array(n);
+    for (const [what, fov, far] of [
+      ["narrow (2%)", 0.25, 1200],
+      ["wide (99%)", 2.6, 3000],
+    ]) {
+      const proj = mat4.perspectiveNO(new Float32Array(16), fov, 1, 1, far);
+      const view = mat4.lookAt(new Float32Array(16), [0, 0, 600], [0, 0, 0], [0, 1, 0]);
+      const planes = mat4.getFrustumPlanesNO(new Float32Array(24), mat4.multiply(new Float32Array(16), proj, view));
+      const r = paired(both(() => bvh.cullBoxes(out, placed.tree, placed.boxes, planes)));
+      row(`${n} boxes`, `cullBoxes, ${what}`, r, 1, "ms");
+      sink += r.sink;
+    }
+  } finally {
+    batch.setRelaxedSimd(true);
+  }
+  return sink;
+}
