@@ -453,18 +453,18 @@
           (local.set $near
             (f32x4.pmax
               (f32x4.pmax
-                (f32x4.relaxed_madd (v128.load (i32.add (local.get $node) (local.get $nxo))) (local.get $invX) (local.get $nearX))
-                (f32x4.relaxed_madd (v128.load (i32.add (local.get $node) (local.get $nyo))) (local.get $invY) (local.get $nearY)))
+                (f32x4.add (f32x4.mul (v128.load (i32.add (local.get $node) (local.get $nxo))) (local.get $invX)) (local.get $nearX))
+                (f32x4.add (f32x4.mul (v128.load (i32.add (local.get $node) (local.get $nyo))) (local.get $invY)) (local.get $nearY)))
               (f32x4.pmax
-                (f32x4.relaxed_madd (v128.load (i32.add (local.get $node) (local.get $nzo))) (local.get $invZ) (local.get $nearZ))
+                (f32x4.add (f32x4.mul (v128.load (i32.add (local.get $node) (local.get $nzo))) (local.get $invZ)) (local.get $nearZ))
                 (v128.const i32x4 0 0 0 0))))
           (local.set $far
             (f32x4.pmin
               (f32x4.pmin
-                (f32x4.relaxed_madd (v128.load (i32.add (local.get $node) (local.get $fxo))) (local.get $invX) (local.get $farX))
-                (f32x4.relaxed_madd (v128.load (i32.add (local.get $node) (local.get $fyo))) (local.get $invY) (local.get $farY)))
+                (f32x4.add (f32x4.mul (v128.load (i32.add (local.get $node) (local.get $fxo))) (local.get $invX)) (local.get $farX))
+                (f32x4.add (f32x4.mul (v128.load (i32.add (local.get $node) (local.get $fyo))) (local.get $invY)) (local.get $farY)))
               (f32x4.pmin
-                (f32x4.relaxed_madd (v128.load (i32.add (local.get $node) (local.get $fzo))) (local.get $invZ) (local.get $farZ))
+                (f32x4.add (f32x4.mul (v128.load (i32.add (local.get $node) (local.get $fzo))) (local.get $invZ)) (local.get $farZ))
                 (local.get $thr4))))
           (local.set $mask (i32x4.bitmask (f32x4.le (local.get $near) (local.get $far))))
           (br_if $pop (i32.eqz (local.get $mask)))
@@ -1017,8 +1017,8 @@
             (f32x4.sub (local.get $hiY) (v128.load offset=64 (local.get $node)))) (v128.const i32x4 0 0 0 0)))
           (local.set $dz (f32x4.pmax (f32x4.pmax (f32x4.sub (v128.load offset=32 (local.get $node)) (local.get $loZ))
             (f32x4.sub (local.get $hiZ) (v128.load offset=80 (local.get $node)))) (v128.const i32x4 0 0 0 0)))
-          (local.set $d2 (f32x4.relaxed_madd (local.get $dz) (local.get $dz)
-            (f32x4.relaxed_madd (local.get $dy) (local.get $dy) (f32x4.mul (local.get $dx) (local.get $dx)))))
+          (local.set $d2 (f32x4.add (f32x4.add (f32x4.mul (local.get $dx) (local.get $dx)) (f32x4.mul (local.get $dy) (local.get $dy)))
+            (f32x4.mul (local.get $dz) (local.get $dz))))
           ;; within reach, and not an empty slot (whose infinite distance an infinite bound would let in)
           (local.set $mask
             (i32x4.bitmask
@@ -1206,13 +1206,15 @@
                 (else (local.set $pvz (v128.load offset=32 (local.get $node))) (local.set $nvz (v128.load offset=80 (local.get $node)))))
               (local.set $outer
                 (f32x4.add
-                  (f32x4.relaxed_madd (f32x4.splat (local.get $c)) (local.get $pvz)
-                    (f32x4.relaxed_madd (f32x4.splat (local.get $b)) (local.get $pvy) (f32x4.mul (f32x4.splat (local.get $a)) (local.get $pvx))))
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (f32x4.splat (local.get $a)) (local.get $pvx)) (f32x4.mul (f32x4.splat (local.get $b)) (local.get $pvy)))
+                    (f32x4.mul (f32x4.splat (local.get $c)) (local.get $pvz)))
                   (f32x4.splat (local.get $d))))
               (local.set $inner
                 (f32x4.add
-                  (f32x4.relaxed_madd (f32x4.splat (local.get $c)) (local.get $nvz)
-                    (f32x4.relaxed_madd (f32x4.splat (local.get $b)) (local.get $nvy) (f32x4.mul (f32x4.splat (local.get $a)) (local.get $nvx))))
+                  (f32x4.add
+                    (f32x4.add (f32x4.mul (f32x4.splat (local.get $a)) (local.get $nvx)) (f32x4.mul (f32x4.splat (local.get $b)) (local.get $nvy)))
+                    (f32x4.mul (f32x4.splat (local.get $c)) (local.get $nvz)))
                   (f32x4.splat (local.get $d))))
               (local.set $culled (v128.or (local.get $culled) (f32x4.lt (local.get $outer) (f32x4.neg (local.get $margin)))))
               ;; a plane the box is wholly inside of is dropped for what is below it

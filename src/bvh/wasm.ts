@@ -11,20 +11,14 @@
  * 0 the mesh's header, 64 scratch, 128 the traversal stack, {@link RAYS} the rays of one call (up
  * to {@link RAY_CHUNK}), {@link HITS} their results, then {@link DATA} on: the positions, the
  * indices, the nodes and the items, each 16-byte aligned.
- *
- * Two builds of the kernels (scripts/build-bvh-wasm.mjs): the SIMD one, and where the engine has
- * relaxed SIMD the relaxed one, whose box tests use `f32x4.relaxed_madd` (fused or not, as the
- * engine chooses: the widening of the box tests covers both, so the hits are the same bits). A
- * call runs the relaxed build where glmx/batch's `usesRelaxedSimd()` (its `setRelaxedSimd`
- * switch governs both modules).
  * @module
  */
-import { requestedBackend, usesRelaxedSimd } from "../batch/backend.js";
+import { requestedBackend } from "../batch/backend.js";
 import { planeScales } from "../box-tests.js";
 import type { ReadonlyVec3, vec4 } from "../types.js";
 import { BVH_FORMAT, BVH_VERSION, CHILD_WORDS, EMPTY, isTree, LEAF, NODE_WORDS, type Tree } from "./layout.js";
 import { fitsMesh, type TriangleIndices } from "./mesh.js";
-import { BVH_RELAXED_WASM_BASE64, BVH_WASM_BASE64 } from "./wasm.generated.js";
+import { BVH_WASM_BASE64 } from "./wasm.generated.js";
 
 /** Rays per kernel call: the size of the ray and result areas. */
 export const RAY_CHUNK = 256;
@@ -69,7 +63,7 @@ export interface ResidentMesh {
 
 /** What the wasm path keeps of a resident mesh. */
 interface Resident extends ResidentMesh {
-  readonly builds: Builds;
+  readonly kernels: Kernels;
   /** The rays' area: origins at 0 … 3·RAY_CHUNK, directions after. */
   readonly rays: Float64Array;
   /** The results' area, 5 f64 a ray (t, u, v, w, and the triangle's word). */
@@ -78,23 +72,7 @@ interface Resident extends ResidentMesh {
   readonly hitTriangles: Int32Array;
 }
 
-/** The kernel instances on one resident memory: the SIMD build's, and the relaxed build's (made on first use). */
-interface Builds {
-  readonly memory: WebAssembly.Memory;
-  readonly simd: Kernels;
-  relaxed: Kernels | undefined;
-}
-
 let compiled: WebAssembly.Module | null | undefined;
-/** The bytes of a base64 string. */
-function decode(b64: string): Uint8Array<ArrayBuffer> {
-  const s = atob(b64);
-  const b = new Uint8Array(s.length);
-  for (let i = 0; i < s.length; i++) b[i] = s.charCodeAt(i);
-  return b;
-}
-
-let compiledRelaxed: WebAssembly.Module | undefined;
 /** Resident meshes by their memory's buffer. */
 let residents: WeakMap<ArrayBufferLike, Resident> | null = null;
 
@@ -107,7 +85,9 @@ function kernelModule(): WebAssembly.Module | null {
     compiled = null;
     try {
       if (typeof WebAssembly === "object") {
-        const b = decode(BVH_WASM_BASE64);
+        const s = atob(BVH_WASM_BASE64);
+        const b = new Uint8Array(s.length);
+        for (let i = 0; i < s.length; i++) b[i] = s.charCodeAt(i);
         if (WebAssembly.validate(b)) compiled = new WebAssembly.Module(b);
       }
     } catch {
@@ -118,29 +98,6 @@ function kernelModule(): WebAssembly.Module | null {
 }
 
 const align16 = (n: number): number => Math.ceil(n / 16) * 16;
-
-/** The SIMD build instantiated on `memory`. */
-function instantiate(m: WebAssembly.Module, memory: WebAssembly.Memory): Builds {
-  return {
-    memory,
-    simd: new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as Kernels,
-    relaxed: undefined,
-  };
-}
-
-/**
- * The kernels a call runs: the relaxed build's exports in place of the SIMD ones, on the same
- * memory, where `usesRelaxedSimd()` (instantiated on first use); else the SIMD build's.
- */
-function kernelsOf(b: Builds): Kernels {
-  if (BVH_RELAXED_WASM_BASE64 === null || !usesRelaxedSimd()) return b.simd;
-  if (b.relaxed === undefined) {
-    if (compiledRelaxed === undefined) compiledRelaxed = new WebAssembly.Module(decode(BVH_RELAXED_WASM_BASE64));
-    const inst = new WebAssembly.Instance(compiledRelaxed, { env: { memory: b.memory } });
-    b.relaxed = { ...b.simd, ...(inst.exports as unknown as Partial<Kernels>) };
-  }
-  return b.relaxed;
-}
 
 /**
  * Places a mesh and its tree in one WebAssembly memory of their own, made at its final size:
@@ -193,7 +150,7 @@ export function placeMesh(
   const end = options?.leafTriangles === true ? copyAt + align16(36 * tree.itemCount) : copyAt;
   const pages = Math.ceil(end / 65536);
   const memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
-  const builds = instantiate(m, memory);
+  const kernels = new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as Kernels;
   const buffer = memory.buffer;
   const p = new Float32Array(buffer, positionsAt, 3 * nv);
   p.set(positions.subarray(0, 3 * nv));
@@ -232,12 +189,12 @@ export function placeMesh(
     tree.items.length,
     end > copyAt ? copyAt : 0,
   ]);
-  if (end > copyAt) kernelsOf(builds).copyTriangles();
+  if (end > copyAt) kernels.copyTriangles();
   const r: Resident = {
     tree: placed,
     positions: p,
     indices: ix,
-    builds,
+    kernels,
     rays: new Float64Array(buffer, RAYS, 6 * RAY_CHUNK),
     hits: new Float64Array(buffer, HITS, 5 * RAY_CHUNK),
     hitTriangles: new Int32Array(buffer, HITS, 10 * RAY_CHUNK),
@@ -290,7 +247,7 @@ export function raycastResident(
   q[3 * RAY_CHUNK] = direction[0];
   q[3 * RAY_CHUNK + 1] = direction[1];
   q[3 * RAY_CHUNK + 2] = direction[2];
-  kernelsOf(r.builds).cast(1, tMax, 0);
+  r.kernels.cast(1, tMax, 0);
   const tri = r.hitTriangles[8]!;
   if (tri >= 0) {
     const h = r.hits;
@@ -314,7 +271,7 @@ export function raycastAnyResident(r: Resident, origin: ReadonlyVec3, direction:
   q[3 * RAY_CHUNK] = direction[0];
   q[3 * RAY_CHUNK + 1] = direction[1];
   q[3 * RAY_CHUNK + 2] = direction[2];
-  kernelsOf(r.builds).cast(1, tMax, 1);
+  r.kernels.cast(1, tMax, 1);
   const tri = r.hitTriangles[8]!;
   return tri >= 0 ? 1 : tri === CAST_IN_JS ? CAST_IN_JS : 0;
 }
@@ -344,7 +301,7 @@ export function castResident(
       q[3 * RAY_CHUNK + k] = directions[o + k]!;
     }
   }
-  kernelsOf(r.builds).cast(count, tMax, any);
+  r.kernels.cast(count, tMax, any);
 }
 
 /** The triangle of result `i` of the last {@link castResident} (−1 none, {@link CAST_IN_JS}). */
@@ -410,7 +367,7 @@ export function raycastManyResident(
  * an index past the vertices or a NaN coordinate left out).
  */
 export function refitResident(r: Resident): boolean {
-  kernelsOf(r.builds).refit();
+  r.kernels.refit();
   return true;
 }
 
@@ -424,7 +381,7 @@ export function closestResident(r: Resident, out: vec4, point: ReadonlyVec3, max
   q[0] = point[0];
   q[1] = point[1];
   q[2] = point[2];
-  const tri = kernelsOf(r.builds).closest(maxDistance);
+  const tri = r.kernels.closest(maxDistance);
   if (tri < 0) return tri;
   const h = r.hits;
   const distance = Math.sqrt(h[0]!);
@@ -448,7 +405,7 @@ export interface ResidentBoxes {
 
 /** What the wasm path keeps of resident boxes. */
 interface BoxResident extends ResidentBoxes {
-  readonly builds: Builds;
+  readonly kernels: Kernels;
   /** The planes' area: 24 f64. */
   readonly planes: Float64Array;
   /** The kernel's flags, a byte a box. */
@@ -495,7 +452,7 @@ export function placeBoxes(tree: Tree, boxes: Float32Array): ResidentBoxes {
   const end = sizesAt + align16(4 * nodeCount);
   const pages = Math.max(1, Math.ceil(end / 65536));
   const memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
-  const builds = instantiate(m, memory);
+  const kernels = new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as Kernels;
   const buffer = memory.buffer;
   const b = new Float32Array(buffer, boxesAt, 6 * n);
   b.set(boxes.subarray(0, 6 * n));
@@ -519,7 +476,7 @@ export function placeBoxes(tree: Tree, boxes: Float32Array): ResidentBoxes {
   const r: BoxResident = {
     tree: placed,
     boxes: b,
-    builds,
+    kernels,
     planes: new Float64Array(buffer, RAYS, 24),
     flags: new Uint8Array(buffer, flagsAt, n),
     counts: new Int32Array(buffer, 96, 2),
@@ -559,11 +516,10 @@ export function cullBoxesResident(r: BoxResident, outVisible: Uint8Array, planes
   // others the 1s of the kept ones into 0s (mode 1): the scattered writes are the fewer ones
   let mode = 1;
   if (r.whole && n > 0) {
-    kernelsOf(r.builds).cullBoxes(n, 0, N, D);
+    r.kernels.cullBoxes(n, 0, N, D);
     if (r.counts[0]! > r.counts[1]!) mode = 2;
   }
-  const visible =
-    mode === 2 ? n - kernelsOf(r.builds).cullBoxes(n, 2, N, D) : kernelsOf(r.builds).cullBoxes(n, 1, N, D);
+  const visible = mode === 2 ? n - r.kernels.cullBoxes(n, 2, N, D) : r.kernels.cullBoxes(n, 1, N, D);
   if (n > 0) outVisible.set(n === r.flags.length ? r.flags : r.flags.subarray(0, n));
   return visible;
 }
