@@ -7,7 +7,8 @@
 // the same run:
 // - nearest hit, one ray per call: `raycastFirst(ray, DoubleSide)` / bvh.raycast on ordinary
 //   arrays (js) / bvh.raycast on arrays from bvh.placeMesh (wasm);
-// - nearest hit, 10k rays in one call: a loop of raycastFirst / bvh.raycastMany (js, wasm);
+// - nearest hit, 10k rays in one call: a loop of raycastFirst / bvh.raycastMany (js, wasm; and
+//   wasm in calls of fewer than ORDER_FROM rays, which it casts in the caller's order);
 // - any hit within the distance to the target (shadow rays): raycastFirst with `far` /
 //   bvh.raycastAny (js, wasm);
 // - closest point: `closestPointToPoint` / bvh.closestPoint (js, wasm), points uniform in the
@@ -26,11 +27,14 @@
 import { BufferAttribute, BufferGeometry, DoubleSide, Ray, Vector3 } from "three";
 import { MeshBVH } from "three-mesh-bvh";
 import * as batch from "../src/batch.ts";
-import { castResident, refitResident, residentOf } from "../src/bvh/wasm.ts";
+import { castResident, ORDER_FROM, refitResident, residentOf } from "../src/bvh/wasm.ts";
 import * as bvh from "../src/bvh.ts";
 import * as mat4 from "../src/mat4.ts";
 import { scanned, torusKnot } from "../test/harness/meshes.ts";
 import { seeded } from "../test/harness/seeded.ts";
+
+/** Rays per call for the unsorted row: below ORDER_FROM, where raycastMany keeps the caller's order. */
+const UNSORTED = ORDER_FROM - 1;
 
 /** Runs each variant for at least `minMs` per round in rotating order; the median ms per call. */
 function timeRounds(variants, rounds, minMs, now) {
@@ -224,13 +228,36 @@ export function runBvhWasm({ quick = false, now = () => performance.now(), log =
           bvh.raycastMany(outHits, outTriangles, origins, directions, placed.tree, placed.positions, placed.indices),
         copied: () =>
           bvh.raycastMany(outHits, outTriangles, origins, directions, copied.tree, copied.positions, copied.indices),
+        // calls below ORDER_FROM rays: cast in the caller's order
+        unsorted: () => {
+          let s = 0;
+          for (let i = 0; i < N; i += UNSORTED) {
+            const e = Math.min(N, i + UNSORTED);
+            s += bvh.raycastMany(
+              outHits.subarray(4 * i, 4 * e),
+              outTriangles.subarray(i, e),
+              origins.subarray(3 * i, 3 * e),
+              directions.subarray(3 * i, 3 * e),
+              placed.tree,
+              placed.positions,
+              placed.indices,
+            );
+          }
+          return s;
+        },
       },
       rounds,
       minMs,
       now,
     );
     sink += many.sink;
-    rows.push({ what: "nearest hit, 10k rays in one call (per ray)", ...perRay(many.ms, N) });
+    const { unsorted, ...manyMs } = many.ms;
+    rows.push({ what: "nearest hit, 10k rays in one call (per ray)", ...perRay(manyMs, N) });
+    rows.push({
+      what: `nearest hit, 10k rays in calls of ${UNSORTED} (unsorted: below ORDER_FROM) (per ray)`,
+      three: manyMs.three / N,
+      wasm: unsorted / N,
+    });
     const any = timeRounds(
       {
         three: () => {
