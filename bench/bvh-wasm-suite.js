@@ -512,3 +512,69 @@ function runBoxes(n, rounds, minMs, now, log) {
   }
   return { rows, sink };
 }
+
+/**
+ * raycastMany's ray order (`node bench/bvh-wasm.mjs --order [--chromium]`): per mesh, 10k rays in
+ * one call (cast in rayOrder's order) against the same rays in calls of fewer than ORDER_FROM
+ * (the caller's order), on the same resident mesh, alternating in one process with a third
+ * variant on another placed copy of the mesh (so that each sample starts with the others' data in
+ * the caches, as in the full bench). Each row: the medians, and the median, lowest and highest of
+ * the rounds' paired ratios unsorted / sorted.
+ */
+export function runBvhOrder({ quick = false, now = () => performance.now(), log = console.log } = {}) {
+  const rounds = quick ? 5 : 13;
+  const minMs = quick ? 40 : 100;
+  const med = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+  log(
+    "| mesh | unsorted (calls of 255) | sorted (one call) | unsorted / sorted: median (lowest … highest of the rounds) |",
+  );
+  log("|---|--:|--:|--:|");
+  let sink = 0;
+  for (const mesh of makeMeshes(quick)) {
+    const { positions, indices } = mesh;
+    const nt = indices.length / 3;
+    const tree = bvh.buildMesh(positions, indices);
+    const placed = bvh.placeMesh(tree, positions, indices);
+    const other = bvh.placeMesh(tree, positions, indices, { leafTriangles: true });
+    const N = 10_000;
+    const { origins, directions } = makeRays(positions, indices, N, nt);
+    const outHits = new Float64Array(4 * N);
+    const outTriangles = new Int32Array(N);
+    const variants = {
+      sorted: () =>
+        bvh.raycastMany(outHits, outTriangles, origins, directions, placed.tree, placed.positions, placed.indices),
+      unsorted: () => {
+        let s = 0;
+        for (let i = 0; i < N; i += UNSORTED) {
+          const e = Math.min(N, i + UNSORTED);
+          s += bvh.raycastMany(
+            outHits.subarray(4 * i, 4 * e),
+            outTriangles.subarray(i, e),
+            origins.subarray(3 * i, 3 * e),
+            directions.subarray(3 * i, 3 * e),
+            placed.tree,
+            placed.positions,
+            placed.indices,
+          );
+        }
+        return s;
+      },
+      other: () =>
+        bvh.raycastMany(outHits, outTriangles, origins, directions, other.tree, other.positions, other.indices),
+    };
+    const ms = { sorted: [], unsorted: [] };
+    const ratios = [];
+    for (let r = 0; r < rounds; r++) {
+      const t = timeRounds(variants, 1, minMs, now);
+      sink += t.sink;
+      ms.sorted.push(t.ms.sorted);
+      ms.unsorted.push(t.ms.unsorted);
+      ratios.push(t.ms.unsorted / t.ms.sorted);
+    }
+    const us = (x) => `${((x * 1000) / N).toFixed(3)} µs`;
+    log(
+      `| ${mesh.name} | ${us(med(ms.unsorted))} | ${us(med(ms.sorted))} | ${med(ratios).toFixed(3)} (${Math.min(...ratios).toFixed(3)} … ${Math.max(...ratios).toFixed(3)}) |`,
+    );
+  }
+  return sink;
+}
