@@ -7,8 +7,7 @@
 // the same run:
 // - nearest hit, one ray per call: `raycastFirst(ray, DoubleSide)` / bvh.raycast on ordinary
 //   arrays (js) / bvh.raycast on arrays from bvh.placeMesh (wasm);
-// - nearest hit, 10k rays in one call: a loop of raycastFirst / bvh.raycastMany (js, wasm; and
-//   wasm in calls of fewer than ORDER_FROM rays, which it casts in the caller's order);
+// - nearest hit, 10k rays in one call: a loop of raycastFirst / bvh.raycastMany (js, wasm);
 // - any hit within the distance to the target (shadow rays): raycastFirst with `far` /
 //   bvh.raycastAny (js, wasm);
 // - closest point: `closestPointToPoint` / bvh.closestPoint (js, wasm), points uniform in the
@@ -27,14 +26,11 @@
 import { BufferAttribute, BufferGeometry, DoubleSide, Ray, Vector3 } from "three";
 import { MeshBVH } from "three-mesh-bvh";
 import * as batch from "../src/batch.ts";
-import { castResident, ORDER_FROM, refitResident, residentOf } from "../src/bvh/wasm.ts";
+import { castResident, refitResident, residentOf } from "../src/bvh/wasm.ts";
 import * as bvh from "../src/bvh.ts";
 import * as mat4 from "../src/mat4.ts";
 import { scanned, torusKnot } from "../test/harness/meshes.ts";
 import { seeded } from "../test/harness/seeded.ts";
-
-/** Rays per call for the unsorted row: below ORDER_FROM, where raycastMany keeps the caller's order. */
-const UNSORTED = ORDER_FROM - 1;
 
 /** Runs each variant for at least `minMs` per round in rotating order; the median ms per call. */
 function timeRounds(variants, rounds, minMs, now) {
@@ -228,36 +224,13 @@ export function runBvhWasm({ quick = false, now = () => performance.now(), log =
           bvh.raycastMany(outHits, outTriangles, origins, directions, placed.tree, placed.positions, placed.indices),
         copied: () =>
           bvh.raycastMany(outHits, outTriangles, origins, directions, copied.tree, copied.positions, copied.indices),
-        // calls below ORDER_FROM rays: cast in the caller's order
-        unsorted: () => {
-          let s = 0;
-          for (let i = 0; i < N; i += UNSORTED) {
-            const e = Math.min(N, i + UNSORTED);
-            s += bvh.raycastMany(
-              outHits.subarray(4 * i, 4 * e),
-              outTriangles.subarray(i, e),
-              origins.subarray(3 * i, 3 * e),
-              directions.subarray(3 * i, 3 * e),
-              placed.tree,
-              placed.positions,
-              placed.indices,
-            );
-          }
-          return s;
-        },
       },
       rounds,
       minMs,
       now,
     );
     sink += many.sink;
-    const { unsorted, ...manyMs } = many.ms;
-    rows.push({ what: "nearest hit, 10k rays in one call (per ray)", ...perRay(manyMs, N) });
-    rows.push({
-      what: `nearest hit, 10k rays in calls of ${UNSORTED} (unsorted: below ORDER_FROM) (per ray)`,
-      three: manyMs.three / N,
-      wasm: unsorted / N,
-    });
+    rows.push({ what: "nearest hit, 10k rays in one call (per ray)", ...perRay(many.ms, N) });
     const any = timeRounds(
       {
         three: () => {
@@ -511,70 +484,4 @@ function runBoxes(n, rounds, minMs, now, log) {
     );
   }
   return { rows, sink };
-}
-
-/**
- * raycastMany's ray order (`node bench/bvh-wasm.mjs --order [--chromium]`): per mesh, 10k rays in
- * one call (cast in rayOrder's order) against the same rays in calls of fewer than ORDER_FROM
- * (the caller's order), on the same resident mesh, alternating in one process with a third
- * variant on another placed copy of the mesh (so that each sample starts with the others' data in
- * the caches, as in the full bench). Each row: the medians, and the median, lowest and highest of
- * the rounds' paired ratios unsorted / sorted.
- */
-export function runBvhOrder({ quick = false, now = () => performance.now(), log = console.log } = {}) {
-  const rounds = quick ? 5 : 13;
-  const minMs = quick ? 40 : 100;
-  const med = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
-  log(
-    "| mesh | unsorted (calls of 255) | sorted (one call) | unsorted / sorted: median (lowest … highest of the rounds) |",
-  );
-  log("|---|--:|--:|--:|");
-  let sink = 0;
-  for (const mesh of makeMeshes(quick)) {
-    const { positions, indices } = mesh;
-    const nt = indices.length / 3;
-    const tree = bvh.buildMesh(positions, indices);
-    const placed = bvh.placeMesh(tree, positions, indices);
-    const other = bvh.placeMesh(tree, positions, indices, { leafTriangles: true });
-    const N = 10_000;
-    const { origins, directions } = makeRays(positions, indices, N, nt);
-    const outHits = new Float64Array(4 * N);
-    const outTriangles = new Int32Array(N);
-    const variants = {
-      sorted: () =>
-        bvh.raycastMany(outHits, outTriangles, origins, directions, placed.tree, placed.positions, placed.indices),
-      unsorted: () => {
-        let s = 0;
-        for (let i = 0; i < N; i += UNSORTED) {
-          const e = Math.min(N, i + UNSORTED);
-          s += bvh.raycastMany(
-            outHits.subarray(4 * i, 4 * e),
-            outTriangles.subarray(i, e),
-            origins.subarray(3 * i, 3 * e),
-            directions.subarray(3 * i, 3 * e),
-            placed.tree,
-            placed.positions,
-            placed.indices,
-          );
-        }
-        return s;
-      },
-      other: () =>
-        bvh.raycastMany(outHits, outTriangles, origins, directions, other.tree, other.positions, other.indices),
-    };
-    const ms = { sorted: [], unsorted: [] };
-    const ratios = [];
-    for (let r = 0; r < rounds; r++) {
-      const t = timeRounds(variants, 1, minMs, now);
-      sink += t.sink;
-      ms.sorted.push(t.ms.sorted);
-      ms.unsorted.push(t.ms.unsorted);
-      ratios.push(t.ms.unsorted / t.ms.sorted);
-    }
-    const us = (x) => `${((x * 1000) / N).toFixed(3)} µs`;
-    log(
-      `| ${mesh.name} | ${us(med(ms.unsorted))} | ${us(med(ms.sorted))} | ${med(ratios).toFixed(3)} (${Math.min(...ratios).toFixed(3)} … ${Math.max(...ratios).toFixed(3)}) |`,
-    );
-  }
-  return sink;
 }

@@ -1,5 +1,4 @@
-// glmx/bvh's wasm rows: `node bench/bvh-wasm.mjs [--quick] [--chromium] [--wall] [--order]`
-// (--order: raycastMany's ray order alone, bvh-wasm-suite.js's runBvhOrder).
+// glmx/bvh's wasm rows: `node bench/bvh-wasm.mjs [--quick] [--chromium] [--wall]`.
 // Bundles bench/bvh-wasm-suite.js (the measured part) with esbuild and runs it in Node, or with
 // --chromium in a page of the project's pinned Chromium (test/browser/chromium.ts), served from
 // localhost. In Node the clock is this process's CPU time (process.cpuUsage), so that other
@@ -14,7 +13,6 @@ import { build } from "esbuild";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const quick = process.argv.includes("--quick");
-const run = process.argv.includes("--order") ? "runBvhOrder" : "runBvhWasm";
 
 /** Bundles `entry`; with `external`, its packages stay imports (resolved from node_modules: the bundle is written under it). */
 async function bundle(entry, platform, external = false) {
@@ -74,13 +72,10 @@ if (process.argv.includes("--chromium")) {
     console.log(
       `bvh wasm bench${quick ? " (quick)" : ""}: ${cpus()[0]?.model}, ${cpus().length} cores, Chromium ${version}, load ${load()}; wall clock; × = three-mesh-bvh's time / this row's`,
     );
-    await page.evaluate(
-      async ([q, name]) => {
-        const m = await import("/suite.js");
-        m[name]({ quick: q, log: (s) => console.log(s) });
-      },
-      [quick, run],
-    );
+    await page.evaluate(async (q) => {
+      const m = await import("/suite.js");
+      m.runBvhWasm({ quick: q, log: (s) => console.log(s) });
+    }, quick);
     console.log(`load at the end ${load()}`);
   } finally {
     await browser.close();
@@ -100,7 +95,7 @@ if (process.argv.includes("--chromium")) {
     console.log(
       `bvh wasm bench${quick ? " (quick)" : ""}: ${cpus()[0]?.model}, ${cpus().length} cores, Node ${process.version}, load ${load()}; ${wall ? "wall clock" : "CPU time of this process"}; × = three-mesh-bvh's time / this row's`,
     );
-    m[run]({ quick, now: wall ? () => performance.now() : cpu });
+    m.runBvhWasm({ quick, now: wall ? () => performance.now() : cpu });
     console.log(`load at the end ${load()}`);
   } finally {
     rmSync(suite.dir, { recursive: true, force: true });

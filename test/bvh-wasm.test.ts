@@ -15,12 +15,10 @@ import {
   CAST_IN_JS,
   castResident,
   closestResident,
-  ORDER_FROM,
   placeMesh,
   RAY_CHUNK,
   raycastAnyResident,
   raycastResident,
-  rayOrder,
   refitResident,
   residentOf,
   results,
@@ -585,56 +583,6 @@ describe("placeMesh + the wasm traversal", () => {
           }
         }
       }
-    }
-  });
-
-  it(`raycastMany from ${ORDER_FROM} rays on casts them in rayOrder's order (by where they enter the root box) and gives each ray its own result, bit for bit`, () => {
-    const cases: { name: string; mesh: { positions: Float32Array; indices: Indices } }[] = [
-      { name: "knot", mesh: torusKnot() },
-      { name: "scanned", mesh: scanned() },
-      // a flat mesh: the root box has no extent on one axis
-      {
-        name: "flat",
-        mesh: { positions: scanned().positions.map((x, i) => (i % 3 === 1 ? 0 : x)), indices: scanned().indices },
-      },
-    ];
-    for (const { name, mesh } of cases) {
-      const tree = bvh.buildMesh(mesh.positions, mesh.indices);
-      const p = placeMesh(tree, mesh.positions, mesh.indices);
-      const rays = raysAt(mesh.positions, mesh.indices, 3 * RAY_CHUNK + 41, 17);
-      // axis-parallel rays from on the root box's planes (a 0 / 0 entry distance) and not finite ones
-      rays.directions.set([0, 0, 1], 0);
-      rays.origins.set([p.tree.nodes[0]!, p.tree.nodes[4]!, -5], 0);
-      rays.directions.set([0, Number.NaN, 1], 3);
-      rays.origins.set([Number.POSITIVE_INFINITY, 0, 0], 6);
-      const n = rays.count;
-      const order = rayOrder(p.tree.nodes, rays.origins, rays.directions, n);
-      // a permutation, and not the identity: the rays are really cast out of order
-      expect([...order].sort((a, b) => a - b)).toEqual(Array.from({ length: n }, (_, i) => i));
-      expect(order.some((x, i) => x !== i)).toBe(true);
-      const hits = new Float64Array(4 * n).fill(-3);
-      const tris = new Int32Array(n).fill(-3);
-      const count = bvh.raycastMany(hits, tris, rays.origins, rays.directions, p.tree, p.positions, p.indices);
-      const one = new Float64Array(4);
-      let want = 0;
-      for (let i = 0; i < n; i++) {
-        one.fill(-3);
-        const tri = bvh.raycast(
-          one,
-          rays.origins.subarray(3 * i, 3 * i + 3),
-          rays.directions.subarray(3 * i, 3 * i + 3),
-          p.tree,
-          p.positions,
-          p.indices,
-        );
-        if (tri >= 0) want++;
-        if (tris[i] !== tri || !one.every((x, k) => Object.is(x, hits[4 * i + k])))
-          throw new Error(
-            `${name}, ray ${i}: raycastMany ${tris[i]} [${[...hits.subarray(4 * i, 4 * i + 4)]}], raycast ${tri} [${[...one]}]`,
-          );
-      }
-      expect(count).toBe(want);
-      expect(want).toBeGreaterThan(n / 3);
     }
   });
 

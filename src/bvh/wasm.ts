@@ -318,96 +318,10 @@ const rayOrigin = /* @__PURE__ */ new Float64Array(3);
 const rayDirection = /* @__PURE__ */ new Float64Array(3);
 const rayHit = /* @__PURE__ */ new Float64Array(4);
 
-/** From this many rays a `raycastMany` call casts them in {@link rayOrder}'s order (below, sorting costs more than it saves). */
-export const ORDER_FROM = 256;
-
-/** The 10 bits of `v` (clamped to 0 … 1023, NaN to 0) spread to every third bit. */
-function spread10(v: number): number {
-  let b = v >= 1023 ? 1023 : v > 0 ? v | 0 : 0;
-  b = (b | (b << 16)) & 0x030000ff;
-  b = (b | (b << 8)) & 0x0300f00f;
-  b = (b | (b << 4)) & 0x030c30c3;
-  return (b | (b << 2)) & 0x09249249;
-}
-
 /**
- * The rays `0 … n − 1` in the order of the Morton code (10 bits an axis) of the point where each
- * enters the root box (its origin if that is inside, anything for a ray that misses it), so that
- * rays cast one after the other read the same nodes and leaves while they are in cache. A stable
- * radix sort, three passes of 10 bits. Each ray's result does not depend on the order.
- */
-export function rayOrder(
-  nodes: Float32Array,
-  origins: ArrayLike<number>,
-  directions: ArrayLike<number>,
-  n: number,
-): Uint32Array {
-  const lo = [0, 0, 0];
-  const hi = [0, 0, 0];
-  for (let a = 0; a < 3; a++) {
-    let l = Number.POSITIVE_INFINITY;
-    let h = Number.NEGATIVE_INFINITY;
-    for (let k = 0; k < 4; k++) {
-      l = Math.min(l, nodes[4 * a + k]!);
-      h = Math.max(h, nodes[12 + 4 * a + k]!);
-    }
-    lo[a] = l;
-    hi[a] = h;
-  }
-  const [lx, ly, lz] = lo as [number, number, number];
-  const [hx, hy, hz] = hi as [number, number, number];
-  const sx = 1024 / (hx - lx);
-  const sy = 1024 / (hy - ly);
-  const sz = 1024 / (hz - lz);
-  const keys = new Uint32Array(n);
-  for (let i = 0; i < n; i++) {
-    const ox = origins[3 * i]!;
-    const oy = origins[3 * i + 1]!;
-    const oz = origins[3 * i + 2]!;
-    const dx = directions[3 * i]!;
-    const dy = directions[3 * i + 1]!;
-    const dz = directions[3 * i + 2]!;
-    // the entry distance by the slab test (NaN on an axis the ray is parallel to and on a plane of: left out)
-    const ax = (lx - ox) / dx;
-    const bx = (hx - ox) / dx;
-    const ay = (ly - oy) / dy;
-    const by = (hy - oy) / dy;
-    const az = (lz - oz) / dz;
-    const bz = (hz - oz) / dz;
-    let t = Math.max(0, Math.min(ax, bx) || 0, Math.min(ay, by) || 0, Math.min(az, bz) || 0);
-    if (!(t < Number.POSITIVE_INFINITY)) t = 0;
-    keys[i] =
-      (spread10((ox + t * dx - lx) * sx) << 2) |
-      (spread10((oy + t * dy - ly) * sy) << 1) |
-      spread10((oz + t * dz - lz) * sz);
-  }
-  let order = new Uint32Array(n);
-  let next = new Uint32Array(n);
-  for (let i = 0; i < n; i++) order[i] = i;
-  const counts = new Uint32Array(1024);
-  for (let shift = 0; shift < 30; shift += 10) {
-    counts.fill(0);
-    for (let i = 0; i < n; i++) counts[(keys[order[i]!]! >>> shift) & 1023]!++;
-    let sum = 0;
-    for (let b = 0; b < 1024; b++) {
-      const c = counts[b]!;
-      counts[b] = sum;
-      sum += c;
-    }
-    for (let i = 0; i < n; i++) {
-      const j = order[i]!;
-      next[counts[(keys[j]! >>> shift) & 1023]!++] = j;
-    }
-    [order, next] = [next, order];
-  }
-  return order;
-}
-
-/**
- * `raycastMany` on a resident mesh: RAY_CHUNK rays a kernel call, from {@link ORDER_FROM} rays on
- * in {@link rayOrder}'s order, the results copied out to each ray's place (`[t, u, v, w]` only for
- * hits, the triangle or −1 for every ray); a ray left to JavaScript is cast by `single`
- * (`raycast` itself, whose wasm path then leaves it to its js path). Returns how many hit.
+ * `raycastMany` on a resident mesh: RAY_CHUNK rays a kernel call, the results copied out (`[t,
+ * u, v, w]` only for hits, the triangle or −1 for every ray); a ray left to JavaScript is cast by
+ * `single` (`raycast` itself, whose wasm path then leaves it to its js path). Returns how many hit.
  */
 export function raycastManyResident(
   r: Resident,
@@ -420,26 +334,12 @@ export function raycastManyResident(
 ): number {
   const h = r.hits;
   const tris = r.hitTriangles;
-  const q = r.rays;
-  const order = n >= ORDER_FROM ? rayOrder(r.tree.nodes, origins, directions, n) : null;
   let hits = 0;
   for (let first = 0; first < n; first += RAY_CHUNK) {
     const count = Math.min(RAY_CHUNK, n - first);
-    if (order === null) castResident(r, origins, directions, first, count, Number.POSITIVE_INFINITY, 0);
-    else {
-      for (let i = 0; i < count; i++) {
-        const o = 3 * order[first + i]!;
-        q[3 * i] = origins[o]!;
-        q[3 * i + 1] = origins[o + 1]!;
-        q[3 * i + 2] = origins[o + 2]!;
-        q[3 * RAY_CHUNK + 3 * i] = directions[o]!;
-        q[3 * RAY_CHUNK + 3 * i + 1] = directions[o + 1]!;
-        q[3 * RAY_CHUNK + 3 * i + 2] = directions[o + 2]!;
-      }
-      r.kernels.cast(count, Number.POSITIVE_INFINITY, 0);
-    }
+    castResident(r, origins, directions, first, count, Number.POSITIVE_INFINITY, 0);
     for (let i = 0; i < count; i++) {
-      const ray = order === null ? first + i : order[first + i]!;
+      const ray = first + i;
       let tri = tris[10 * i + 8]!;
       if (tri === CAST_IN_JS) {
         for (let k = 0; k < 3; k++) {
