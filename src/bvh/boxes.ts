@@ -40,7 +40,7 @@ export function ceilToFloat32(v: number): number {
   return float32[0]!;
 }
 
-/** Writes box b's bounds in the tree's terms into `out` at `o` (see the module comment). */
+/** Writes box b's bounds in the tree's terms into `out` at `o`: the minimum at `o`, the maximum at `o + 4` (the builder's item layout; see the module comment). */
 function boxBounds(boxes: Float32Array, b: number, out: Float32Array, o: number): void {
   const q = 6 * b;
   const cx = boxes[q]!;
@@ -65,15 +65,15 @@ function boxBounds(boxes: Float32Array, b: number, out: Float32Array, o: number)
     Number.isNaN(z1)
   ) {
     out[o] = out[o + 1] = out[o + 2] = Number.NEGATIVE_INFINITY;
-    out[o + 3] = out[o + 4] = out[o + 5] = Number.POSITIVE_INFINITY;
+    out[o + 4] = out[o + 5] = out[o + 6] = Number.POSITIVE_INFINITY;
     return;
   }
   out[o] = floorToFloat32(x0);
   out[o + 1] = floorToFloat32(y0);
   out[o + 2] = floorToFloat32(z0);
-  out[o + 3] = ceilToFloat32(x1);
-  out[o + 4] = ceilToFloat32(y1);
-  out[o + 5] = ceilToFloat32(z1);
+  out[o + 4] = ceilToFloat32(x1);
+  out[o + 5] = ceilToFloat32(y1);
+  out[o + 6] = ceilToFloat32(z1);
 }
 
 /** Whether `tree` is a box tree over at most these boxes. */
@@ -100,7 +100,7 @@ export function buildBoxes(boxes: Float32Array, count?: number, options?: BuildO
   const items = allocateItemBounds(n);
   for (let b = 0; b < n; b++) {
     boxBounds(boxes, b, items.f, 8 * b);
-    items.i[8 * b + 6] = b;
+    items.i[8 * b + 3] = b;
   }
   return buildTree(items, "boxes", 0, options);
 }
@@ -108,7 +108,7 @@ export function buildBoxes(boxes: Float32Array, count?: number, options?: BuildO
 /** Per tree: the leaf of each box (leaves numbered from the last node's first slot on), computed once. */
 const leafOfBox = /* @__PURE__ */ new WeakMap<Tree, { map: Uint32Array; leaves: number }>();
 let leafBoxes: Float32Array | null = null;
-const itemBox = /* @__PURE__ */ new Float32Array(6);
+const itemBox = /* @__PURE__ */ new Float32Array(8);
 
 function leavesOf(tree: Tree): { map: Uint32Array; leaves: number } {
   const known = leafOfBox.get(tree);
@@ -161,9 +161,9 @@ export function refitBoxes(tree: Tree, boxes: Float32Array): boolean {
     acc[l] = Math.min(acc[l]!, bb[0]!);
     acc[l + 1] = Math.min(acc[l + 1]!, bb[1]!);
     acc[l + 2] = Math.min(acc[l + 2]!, bb[2]!);
-    acc[l + 3] = Math.max(acc[l + 3]!, bb[3]!);
-    acc[l + 4] = Math.max(acc[l + 4]!, bb[4]!);
-    acc[l + 5] = Math.max(acc[l + 5]!, bb[5]!);
+    acc[l + 3] = Math.max(acc[l + 3]!, bb[4]!);
+    acc[l + 4] = Math.max(acc[l + 4]!, bb[5]!);
+    acc[l + 5] = Math.max(acc[l + 5]!, bb[6]!);
   }
   const { nodes, links } = tree;
   const count = nodes.length / NODE_WORDS;

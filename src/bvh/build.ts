@@ -41,12 +41,15 @@ const ONE_AXIS_FROM = 128;
 /** Beyond this depth a node is split at its median: a bound on the build's work for any input. */
 const MAX_DEPTH = 48;
 
-/** Words per item in the build's scratch: six float32 bounds, the item number, one spare. */
+/** Words per item in the build's scratch: the minimum (three float32), the item number, the maximum, one spare. */
 const STRIDE = 8;
+/** Words per node of the binary tree's bounds: `[minX, minY, minZ, 0, maxX, maxY, maxZ, 0]`, as the items'. */
+const BOUNDS_WORDS = 8;
 
 /**
- * Item bounds for the builder: {@link STRIDE} words per item, `[minX, minY, minZ, maxX, maxY,
- * maxZ, item, 0]` (item through the Int32 view). An item that can never be hit has the empty box.
+ * Item bounds for the builder: {@link STRIDE} words per item, `[minX, minY, minZ, item, maxX,
+ * maxY, maxZ, 0]` (item through the Int32 view; so each bound is one f32x4 for src/bvh/build.wat).
+ * An item that can never be hit has the empty box.
  */
 export interface ItemBounds {
   readonly f: Float32Array;
@@ -78,7 +81,7 @@ class Binary {
   count: Int32Array;
   size = 0;
   constructor(capacity: number) {
-    this.bounds = new Float32Array(6 * capacity);
+    this.bounds = new Float32Array(BOUNDS_WORDS * capacity);
     this.left = new Int32Array(capacity);
     this.right = new Int32Array(capacity);
     this.start = new Int32Array(capacity);
@@ -110,19 +113,19 @@ function rangeBounds(f: Float32Array, s: number, e: number, out: Float32Array, o
     if (f[k]! < x0) x0 = f[k]!;
     if (f[k + 1]! < y0) y0 = f[k + 1]!;
     if (f[k + 2]! < z0) z0 = f[k + 2]!;
-    if (f[k + 3]! > x1) x1 = f[k + 3]!;
-    if (f[k + 4]! > y1) y1 = f[k + 4]!;
-    if (f[k + 5]! > z1) z1 = f[k + 5]!;
+    if (f[k + 4]! > x1) x1 = f[k + 4]!;
+    if (f[k + 5]! > y1) y1 = f[k + 5]!;
+    if (f[k + 6]! > z1) z1 = f[k + 6]!;
   }
   out[o] = x0;
   out[o + 1] = y0;
   out[o + 2] = z0;
-  out[o + 3] = x1;
-  out[o + 4] = y1;
-  out[o + 5] = z1;
+  out[o + 4] = x1;
+  out[o + 5] = y1;
+  out[o + 6] = z1;
 }
 
-/** Swaps items a and b (all eight words, as integers: no float canonicalizes them). */
+/** Swaps items a and b (their seven used words, as integers: no float canonicalizes them). */
 function swap(w: Int32Array, a: number, b: number): void {
   const p = STRIDE * a;
   const q = STRIDE * b;
@@ -149,9 +152,9 @@ function partition(
   let i = s;
   let j = e - 1;
   for (;;) {
-    while (i <= j && (Math.min(last, (f[STRIDE * i + axis]! + f[STRIDE * i + axis + 3]! - lo2) * scale) | 0) <= split)
+    while (i <= j && (Math.min(last, (f[STRIDE * i + axis]! + f[STRIDE * i + axis + 4]! - lo2) * scale) | 0) <= split)
       i++;
-    while (i <= j && (Math.min(last, (f[STRIDE * j + axis]! + f[STRIDE * j + axis + 3]! - lo2) * scale) | 0) > split)
+    while (i <= j && (Math.min(last, (f[STRIDE * j + axis]! + f[STRIDE * j + axis + 4]! - lo2) * scale) | 0) > split)
       j--;
     if (i >= j) break;
     swap(w, i, j);
@@ -208,11 +211,11 @@ function binItems1(
     const x0 = f[k]!;
     const y0 = f[k + 1]!;
     const z0 = f[k + 2]!;
-    const x1 = f[k + 3]!;
-    const y1 = f[k + 4]!;
-    const z1 = f[k + 5]!;
+    const x1 = f[k + 4]!;
+    const y1 = f[k + 5]!;
+    const z1 = f[k + 6]!;
     // the same bin as binItems3 gives on this axis
-    const bin = base + (Math.min(last, (f[k + axis]! + f[k + axis + 3]! - lo2) * scale) | 0);
+    const bin = base + (Math.min(last, (f[k + axis]! + f[k + axis + 4]! - lo2) * scale) | 0);
     C[bin]!++;
     widenBin(B, 6 * bin, x0, y0, z0, x1, y1, z1);
   }
@@ -232,9 +235,9 @@ function binItems3(f: Float32Array, s: number, e: number, lo2: Float64Array, sca
     const x0 = f[k]!;
     const y0 = f[k + 1]!;
     const z0 = f[k + 2]!;
-    const x1 = f[k + 3]!;
-    const y1 = f[k + 4]!;
-    const z1 = f[k + 5]!;
+    const x1 = f[k + 4]!;
+    const y1 = f[k + 5]!;
+    const z1 = f[k + 6]!;
     // each axis's bin by the centre times 2 (min + max); NaN (an item never hit) goes to bin 0
     const bx = Math.min(last, (x0 + x1 - lx) * sx) | 0;
     const by = BINS + (Math.min(last, (y0 + y1 - ly) * sy) | 0);
@@ -321,9 +324,9 @@ function binUnion(axis: number, from: number, to: number, out: Float32Array, o: 
   out[o] = x0;
   out[o + 1] = y0;
   out[o + 2] = z0;
-  out[o + 3] = x1;
-  out[o + 4] = y1;
-  out[o + 5] = z1;
+  out[o + 4] = x1;
+  out[o + 5] = y1;
+  out[o + 6] = z1;
 }
 
 const binLo2 = /* @__PURE__ */ new Float64Array(3);
@@ -346,7 +349,7 @@ function splitSAH(
 ): number {
   const f = items.f;
   const b = tree.bounds;
-  const o = 6 * node;
+  const o = BOUNDS_WORDS * node;
   const n = e - s;
   if (n <= leafSize) return -1;
   // fewer bins for small nodes: their setup and sweeps would cost more than the binning
@@ -354,14 +357,14 @@ function splitSAH(
   const last = bins - 1;
   for (let a = 0; a < 3; a++) {
     binLo2[a] = 2 * b[o + a]!;
-    binScale[a] = bins / (2 * (b[o + a + 3]! - b[o + a]!));
+    binScale[a] = bins / (2 * (b[o + a + 4]! - b[o + a]!));
   }
   let axis: number;
   let split: number;
   if (center) {
-    const ex = b[o + 3]! - b[o]!;
-    const ey = b[o + 4]! - b[o + 1]!;
-    const ez = b[o + 5]! - b[o + 2]!;
+    const ex = b[o + 4]! - b[o]!;
+    const ey = b[o + 5]! - b[o + 1]!;
+    const ez = b[o + 6]! - b[o + 2]!;
     axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     split = 0;
   } else {
@@ -375,9 +378,9 @@ function splitSAH(
     }
     // large nodes: the longest axis only (the small nodes decide the tree's cost, measured: all
     // three axes from 128 items up changed it by under 0.6%), small ones: all three
-    const ex = b[o + 3]! - b[o]!;
-    const ey = b[o + 4]! - b[o + 1]!;
-    const ez = b[o + 5]! - b[o + 2]!;
+    const ex = b[o + 4]! - b[o]!;
+    const ey = b[o + 5]! - b[o + 1]!;
+    const ez = b[o + 6]! - b[o + 2]!;
     const longest = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     const oneAxis = n >= ONE_AXIS_FROM;
     if (oneAxis) binItems1(f, s, e, longest, binLo2[longest]!, binScale[longest]!, last);
@@ -400,12 +403,12 @@ function splitSAH(
   if (i === s || i === e) return medianSplit(tree, items, s, e);
   const l = tree.size;
   if (center) {
-    rangeBounds(f, s, i, b, 6 * l);
-    rangeBounds(f, i, e, b, 6 * l + 6);
+    rangeBounds(f, s, i, b, BOUNDS_WORDS * l);
+    rangeBounds(f, i, e, b, BOUNDS_WORDS * (l + 1));
   } else {
     // the children's bounds: the unions of the chosen axis's bins on each side
-    binUnion(axis, 0, split, b, 6 * l);
-    binUnion(axis, split + 1, last, b, 6 * l + 6);
+    binUnion(axis, 0, split, b, BOUNDS_WORDS * l);
+    binUnion(axis, split + 1, last, b, BOUNDS_WORDS * (l + 1));
   }
   return i;
 }
@@ -413,8 +416,8 @@ function splitSAH(
 /** Splits [s, e) at its middle, in the order the items are in; writes both children's bounds. */
 function medianSplit(tree: Binary, items: ItemBounds, s: number, e: number): number {
   const m = s + ((e - s) >> 1);
-  rangeBounds(items.f, s, m, tree.bounds, 6 * tree.size);
-  rangeBounds(items.f, m, e, tree.bounds, 6 * tree.size + 6);
+  rangeBounds(items.f, s, m, tree.bounds, BOUNDS_WORDS * tree.size);
+  rangeBounds(items.f, m, e, tree.bounds, BOUNDS_WORDS * (tree.size + 1));
   return m;
 }
 
@@ -467,8 +470,8 @@ function buildBinary(items: ItemBounds, leafSize: number, center: boolean): Bina
 
 /** The half surface area of binary node k. */
 function nodeArea(b: Float32Array, k: number): number {
-  const o = 6 * k;
-  return halfArea(b[o]!, b[o + 1]!, b[o + 2]!, b[o + 3]!, b[o + 4]!, b[o + 5]!);
+  const o = BOUNDS_WORDS * k;
+  return halfArea(b[o]!, b[o + 1]!, b[o + 2]!, b[o + 4]!, b[o + 5]!, b[o + 6]!);
 }
 
 /**
@@ -478,7 +481,7 @@ function nodeArea(b: Float32Array, k: number): number {
 function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: number): Tree {
   const n = items.count;
   const ids = new Uint32Array(n);
-  for (let k = 0; k < n; k++) ids[k] = items.i[STRIDE * k + 6]!;
+  for (let k = 0; k < n; k++) ids[k] = items.i[STRIDE * k + 3]!;
   // at most one 4-wide node per binary inner node, and at least one node
   let inner = 0;
   for (let k = 0; k < bin.size; k++) if (bin.left[k]! >= 0) inner++;
@@ -487,7 +490,7 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
   const b = bin.bounds;
   if (n > 0 && bin.left[0]! < 0) {
     // the whole tree is one leaf
-    for (let a = 0; a < 6; a++) nodes[4 * a] = b[a]!;
+    for (let a = 0; a < 6; a++) nodes[4 * a] = b[a < 3 ? a : a + 1]!;
     links[CHILD_WORDS] = leafWord(bin.start[0]!, bin.count[0]!);
   } else if (n > 0) {
     // stack of (binary node, the parent's child word to point at it); a node's number is given
@@ -524,7 +527,7 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
       const o = NODE_WORDS * at;
       for (let k = used - 1; k >= 0; k--) {
         const c = slots[k]!;
-        for (let a = 0; a < 6; a++) nodes[o + 4 * a + k] = b[6 * c + a]!;
+        for (let a = 0; a < 6; a++) nodes[o + 4 * a + k] = b[BOUNDS_WORDS * c + (a < 3 ? a : a + 1)]!;
         // pushed last to first, so that slot 0's subtree is numbered first
         if (bin.left[c]! >= 0) stack.push(c, o + CHILD_WORDS + k);
         else links[o + CHILD_WORDS + k] = leafWord(bin.start[c]!, bin.count[c]!);

@@ -59,7 +59,7 @@ export function triangleBounds(positions: Float32Array, indices: TriangleIndices
     const ia = indices === undefined ? 3 * t : indices[3 * t]!;
     const ib = indices === undefined ? 3 * t + 1 : indices[3 * t + 1]!;
     const ic = indices === undefined ? 3 * t + 2 : indices[3 * t + 2]!;
-    w[o + 6] = t;
+    w[o + 3] = t;
     if (ia < nv && ib < nv && ic < nv) {
       const ax = p[3 * ia]!;
       const ay = p[3 * ia + 1]!;
@@ -90,14 +90,14 @@ export function triangleBounds(positions: Float32Array, indices: TriangleIndices
         f[o] = x0;
         f[o + 1] = y0;
         f[o + 2] = z0;
-        f[o + 3] = x1;
-        f[o + 4] = y1;
-        f[o + 5] = z1;
+        f[o + 4] = x1;
+        f[o + 5] = y1;
+        f[o + 6] = z1;
         continue;
       }
     }
     f[o] = f[o + 1] = f[o + 2] = Number.POSITIVE_INFINITY;
-    f[o + 3] = f[o + 4] = f[o + 5] = Number.NEGATIVE_INFINITY;
+    f[o + 4] = f[o + 5] = f[o + 6] = Number.NEGATIVE_INFINITY;
   }
   return items;
 }
