@@ -12,7 +12,7 @@ import { compileWat, moduleText } from "./build-wasm.mjs";
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const dir = join(root, "src/bvh");
 /** The kernel sources. */
-const SOURCES = ["traverse.wat"];
+const SOURCES = ["traverse.wat", "build.wat"];
 const outPath = join(dir, "wasm.generated.ts");
 
 /** The generated TypeScript module for the given wasm bytes. */

@@ -4,6 +4,8 @@
  * collapsed to 4-wide nodes. Shared by `buildMesh` (triangles) and `buildBoxes`.
  * @module
  */
+import { requestedBackend } from "../batch/backend.js";
+import { kernelModule } from "./kernels.js";
 import {
   allocateNodes,
   BVH_FORMAT,
@@ -55,11 +57,78 @@ export interface ItemBounds {
   readonly f: Float32Array;
   readonly i: Int32Array;
   readonly count: number;
+  /** The wasm build's memory the items are in (src/bvh/build.wat's layout), or null: the JavaScript build. */
+  readonly wasm: WasmBuild | null;
 }
 
-export function allocateItemBounds(count: number): ItemBounds {
+/** A wasm build: its memory and kernels, and where the binary tree goes (byte addresses). */
+export interface WasmBuild {
+  readonly memory: WebAssembly.Memory;
+  readonly kernels: BuildKernels;
+  readonly capacity: number;
+  readonly bounds: number;
+  readonly left: number;
+  readonly right: number;
+  readonly start: number;
+  readonly count: number;
+  /** Where the caller's extra bytes start. */
+  readonly extra: number;
+}
+
+/** The exports of src/bvh/build.wat. */
+export interface BuildKernels {
+  buildBinary(
+    n: number,
+    leafSize: number,
+    items: number,
+    bounds: number,
+    left: number,
+    right: number,
+    start: number,
+    count: number,
+  ): number;
+  triangleBounds(n: number, nv: number, positions: number, indices: number, indexBytes: number, items: number): void;
+}
+
+/** Byte address of the items in a wasm build's memory (src/bvh/build.wat: bins, sweep and stack before). */
+export const WASM_ITEMS = 8192;
+/**
+ * From this many items on, the SAH build runs on wasm SIMD (src/bvh/build.wat, the same tree
+ * bit for bit), unless `batch.setBackend("js")`; below, a memory of its own costs more than it
+ * saves. `batch.setBackend("wasm")` takes it for every count.
+ */
+const WASM_FROM = 256;
+
+/**
+ * The scratch of a build over `count` items: in a wasm build's memory where that build applies
+ * (with `extraBytes` more after the tree, at `wasm.extra`, for the caller's inputs), else in an
+ * ArrayBuffer.
+ */
+export function allocateItemBounds(count: number, extraBytes = 0): ItemBounds {
+  const capacity = Math.max(1, 2 * count - 1);
+  const backend = requestedBackend();
+  const m = backend === "js" || (backend === "auto" && count < WASM_FROM) ? null : kernelModule();
+  const end = WASM_ITEMS + 32 * Math.max(count, 1) + 48 * capacity + extraBytes;
+  if (m !== null && end <= 0x100000000) {
+    const pages = Math.ceil(end / 65536);
+    const memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
+    const kernels = new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as BuildKernels;
+    const bounds = WASM_ITEMS + 32 * Math.max(count, 1);
+    const left = bounds + 32 * capacity;
+    const right = left + 4 * capacity;
+    const start = right + 4 * capacity;
+    const extra = start + 8 * capacity;
+    const wasm = { memory, kernels, capacity, bounds, left, right, start, count: start + 4 * capacity, extra };
+    const buffer = memory.buffer;
+    return {
+      f: new Float32Array(buffer, WASM_ITEMS, STRIDE * count),
+      i: new Int32Array(buffer, WASM_ITEMS, STRIDE * count),
+      count,
+      wasm,
+    };
+  }
   const buffer = new ArrayBuffer(4 * STRIDE * Math.max(count, 1));
-  return { f: new Float32Array(buffer), i: new Int32Array(buffer), count };
+  return { f: new Float32Array(buffer), i: new Int32Array(buffer), count, wasm: null };
 }
 
 /** The leafSize option, checked: an integer in 1 … 15. */
@@ -72,21 +141,49 @@ function leafSizeOf(options: BuildOptions | undefined): number {
   return n;
 }
 
-/** Scratch of the binary tree: per node its bounds, children (or −1), and a leaf's range. */
-class Binary {
-  bounds: Float32Array;
-  left: Int32Array;
-  right: Int32Array;
-  start: Int32Array;
-  count: Int32Array;
-  size = 0;
-  constructor(capacity: number) {
-    this.bounds = new Float32Array(BOUNDS_WORDS * capacity);
-    this.left = new Int32Array(capacity);
-    this.right = new Int32Array(capacity);
-    this.start = new Int32Array(capacity);
-    this.count = new Int32Array(capacity);
-  }
+/** The binary tree: per node its bounds ({@link BOUNDS_WORDS} each), children (or −1), and a leaf's range. */
+interface Binary {
+  readonly bounds: Float32Array;
+  readonly left: Int32Array;
+  readonly right: Int32Array;
+  readonly start: Int32Array;
+  readonly count: Int32Array;
+  size: number;
+}
+
+function allocateBinary(capacity: number): Binary {
+  return {
+    bounds: new Float32Array(BOUNDS_WORDS * capacity),
+    left: new Int32Array(capacity),
+    right: new Int32Array(capacity),
+    start: new Int32Array(capacity),
+    count: new Int32Array(capacity),
+    size: 0,
+  };
+}
+
+/** The SAH build of src/bvh/build.wat over items in its memory: the same tree as {@link buildBinary}'s. */
+function buildBinaryWasm(items: ItemBounds, wasm: WasmBuild, leafSize: number): Binary {
+  const size = wasm.kernels.buildBinary(
+    items.count,
+    leafSize,
+    WASM_ITEMS,
+    wasm.bounds,
+    wasm.left,
+    wasm.right,
+    wasm.start,
+    wasm.count,
+  );
+  const buffer = wasm.memory.buffer;
+  const c = wasm.capacity;
+  return {
+    bounds: new Float32Array(buffer, wasm.bounds, BOUNDS_WORDS * c),
+    left: new Int32Array(buffer, wasm.left, c),
+    right: new Int32Array(buffer, wasm.right, c),
+    start: new Int32Array(buffer, wasm.start, c),
+    count: new Int32Array(buffer, wasm.count, c),
+    size,
+  };
 }
 
 // Bins of the node being split: counts and bounds, and the sweep's areas from the right.
@@ -421,10 +518,16 @@ function medianSplit(tree: Binary, items: ItemBounds, s: number, e: number): num
   return m;
 }
 
-/** Builds the binary tree over all items (reordering them); node 0 is the root. */
+/** Builds the binary tree over all items (reordering them), on wasm where the items are in its memory; node 0 is the root. */
 function buildBinary(items: ItemBounds, leafSize: number, center: boolean): Binary {
+  return items.wasm !== null && !center
+    ? buildBinaryWasm(items, items.wasm, leafSize)
+    : buildBinaryJs(items, leafSize, center);
+}
+
+function buildBinaryJs(items: ItemBounds, leafSize: number, center: boolean): Binary {
   const n = items.count;
-  const tree = new Binary(Math.max(1, 2 * n - 1));
+  const tree = allocateBinary(Math.max(1, 2 * n - 1));
   rangeBounds(items.f, 0, n, tree.bounds, 0);
   tree.size = 1;
   // explicit stack of (node, first item, end, depth)
@@ -582,6 +685,11 @@ export function buildTree(
   if (strategy !== "sah" && strategy !== "center")
     throw new RangeError(`bvh: strategy "${strategy}" is not "sah" or "center"`);
   if (items.count > MAX_ITEMS) throw new RangeError(`bvh: ${items.count} items, a tree holds at most ${MAX_ITEMS}`);
+  const T = (globalThis as any).__T ??= { bin: 0, col: 0 };
+  let t0 = performance.now();
   const bin = buildBinary(items, leafSize, strategy === "center");
-  return collapse(bin, kind, items, vertexCount);
+  T.bin += performance.now() - t0; t0 = performance.now();
+  const r = collapse(bin, kind, items, vertexCount);
+  T.col += performance.now() - t0;
+  return r;
 }

@@ -3,7 +3,7 @@
  * tree was built over these positions and indices).
  * @module
  */
-import { allocateItemBounds, type BuildOptions, buildTree, type ItemBounds } from "./build.js";
+import { allocateItemBounds, type BuildOptions, buildTree, type ItemBounds, WASM_ITEMS } from "./build.js";
 import { isTree, type Tree } from "./layout.js";
 
 /** Triangle vertex indices: 2 or 4 bytes each, three per triangle. */
@@ -50,7 +50,19 @@ export function buildMesh(positions: Float32Array, indices?: TriangleIndices, op
 export function triangleBounds(positions: Float32Array, indices: TriangleIndices | undefined): ItemBounds {
   const nv = Math.floor(positions.length / 3);
   const n = triangleCount(positions, indices);
-  const items = allocateItemBounds(n);
+  // on wasm: the positions (16 bytes readable past the last vertex) and indices after the tree
+  const positionBytes = Math.ceil((12 * nv + 16) / 16) * 16;
+  const items = allocateItemBounds(n, positionBytes + (indices === undefined ? 0 : indices.BYTES_PER_ELEMENT * 3 * n));
+  const wasm = items.wasm;
+  if (wasm !== null) {
+    const buffer = wasm.memory.buffer;
+    new Float32Array(buffer, wasm.extra, 3 * nv).set(positions.subarray(0, 3 * nv));
+    const at = wasm.extra + positionBytes;
+    if (indices instanceof Uint16Array) new Uint16Array(buffer, at, 3 * n).set(indices.subarray(0, 3 * n));
+    else if (indices !== undefined) new Uint32Array(buffer, at, 3 * n).set(indices.subarray(0, 3 * n));
+    wasm.kernels.triangleBounds(n, nv, wasm.extra, at, indices?.BYTES_PER_ELEMENT ?? 0, WASM_ITEMS);
+    return items;
+  }
   const f = items.f;
   const w = items.i;
   const p = positions;

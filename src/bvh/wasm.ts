@@ -16,9 +16,9 @@
 import { requestedBackend } from "../batch/backend.js";
 import { planeScales } from "../box-tests.js";
 import type { ReadonlyVec3, vec4 } from "../types.js";
+import { kernelModule } from "./kernels.js";
 import { BVH_FORMAT, BVH_VERSION, CHILD_WORDS, EMPTY, isTree, LEAF, NODE_WORDS, type Tree } from "./layout.js";
 import { fitsMesh, type TriangleIndices } from "./mesh.js";
-import { BVH_WASM_BASE64 } from "./wasm.generated.js";
 
 /** Rays per kernel call: the size of the ray and result areas. */
 export const RAY_CHUNK = 256;
@@ -72,30 +72,8 @@ interface Resident extends ResidentMesh {
   readonly hitTriangles: Int32Array;
 }
 
-let compiled: WebAssembly.Module | null | undefined;
 /** Resident meshes by their memory's buffer. */
 let residents: WeakMap<ArrayBufferLike, Resident> | null = null;
-
-/**
- * The compiled kernel module, or null where WebAssembly SIMD is missing (or forbidden by a
- * Content Security Policy without `'wasm-unsafe-eval'`); checked once.
- */
-function kernelModule(): WebAssembly.Module | null {
-  if (compiled === undefined) {
-    compiled = null;
-    try {
-      if (typeof WebAssembly === "object") {
-        const s = atob(BVH_WASM_BASE64);
-        const b = new Uint8Array(s.length);
-        for (let i = 0; i < s.length; i++) b[i] = s.charCodeAt(i);
-        if (WebAssembly.validate(b)) compiled = new WebAssembly.Module(b);
-      }
-    } catch {
-      compiled = null;
-    }
-  }
-  return compiled;
-}
 
 const align16 = (n: number): number => Math.ceil(n / 16) * 16;
 
