@@ -401,7 +401,7 @@ function sweepAxis(axis: number, last: number, n: number): number {
 }
 let sweepSplit = -1;
 
-/** The union of bins `from … to` of one axis into `out` at `o`. */
+/** The union of bins `from … to` of one axis (in that order) into `out` at `o`. */
 function binUnion(axis: number, from: number, to: number, out: Float32Array, o: number): void {
   let x0 = Number.POSITIVE_INFINITY;
   let y0 = x0;
@@ -409,15 +409,18 @@ function binUnion(axis: number, from: number, to: number, out: Float32Array, o: 
   let x1 = Number.NEGATIVE_INFINITY;
   let y1 = x1;
   let z1 = x1;
+  const B = binBounds;
+  // biome-ignore-start lint/complexity/useMathMinMax: as widenBin (and build.wat's f32x4.pmin / pmax, ties included)
   for (let k = from; k <= to; k++) {
     const q = 6 * (axis * BINS + k);
-    x0 = Math.min(x0, binBounds[q]!);
-    y0 = Math.min(y0, binBounds[q + 1]!);
-    z0 = Math.min(z0, binBounds[q + 2]!);
-    x1 = Math.max(x1, binBounds[q + 3]!);
-    y1 = Math.max(y1, binBounds[q + 4]!);
-    z1 = Math.max(z1, binBounds[q + 5]!);
+    x0 = B[q]! < x0 ? B[q]! : x0;
+    y0 = B[q + 1]! < y0 ? B[q + 1]! : y0;
+    z0 = B[q + 2]! < z0 ? B[q + 2]! : z0;
+    x1 = B[q + 3]! > x1 ? B[q + 3]! : x1;
+    y1 = B[q + 4]! > y1 ? B[q + 4]! : y1;
+    z1 = B[q + 5]! > z1 ? B[q + 5]! : z1;
   }
+  // biome-ignore-end lint/complexity/useMathMinMax: as above
   out[o] = x0;
   out[o + 1] = y0;
   out[o + 2] = z0;
@@ -685,11 +688,6 @@ export function buildTree(
   if (strategy !== "sah" && strategy !== "center")
     throw new RangeError(`bvh: strategy "${strategy}" is not "sah" or "center"`);
   if (items.count > MAX_ITEMS) throw new RangeError(`bvh: ${items.count} items, a tree holds at most ${MAX_ITEMS}`);
-  const T = (globalThis as any).__T ??= { bin: 0, col: 0 };
-  let t0 = performance.now();
   const bin = buildBinary(items, leafSize, strategy === "center");
-  T.bin += performance.now() - t0; t0 = performance.now();
-  const r = collapse(bin, kind, items, vertexCount);
-  T.col += performance.now() - t0;
-  return r;
+  return collapse(bin, kind, items, vertexCount);
 }

@@ -1,9 +1,8 @@
 ;; glmx/bvh's builder on wasm SIMD: src/bvh/build.ts's binary tree by binned SAH (buildBinary,
 ;; splitSAH, sweepAxis, partition, medianSplit), operation for operation, so that it makes the
 ;; same tree, bit for bit, as the JavaScript path:
-;; - a bin's box grows by f32x4.pmin / pmax (b < a ? b : a), build.ts's conditional expressions,
-;;   ties (−0 against +0) included; the children's boxes are unions by f32x4.min / max, as
-;;   Math.min / max (−0 below +0);
+;; - boxes grow by f32x4.pmin / pmax (b < a ? b : a), build.ts's conditional expressions, ties
+;;   (−0 against +0) included;
 ;; - bin numbers, the sweeps' areas and costs in float64, in build.ts's order (wasm's f64
 ;;   arithmetic is IEEE's, without fused operations).
 ;; Only the four loops over items (bounds, binning on one or three axes, partition) are SIMD:
@@ -215,7 +214,7 @@
         (br $next)))
     (local.get $best))
 
-  ;; build.ts's binUnion: the union of bins from … to of one axis into node `node`.
+  ;; build.ts's binUnion: the union of bins from … to of one axis (in that order) into node `node`.
   (func $bBinUnion (param $axis i32) (param $from i32) (param $to i32) (param $node i32)
     (local $k i32) (local $q i32) (local $lo v128) (local $hi v128)
     (local.set $lo (f32x4.splat (f32.const inf)))
@@ -225,8 +224,8 @@
       (loop $next
         (br_if $done (i32.gt_s (local.get $k) (local.get $to)))
         (local.set $q (i32.shl (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)) (i32.const 5)))
-        (local.set $lo (f32x4.min (local.get $lo) (v128.load (local.get $q))))
-        (local.set $hi (f32x4.max (local.get $hi) (v128.load offset=16 (local.get $q))))
+        (local.set $lo (f32x4.pmin (local.get $lo) (v128.load (local.get $q))))
+        (local.set $hi (f32x4.pmax (local.get $hi) (v128.load offset=16 (local.get $q))))
         (local.set $k (i32.add (local.get $k) (i32.const 1)))
         (br $next)))
     (call $bStoreBox (local.get $node) (local.get $lo) (local.get $hi)))
