@@ -11,6 +11,7 @@ import {
   BVH_FORMAT,
   BVH_VERSION,
   CHILD_WORDS,
+  EMPTY,
   leafWord,
   MAX_ITEMS,
   MAX_LEAF_SIZE,
@@ -587,69 +588,103 @@ function nodeArea(b: Float32Array, k: number): number {
 function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: number): Tree {
   const n = items.count;
   const ids = new Uint32Array(n);
-  for (let k = 0; k < n; k++) ids[k] = items.i[STRIDE * k + 3]!;
-  // at most one 4-wide node per binary inner node, and at least one node
+  const iw = items.i;
+  for (let k = 0; k < n; k++) ids[k] = iw[STRIDE * k + 3]!;
+  // at most one 4-wide node per binary inner node, and at least one node; each node is written
+  // whole (empty slots too) as it is made, then the used ones copied out
   let inner = 0;
-  for (let k = 0; k < bin.size; k++) if (bin.left[k]! >= 0) inner++;
-  const { nodes, links } = allocateNodes(Math.max(1, inner));
+  const left = bin.left;
+  for (let k = 0; k < bin.size; k++) if (left[k]! >= 0) inner++;
   let count = 1;
   const b = bin.bounds;
-  if (n > 0 && bin.left[0]! < 0) {
-    // the whole tree is one leaf
-    for (let a = 0; a < 6; a++) nodes[4 * a] = b[a < 3 ? a : a + 1]!;
-    links[CHILD_WORDS] = leafWord(bin.start[0]!, bin.count[0]!);
-  } else if (n > 0) {
-    // stack of (binary node, the parent's child word to point at it); a node's number is given
-    // when it is taken off the stack: depth-first order, each subtree contiguous
-    const stack: number[] = [0, -1];
-    const slots = [0, 0, 0, 0];
-    count = 0;
-    while (stack.length > 0) {
-      const word = stack.pop()!;
-      const from = stack.pop()!;
-      const at = count++;
-      if (word >= 0) links[word] = at;
-      slots[0] = bin.left[from]!;
-      slots[1] = bin.right[from]!;
-      let used = 2;
-      while (used < 4) {
-        let pick = -1;
-        let area = Number.NEGATIVE_INFINITY;
-        for (let k = 0; k < used; k++) {
-          const c = slots[k]!;
-          if (bin.left[c]! >= 0) {
-            const a = nodeArea(b, c);
-            if (a > area || pick < 0) {
-              area = a;
-              pick = k;
-            }
-          }
+  if (n === 0 || left[0]! < 0) {
+    const { nodes, links } = allocateNodes(1);
+    if (n > 0) {
+      // the whole tree is one leaf
+      for (let a = 0; a < 6; a++) nodes[4 * a] = b[a < 3 ? a : a + 1]!;
+      links[CHILD_WORDS] = leafWord(bin.start[0]!, bin.count[0]!);
+    }
+    return treeOf(kind, nodes, ids, vertexCount);
+  }
+  const scratch = new ArrayBuffer(4 * NODE_WORDS * inner);
+  const nodes = new Float32Array(scratch);
+  const links = new Uint32Array(scratch);
+  // stack of (binary node, the parent's child word to point at it); a node's number is given
+  // when it is taken off the stack: depth-first order, each subtree contiguous
+  const stack = new Int32Array(2 * (3 * (MAX_DEPTH + 32) + 8));
+  let sp = 0;
+  stack[sp++] = 0;
+  stack[sp++] = -1;
+  const slots = [0, 0, 0, 0];
+  const areas = [0, 0, 0, 0];
+  count = 0;
+  while (sp > 0) {
+    const word = stack[--sp]!;
+    const from = stack[--sp]!;
+    const at = count++;
+    if (word >= 0) links[word] = at;
+    slots[0] = left[from]!;
+    slots[1] = left[from]! + 1;
+    areas[0] = left[slots[0]!]! >= 0 ? nodeArea(b, slots[0]!) : Number.NaN;
+    areas[1] = left[slots[1]!]! >= 0 ? nodeArea(b, slots[1]!) : Number.NaN;
+    let used = 2;
+    while (used < 4) {
+      // the inner child of largest area (NaN: a leaf; the first of equal areas)
+      let pick = -1;
+      let area = Number.NEGATIVE_INFINITY;
+      for (let k = 0; k < used; k++) {
+        const a = areas[k]!;
+        if (a === a && (a > area || pick < 0)) {
+          area = a;
+          pick = k;
         }
-        if (pick < 0) break;
-        const c = slots[pick]!;
-        slots[pick] = bin.left[c]!;
-        slots[used++] = bin.right[c]!;
       }
-      const o = NODE_WORDS * at;
-      for (let k = used - 1; k >= 0; k--) {
-        const c = slots[k]!;
-        for (let a = 0; a < 6; a++) nodes[o + 4 * a + k] = b[BOUNDS_WORDS * c + (a < 3 ? a : a + 1)]!;
-        // pushed last to first, so that slot 0's subtree is numbered first
-        if (bin.left[c]! >= 0) stack.push(c, o + CHILD_WORDS + k);
-        else links[o + CHILD_WORDS + k] = leafWord(bin.start[c]!, bin.count[c]!);
+      if (pick < 0) break;
+      const c = slots[pick]!;
+      const l = left[c]!;
+      slots[pick] = l;
+      slots[used] = l + 1;
+      areas[pick] = left[l]! >= 0 ? nodeArea(b, l) : Number.NaN;
+      areas[used] = left[l + 1]! >= 0 ? nodeArea(b, l + 1) : Number.NaN;
+      used++;
+    }
+    const o = NODE_WORDS * at;
+    for (let k = 3; k >= used; k--) {
+      for (let a = 0; a < 3; a++) {
+        nodes[o + 4 * a + k] = Number.POSITIVE_INFINITY;
+        nodes[o + 12 + 4 * a + k] = Number.NEGATIVE_INFINITY;
       }
+      links[o + CHILD_WORDS + k] = EMPTY;
+    }
+    for (let k = used - 1; k >= 0; k--) {
+      const c = slots[k]!;
+      const q = BOUNDS_WORDS * c;
+      nodes[o + k] = b[q]!;
+      nodes[o + 4 + k] = b[q + 1]!;
+      nodes[o + 8 + k] = b[q + 2]!;
+      nodes[o + 12 + k] = b[q + 4]!;
+      nodes[o + 16 + k] = b[q + 5]!;
+      nodes[o + 20 + k] = b[q + 6]!;
+      // pushed last to first, so that slot 0's subtree is numbered first
+      if (left[c]! >= 0) {
+        stack[sp++] = c;
+        stack[sp++] = o + CHILD_WORDS + k;
+      } else links[o + CHILD_WORDS + k] = leafWord(bin.start[c]!, bin.count[c]!);
     }
   }
-  const used = count * NODE_WORDS;
-  const trimmed = used === nodes.length ? nodes : nodes.slice(0, used);
+  return treeOf(kind, nodes.slice(0, count * NODE_WORDS), ids, vertexCount);
+}
+
+/** The tree over these nodes and items. */
+function treeOf(kind: TreeKind, nodes: Float32Array, ids: Uint32Array, vertexCount: number): Tree {
   return {
     format: BVH_FORMAT,
     version: BVH_VERSION,
     kind,
-    nodes: trimmed,
-    links: new Uint32Array(trimmed.buffer, trimmed.byteOffset, trimmed.length),
+    nodes,
+    links: new Uint32Array(nodes.buffer, nodes.byteOffset, nodes.length),
     items: ids,
-    itemCount: n,
+    itemCount: ids.length,
     vertexCount,
   };
 }
