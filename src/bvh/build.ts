@@ -92,7 +92,7 @@ export interface BuildKernels {
 }
 
 /** Byte address of the items in a wasm build's memory (src/bvh/build.wat: bins, sweep and stack before). */
-export const WASM_ITEMS = 237568;
+export const WASM_ITEMS = 8192;
 /**
  * From this many items on, the SAH build runs on wasm SIMD (src/bvh/build.wat, the same tree
  * bit for bit), unless `batch.setBackend("js")`; below, a memory of its own costs more than it

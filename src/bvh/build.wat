@@ -1,23 +1,20 @@
 ;; glmx/bvh's builder on wasm SIMD: src/bvh/build.ts's binary tree by binned SAH (buildBinary,
-;; splitSAH, sweepAxis, partition with each child's binning, medianSplit), operation for
-;; operation, so that it makes the same tree, bit for bit, as the JavaScript path:
+;; splitSAH, sweepAxis, partition, medianSplit), operation for operation, so that it makes the
+;; same tree, bit for bit, as the JavaScript path:
 ;; - boxes grow by f32x4.pmin / pmax (b < a ? b : a), build.ts's conditional expressions, ties
-;;   (−0 against +0) included, and items are visited in build.ts's order;
+;;   (−0 against +0) included;
 ;; - bin numbers, the sweeps' areas and costs in float64, in build.ts's order (wasm's f64
 ;;   arithmetic is IEEE's, without fused operations).
-;; Each item's minimum and maximum are one f32x4 each.
+;; Only the four loops over items (bounds, binning on one or three axes, partition) are SIMD:
+;; each item's minimum and maximum are one f32x4 each.
 ;;
 ;; Module fields only (scripts/build-bvh-wasm.mjs). The memory is one build's, made by
 ;; src/bvh/build.ts (byte addresses):
-;;   0     how the left child is binned while its parent is partitioned (build.ts's ChildBins):
-;;         mode, block address, axis, 4 · axis (i32), 2 · minimum x, y, z, scale x, y, z, last
-;;         bin (f64, from 16); 128 the right child's
+;;   0     the bins: 48 boxes (three axes of 16), 32 bytes each (minimum, maximum: f32x4)
+;;   1536  their item counts (i32)
 ;;   1728  one sweep's areas from the right (16 f64)
-;;   2048  the stack of nodes to split, 20 bytes each (node, first item, end, depth, whether
-;;         binned: i32), at most BLOCKS
-;;   8192  BLOCKS = 128 blocks of bins, 1792 bytes each: entry k's node's 48 bins (three axes of
-;;         16), 32 bytes each (minimum, maximum: f32x4), then their item counts (i32, at 1536)
-;;   237568 the items (build.ts's ItemBounds: 32 bytes each, [min xyz, item, max xyz, 0]), then
+;;   2048  the stack of nodes to split, 16 bytes each (node, first item, end, depth: i32)
+;;   8192  the items (build.ts's ItemBounds: 32 bytes each, [min xyz, item, max xyz, 0]), then
 ;;         the binary tree: the nodes' boxes (32 bytes each), left, right, start, count (i32)
 ;; Constants as build.ts: BINS 16, ONE_AXIS_FROM 128, MAX_DEPTH 48.
 
@@ -28,7 +25,6 @@
   (global $bStart (mut i32) (i32.const 0))
   (global $bCount (mut i32) (i32.const 0))
   (global $bSize (mut i32) (i32.const 0))
-  (global $bLeafSize (mut i32) (i32.const 0))
   (global $bSweepSplit (mut i32) (i32.const -1))
 
   ;; Writes binary node `node`'s box (lane 3 of each bound 0, as build.ts leaves it).
@@ -77,8 +73,8 @@
     (local.set $v (select (local.get $last) (local.get $v) (f64.lt (local.get $last) (local.get $v))))
     (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0)))))
 
-  ;; build.ts's binItems1: items [s, e) into the bins of one axis of the block at blk.
-  (func $bBin1 (param $s i32) (param $e i32) (param $blk i32) (param $axis i32) (param $lo2 f64) (param $scale f64) (param $last f64)
+  ;; build.ts's binItems1: items [s, e) into the bins of one axis.
+  (func $bBin1 (param $s i32) (param $e i32) (param $axis i32) (param $lo2 f64) (param $scale f64) (param $last f64)
     (local $p i32) (local $end i32) (local $a4 i32) (local $base i32) (local $q i32) (local $c i32) (local $v f64)
     (local.set $a4 (i32.shl (local.get $axis) (i32.const 2)))
     (local.set $base (i32.shl (local.get $axis) (i32.const 4)))
@@ -99,20 +95,21 @@
         (local.set $c
           (i32.add (local.get $base)
             (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-        (local.set $q (i32.add (local.get $blk) (i32.shl (local.get $c) (i32.const 5))))
+        (local.set $q (i32.shl (local.get $c) (i32.const 5)))
         (v128.store (local.get $q) (f32x4.pmin (v128.load (local.get $q)) (v128.load (local.get $p))))
         (v128.store offset=16 (local.get $q)
           (f32x4.pmax (v128.load offset=16 (local.get $q)) (v128.load offset=16 (local.get $p))))
-        (local.set $q (i32.add (local.get $blk) (i32.shl (local.get $c) (i32.const 2))))
+        (local.set $q (i32.shl (local.get $c) (i32.const 2)))
         (i32.store offset=1536 (local.get $q) (i32.add (i32.load offset=1536 (local.get $q)) (i32.const 1)))
         (local.set $p (i32.add (local.get $p) (i32.const 32)))
         (br $next))))
 
-  ;; build.ts's binItems3: items [s, e) into the bins of all three axes of the block at blk.
-  (func $bBin3 (param $s i32) (param $e i32) (param $blk i32)
+  ;; build.ts's binItems3: items [s, e) into the bins of all three axes (the bins of x and y by
+  ;; float64x2, of z by float64, each as $bBinOf).
+  (func $bBin3 (param $s i32) (param $e i32)
     (param $lx f64) (param $ly f64) (param $lz f64) (param $sx f64) (param $sy f64) (param $sz f64) (param $last f64)
     (local $p i32) (local $end i32) (local $lo v128) (local $hi v128) (local $lxy v128) (local $sxy v128)
-    (local $lastxy v128) (local $b v128) (local $v f64) (local $w i32) (local $wq i32)
+    (local $lastxy v128) (local $b v128) (local $q i32)
     (local.set $lxy (f64x2.replace_lane 1 (f64x2.splat (local.get $lx)) (local.get $ly)))
     (local.set $sxy (f64x2.replace_lane 1 (f64x2.splat (local.get $sx)) (local.get $sy)))
     (local.set $lastxy (f64x2.splat (local.get $last)))
@@ -123,103 +120,43 @@
         (br_if $done (i32.ge_u (local.get $p) (local.get $end)))
         (local.set $lo (v128.load (local.get $p)))
         (local.set $hi (v128.load offset=16 (local.get $p)))
-        ;; as $bBinXY and $bBinOf, and $bWiden, inline
-        (local.set $b (i32x4.trunc_sat_f64x2_s_zero (f64x2.pmax (f64x2.pmin (f64x2.mul (f64x2.sub (f64x2.add (f64x2.promote_low_f32x4 (local.get $lo)) (f64x2.promote_low_f32x4 (local.get $hi))) (local.get $lxy)) (local.get $sxy)) (local.get $lastxy)) (f64x2.splat (f64.const 0)))))
-        (local.set $w (i32x4.extract_lane 0 (local.get $b)))
-        (local.set $wq (i32.add (local.get $blk) (i32.shl (local.get $w) (i32.const 5))))
-        (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-        (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-        (local.set $wq (i32.add (local.get $blk) (i32.shl (local.get $w) (i32.const 2))))
-        (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-        (local.set $w (i32.add (i32.const 16) (i32x4.extract_lane 1 (local.get $b))))
-        (local.set $wq (i32.add (local.get $blk) (i32.shl (local.get $w) (i32.const 5))))
-        (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-        (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-        (local.set $wq (i32.add (local.get $blk) (i32.shl (local.get $w) (i32.const 2))))
-        (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-        (local.set $v
-          (f64.mul
-            (f64.sub
-              (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $p) (i32.const 8)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $p) (i32.const 8)))))
-              (local.get $lz))
-            (local.get $sz)))
-        (local.set $v (select (local.get $last) (local.get $v) (f64.lt (local.get $last) (local.get $v))))
-        (local.set $w (i32.add (i32.const 32) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-        (local.set $wq (i32.add (local.get $blk) (i32.shl (local.get $w) (i32.const 5))))
-        (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-        (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-        (local.set $wq (i32.add (local.get $blk) (i32.shl (local.get $w) (i32.const 2))))
-        (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
+        ;; pmin(v, last) then pmax(·, 0) keep NaN, which truncates to 0: Math.min(last, v) | 0
+        (local.set $b
+          (i32x4.trunc_sat_f64x2_s_zero
+            (f64x2.pmax
+              (f64x2.pmin
+                (f64x2.mul
+                  (f64x2.sub
+                    (f64x2.add (f64x2.promote_low_f32x4 (local.get $lo)) (f64x2.promote_low_f32x4 (local.get $hi)))
+                    (local.get $lxy))
+                  (local.get $sxy))
+                (local.get $lastxy))
+              (f64x2.splat (f64.const 0)))))
+        (local.set $q (i32.shl (i32x4.extract_lane 0 (local.get $b)) (i32.const 5)))
+        (v128.store (local.get $q) (f32x4.pmin (v128.load (local.get $q)) (local.get $lo)))
+        (v128.store offset=16 (local.get $q) (f32x4.pmax (v128.load offset=16 (local.get $q)) (local.get $hi)))
+        (local.set $q (i32.shr_u (local.get $q) (i32.const 3)))
+        (i32.store offset=1536 (local.get $q) (i32.add (i32.load offset=1536 (local.get $q)) (i32.const 1)))
+        (local.set $q (i32.shl (i32.add (i32.const 16) (i32x4.extract_lane 1 (local.get $b))) (i32.const 5)))
+        (v128.store (local.get $q) (f32x4.pmin (v128.load (local.get $q)) (local.get $lo)))
+        (v128.store offset=16 (local.get $q) (f32x4.pmax (v128.load offset=16 (local.get $q)) (local.get $hi)))
+        (local.set $q (i32.shr_u (local.get $q) (i32.const 3)))
+        (i32.store offset=1536 (local.get $q) (i32.add (i32.load offset=1536 (local.get $q)) (i32.const 1)))
+        (local.set $q
+          (i32.shl
+            (i32.add (i32.const 32)
+              (call $bBinOf (local.get $p) (i32.const 8) (local.get $lz) (local.get $sz) (local.get $last)))
+            (i32.const 5)))
+        (v128.store (local.get $q) (f32x4.pmin (v128.load (local.get $q)) (local.get $lo)))
+        (v128.store offset=16 (local.get $q) (f32x4.pmax (v128.load offset=16 (local.get $q)) (local.get $hi)))
+        (local.set $q (i32.shr_u (local.get $q) (i32.const 3)))
+        (i32.store offset=1536 (local.get $q) (i32.add (i32.load offset=1536 (local.get $q)) (i32.const 1)))
         (local.set $p (i32.add (local.get $p) (i32.const 32)))
         (br $next))))
 
-  ;; build.ts's clearBins: bins 0 … bins − 1 of each axis of the block at blk emptied.
-  (func $bClear (param $blk i32) (param $bins i32)
-    (local $a i32) (local $k i32) (local $i i32)
-    (loop $axes
-      (local.set $k (i32.const 0))
-      (loop $clear
-        (local.set $i (i32.add (i32.shl (local.get $a) (i32.const 4)) (local.get $k)))
-        (v128.store (i32.add (local.get $blk) (i32.shl (local.get $i) (i32.const 5))) (f32x4.splat (f32.const inf)))
-        (v128.store offset=16 (i32.add (local.get $blk) (i32.shl (local.get $i) (i32.const 5))) (f32x4.splat (f32.const -inf)))
-        (i32.store offset=1536 (i32.add (local.get $blk) (i32.shl (local.get $i) (i32.const 2))) (i32.const 0))
-        (local.set $k (i32.add (local.get $k) (i32.const 1)))
-        (br_if $clear (i32.lt_s (local.get $k) (local.get $bins))))
-      (local.set $a (i32.add (local.get $a) (i32.const 1)))
-      (br_if $axes (i32.lt_s (local.get $a) (i32.const 3)))))
-
-  ;; build.ts's longestAxis of node `node`'s box (the first of equal extents).
-  (func $bLongest (param $node i32) (result i32)
-    (local $q i32) (local $lo v128) (local $hi v128) (local $ex f64) (local $ey f64) (local $ez f64)
-    (local.set $q (i32.add (global.get $bBounds) (i32.shl (local.get $node) (i32.const 5))))
-    (local.set $lo (v128.load (local.get $q)))
-    (local.set $hi (v128.load offset=16 (local.get $q)))
-    (local.set $ex (f64.sub (f64.promote_f32 (f32x4.extract_lane 0 (local.get $hi))) (f64.promote_f32 (f32x4.extract_lane 0 (local.get $lo)))))
-    (local.set $ey (f64.sub (f64.promote_f32 (f32x4.extract_lane 1 (local.get $hi))) (f64.promote_f32 (f32x4.extract_lane 1 (local.get $lo)))))
-    (local.set $ez (f64.sub (f64.promote_f32 (f32x4.extract_lane 2 (local.get $hi))) (f64.promote_f32 (f32x4.extract_lane 2 (local.get $lo)))))
-    (select (i32.const 0)
-      (select (i32.const 1) (i32.const 2) (f64.ge (local.get $ey) (local.get $ez)))
-      (i32.and (f64.ge (local.get $ex) (local.get $ey)) (f64.ge (local.get $ex) (local.get $ez)))))
-
-  ;; Node `node`'s bins count less one, each axis's 2 · minimum and scale at rec + 16 … (as
-  ;; splitSAH computes them); returns the bin count.
-  (func $bSetup (param $node i32) (param $n i32) (param $rec i32) (result i32)
-    (local $bins i32) (local $binsF f64) (local $q i32) (local $a i32) (local $lo f64) (local $hi f64)
-    (local.set $bins (select (local.get $n) (i32.const 16) (i32.lt_s (local.get $n) (i32.const 16))))
-    (local.set $bins (select (i32.const 4) (local.get $bins) (i32.lt_s (local.get $bins) (i32.const 4))))
-    (local.set $binsF (f64.convert_i32_s (local.get $bins)))
-    (local.set $q (i32.add (global.get $bBounds) (i32.shl (local.get $node) (i32.const 5))))
-    (loop $axes
-      (local.set $lo (f64.promote_f32 (f32.load (i32.add (local.get $q) (i32.shl (local.get $a) (i32.const 2))))))
-      (local.set $hi (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $q) (i32.shl (local.get $a) (i32.const 2))))))
-      (f64.store offset=16 (i32.add (local.get $rec) (i32.shl (local.get $a) (i32.const 3))) (f64.mul (f64.const 2) (local.get $lo)))
-      (f64.store offset=40 (i32.add (local.get $rec) (i32.shl (local.get $a) (i32.const 3)))
-        (f64.div (local.get $binsF) (f64.mul (f64.const 2) (f64.sub (local.get $hi) (local.get $lo)))))
-      (local.set $a (i32.add (local.get $a) (i32.const 1)))
-      (br_if $axes (i32.lt_s (local.get $a) (i32.const 3))))
-    (f64.store offset=64 (local.get $rec) (f64.convert_i32_s (i32.sub (local.get $bins) (i32.const 1))))
-    (local.get $bins))
-
-  ;; build.ts's prepareChild: how node `node` (n items, its box written, at `depth`) is binned
-  ;; while its parent is partitioned, into block `block`, which it empties (mode 0: not).
-  (func $bPrepare (param $rec i32) (param $node i32) (param $n i32) (param $depth i32) (param $block i32)
-    (local $bins i32) (local $axis i32) (local $blk i32)
-    (if (i32.or (i32.le_s (local.get $n) (global.get $bLeafSize)) (i32.ge_s (local.get $depth) (i32.const 48)))
-      (then
-        (i32.store (local.get $rec) (i32.const 0))
-        (return)))
-    (local.set $bins (call $bSetup (local.get $node) (local.get $n) (local.get $rec)))
-    (local.set $blk (i32.add (i32.const 8192) (i32.mul (local.get $block) (i32.const 1792))))
-    (local.set $axis (call $bLongest (local.get $node)))
-    (i32.store (local.get $rec) (select (i32.const 1) (i32.const 3) (i32.ge_s (local.get $n) (i32.const 128))))
-    (i32.store offset=4 (local.get $rec) (local.get $blk))
-    (i32.store offset=8 (local.get $rec) (local.get $axis))
-    (i32.store offset=12 (local.get $rec) (i32.shl (local.get $axis) (i32.const 2)))
-    (call $bClear (local.get $blk) (local.get $bins)))
-
-  ;; build.ts's sweepAxis: the cheapest split of one axis's bins of the block at blk (its cost;
-  ;; the last bin of the left side in $bSweepSplit, −1 where none leaves items on both sides).
-  (func $bSweep (param $blk i32) (param $axis i32) (param $last i32) (param $n i32) (result f64)
+  ;; build.ts's sweepAxis: the cheapest split of one axis's bins (its cost; the last bin of the
+  ;; left side in $bSweepSplit, −1 where none leaves items on both sides).
+  (func $bSweep (param $axis i32) (param $last i32) (param $n i32) (result f64)
     (local $k i32) (local $q i32) (local $lo v128) (local $hi v128) (local $left i32)
     (local $best f64) (local $cost f64) (local $d v128) (local $dx f64) (local $dy f64) (local $dz f64)
     (local.set $lo (f32x4.splat (f32.const inf)))
@@ -228,10 +165,10 @@
     (block $done
       (loop $next
         (br_if $done (i32.le_s (local.get $k) (i32.const 0)))
-        (local.set $q (i32.add (local.get $blk) (i32.shl (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)) (i32.const 5))))
+        (local.set $q (i32.shl (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)) (i32.const 5)))
         (local.set $lo (f32x4.pmin (local.get $lo) (v128.load (local.get $q))))
         (local.set $hi (f32x4.pmax (local.get $hi) (v128.load offset=16 (local.get $q))))
-        ;; build.ts's halfArea
+        ;; $bHalfArea, inline
         (local.set $d (f64x2.sub (f64x2.promote_low_f32x4 (local.get $hi)) (f64x2.promote_low_f32x4 (local.get $lo))))
         (local.set $dx (f64x2.extract_lane 0 (local.get $d)))
         (local.set $dy (f64x2.extract_lane 1 (local.get $d)))
@@ -251,9 +188,9 @@
       (loop $next
         (br_if $done (i32.ge_s (local.get $k) (local.get $last)))
         (local.set $q (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)))
-        (local.set $lo (f32x4.pmin (local.get $lo) (v128.load (i32.add (local.get $blk) (i32.shl (local.get $q) (i32.const 5))))))
-        (local.set $hi (f32x4.pmax (local.get $hi) (v128.load offset=16 (i32.add (local.get $blk) (i32.shl (local.get $q) (i32.const 5))))))
-        (local.set $left (i32.add (local.get $left) (i32.load offset=1536 (i32.add (local.get $blk) (i32.shl (local.get $q) (i32.const 2))))))
+        (local.set $lo (f32x4.pmin (local.get $lo) (v128.load (i32.shl (local.get $q) (i32.const 5)))))
+        (local.set $hi (f32x4.pmax (local.get $hi) (v128.load offset=16 (i32.shl (local.get $q) (i32.const 5)))))
+        (local.set $left (i32.add (local.get $left) (i32.load offset=1536 (i32.shl (local.get $q) (i32.const 2)))))
         (if (i32.and (i32.ne (local.get $left) (i32.const 0)) (i32.ne (local.get $left) (local.get $n)))
           (then
             (local.set $d (f64x2.sub (f64x2.promote_low_f32x4 (local.get $hi)) (f64x2.promote_low_f32x4 (local.get $lo))))
@@ -277,9 +214,8 @@
         (br $next)))
     (local.get $best))
 
-  ;; build.ts's binUnion: the union of bins from … to of one axis of the block at blk (in that
-  ;; order) into node `node`.
-  (func $bBinUnion (param $blk i32) (param $axis i32) (param $from i32) (param $to i32) (param $node i32)
+  ;; build.ts's binUnion: the union of bins from … to of one axis (in that order) into node `node`.
+  (func $bBinUnion (param $axis i32) (param $from i32) (param $to i32) (param $node i32)
     (local $k i32) (local $q i32) (local $lo v128) (local $hi v128)
     (local.set $lo (f32x4.splat (f32.const inf)))
     (local.set $hi (f32x4.splat (f32.const -inf)))
@@ -287,7 +223,7 @@
     (block $done
       (loop $next
         (br_if $done (i32.gt_s (local.get $k) (local.get $to)))
-        (local.set $q (i32.add (local.get $blk) (i32.shl (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)) (i32.const 5))))
+        (local.set $q (i32.shl (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)) (i32.const 5)))
         (local.set $lo (f32x4.pmin (local.get $lo) (v128.load (local.get $q))))
         (local.set $hi (f32x4.pmax (local.get $hi) (v128.load offset=16 (local.get $q))))
         (local.set $k (i32.add (local.get $k) (i32.const 1)))
@@ -295,45 +231,15 @@
     (call $bStoreBox (local.get $node) (local.get $lo) (local.get $hi)))
 
   ;; build.ts's partition: items [s, e) whose bin is ≤ split first; where the rest start. An item's
-  ;; bin ($bBinOf of v) is ≤ split exactly where !(v ≥ split + 1), NaN included. Each item is
-  ;; binned into its side's child (records at 0 and 128, where their mode is not 0) as its place
-  ;; is settled, in build.ts's order.
+  ;; bin ($bBinOf of v) is ≤ split exactly where !(v ≥ split + 1), NaN included.
   (func $bPartition (param $s i32) (param $e i32) (param $axis i32) (param $lo2 f64) (param $scale f64)
     (param $split i32) (result i32)
     (local $i i32) (local $j i32) (local $p i32) (local $q i32) (local $t0 v128) (local $t1 v128) (local $bound f64)
-    (local $a4 i32) (local $v f64) (local $w i32) (local $wq i32) (local $lo v128) (local $hi v128) (local $b v128)
-    (local $modeL i32) (local $blkL i32) (local $baseL i32) (local $a4L i32) (local $lo2L f64) (local $scaleL f64) (local $lastL f64) (local $lxyL v128) (local $sxyL v128) (local $lzL f64) (local $szL f64) (local $lastxyL v128) (local $modeR i32) (local $blkR i32) (local $baseR i32) (local $a4R i32) (local $lo2R f64) (local $scaleR f64) (local $lastR f64) (local $lxyR v128) (local $sxyR v128) (local $lzR f64) (local $szR f64) (local $lastxyR v128)
-    (local.set $modeL (i32.load (i32.const 0)))
-    (local.set $blkL (i32.load (i32.const 4)))
-    (local.set $baseL (i32.shl (i32.load (i32.const 8)) (i32.const 4)))
-    (local.set $a4L (i32.load (i32.const 12)))
-    (local.set $lo2L (f64.load offset=16 (i32.shl (local.get $a4L) (i32.const 1))))
-    (local.set $scaleL (f64.load offset=40 (i32.shl (local.get $a4L) (i32.const 1))))
-    (local.set $lastL (f64.load (i32.const 64)))
-    (local.set $lxyL (v128.load (i32.const 16)))
-    (local.set $sxyL (v128.load (i32.const 40)))
-    (local.set $lzL (f64.load (i32.const 32)))
-    (local.set $szL (f64.load (i32.const 56)))
-    (local.set $lastxyL (f64x2.splat (local.get $lastL)))
-    (local.set $modeR (i32.load (i32.const 128)))
-    (local.set $blkR (i32.load (i32.const 132)))
-    (local.set $baseR (i32.shl (i32.load (i32.const 136)) (i32.const 4)))
-    (local.set $a4R (i32.load (i32.const 140)))
-    (local.set $lo2R (f64.load offset=144 (i32.shl (local.get $a4R) (i32.const 1))))
-    (local.set $scaleR (f64.load offset=168 (i32.shl (local.get $a4R) (i32.const 1))))
-    (local.set $lastR (f64.load (i32.const 192)))
-    (local.set $lxyR (v128.load (i32.const 144)))
-    (local.set $sxyR (v128.load (i32.const 168)))
-    (local.set $lzR (f64.load (i32.const 160)))
-    (local.set $szR (f64.load (i32.const 184)))
-    (local.set $lastxyR (f64x2.splat (local.get $lastR)))
-    (local.set $a4 (i32.shl (local.get $axis) (i32.const 2)))
     (local.set $bound (f64.convert_i32_s (i32.add (local.get $split) (i32.const 1))))
     (local.set $i (local.get $s))
     (local.set $j (i32.sub (local.get $e) (i32.const 1)))
-    ;; p and q: items i and j
-    (local.set $p (i32.add (global.get $bItems) (i32.shl (local.get $i) (i32.const 5))))
-    (local.set $q (i32.add (global.get $bItems) (i32.shl (local.get $j) (i32.const 5))))
+    (local.set $p (i32.add (global.get $bItems) (i32.add (i32.shl (local.get $i) (i32.const 5)) (i32.shl (local.get $axis) (i32.const 2)))))
+    (local.set $q (i32.add (global.get $bItems) (i32.add (i32.shl (local.get $j) (i32.const 5)) (i32.shl (local.get $axis) (i32.const 2)))))
     (block $out
       (loop $again
         (block $done
@@ -343,59 +249,10 @@
               (f64.ge
                 (f64.mul
                   (f64.sub
-                    (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $p) (local.get $a4))))
-                             (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $p) (local.get $a4)))))
+                    (f64.add (f64.promote_f32 (f32.load (local.get $p))) (f64.promote_f32 (f32.load offset=16 (local.get $p))))
                     (local.get $lo2))
                   (local.get $scale))
                 (local.get $bound)))
-            (if (i32.eq (local.get $modeL) (i32.const 1))
-              (then
-                (local.set $v
-                  (f64.mul
-                    (f64.sub
-                      (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $p) (local.get $a4L)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $p) (local.get $a4L)))))
-                      (local.get $lo2L))
-                    (local.get $scaleL)))
-                (local.set $v (select (local.get $lastL) (local.get $v) (f64.lt (local.get $lastL) (local.get $v))))
-                (local.set $w (i32.add (local.get $baseL) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (v128.load (local.get $p))))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (v128.load offset=16 (local.get $p))))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-              )
-              (else
-                (if (local.get $modeL)
-                  (then
-                    (local.set $lo (v128.load (local.get $p)))
-                    (local.set $hi (v128.load offset=16 (local.get $p)))
-                    (local.set $b (i32x4.trunc_sat_f64x2_s_zero (f64x2.pmax (f64x2.pmin (f64x2.mul (f64x2.sub (f64x2.add (f64x2.promote_low_f32x4 (local.get $lo)) (f64x2.promote_low_f32x4 (local.get $hi))) (local.get $lxyL)) (local.get $sxyL)) (local.get $lastxyL)) (f64x2.splat (f64.const 0)))))
-                    (local.set $w (i32x4.extract_lane 0 (local.get $b)))
-                    (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                    (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                    (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                    (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                    (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                    (local.set $w (i32.add (i32.const 16) (i32x4.extract_lane 1 (local.get $b))))
-                    (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                    (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                    (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                    (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                    (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                    (local.set $v
-                      (f64.mul
-                        (f64.sub
-                          (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $p) (i32.const 8)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $p) (i32.const 8)))))
-                          (local.get $lzL))
-                        (local.get $szL)))
-                    (local.set $v (select (local.get $lastL) (local.get $v) (f64.lt (local.get $lastL) (local.get $v))))
-                    (local.set $w (i32.add (i32.const 32) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-                    (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                    (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                    (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                    (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                    (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-            ))))
             (local.set $i (i32.add (local.get $i) (i32.const 1)))
             (local.set $p (i32.add (local.get $p) (i32.const 32)))
             (br $next)))
@@ -407,205 +264,90 @@
                 (f64.ge
                   (f64.mul
                     (f64.sub
-                      (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $q) (local.get $a4))))
-                               (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $q) (local.get $a4)))))
+                      (f64.add (f64.promote_f32 (f32.load (local.get $q))) (f64.promote_f32 (f32.load offset=16 (local.get $q))))
                       (local.get $lo2))
                     (local.get $scale))
                   (local.get $bound))))
-            (if (i32.eq (local.get $modeR) (i32.const 1))
-              (then
-                (local.set $v
-                  (f64.mul
-                    (f64.sub
-                      (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $q) (local.get $a4R)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $q) (local.get $a4R)))))
-                      (local.get $lo2R))
-                    (local.get $scaleR)))
-                (local.set $v (select (local.get $lastR) (local.get $v) (f64.lt (local.get $lastR) (local.get $v))))
-                (local.set $w (i32.add (local.get $baseR) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (v128.load (local.get $q))))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (v128.load offset=16 (local.get $q))))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-              )
-              (else
-                (if (local.get $modeR)
-                  (then
-                    (local.set $lo (v128.load (local.get $q)))
-                    (local.set $hi (v128.load offset=16 (local.get $q)))
-                    (local.set $b (i32x4.trunc_sat_f64x2_s_zero (f64x2.pmax (f64x2.pmin (f64x2.mul (f64x2.sub (f64x2.add (f64x2.promote_low_f32x4 (local.get $lo)) (f64x2.promote_low_f32x4 (local.get $hi))) (local.get $lxyR)) (local.get $sxyR)) (local.get $lastxyR)) (f64x2.splat (f64.const 0)))))
-                    (local.set $w (i32x4.extract_lane 0 (local.get $b)))
-                    (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                    (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                    (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                    (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                    (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                    (local.set $w (i32.add (i32.const 16) (i32x4.extract_lane 1 (local.get $b))))
-                    (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                    (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                    (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                    (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                    (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                    (local.set $v
-                      (f64.mul
-                        (f64.sub
-                          (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $q) (i32.const 8)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $q) (i32.const 8)))))
-                          (local.get $lzR))
-                        (local.get $szR)))
-                    (local.set $v (select (local.get $lastR) (local.get $v) (f64.lt (local.get $lastR) (local.get $v))))
-                    (local.set $w (i32.add (i32.const 32) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-                    (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                    (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                    (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                    (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                    (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-            ))))
             (local.set $j (i32.sub (local.get $j) (i32.const 1)))
             (local.set $q (i32.sub (local.get $q) (i32.const 32)))
             (br $next)))
         (br_if $out (i32.ge_s (local.get $i) (local.get $j)))
+        ;; swap the two items (p and q point at their axis's word)
+        (local.set $p (i32.sub (local.get $p) (i32.shl (local.get $axis) (i32.const 2))))
+        (local.set $q (i32.sub (local.get $q) (i32.shl (local.get $axis) (i32.const 2))))
         (local.set $t0 (v128.load (local.get $p)))
         (local.set $t1 (v128.load offset=16 (local.get $p)))
         (v128.store (local.get $p) (v128.load (local.get $q)))
         (v128.store offset=16 (local.get $p) (v128.load offset=16 (local.get $q)))
         (v128.store (local.get $q) (local.get $t0))
         (v128.store offset=16 (local.get $q) (local.get $t1))
-        (if (i32.eq (local.get $modeL) (i32.const 1))
-          (then
-            (local.set $v
-              (f64.mul
-                (f64.sub
-                  (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $p) (local.get $a4L)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $p) (local.get $a4L)))))
-                  (local.get $lo2L))
-                (local.get $scaleL)))
-            (local.set $v (select (local.get $lastL) (local.get $v) (f64.lt (local.get $lastL) (local.get $v))))
-            (local.set $w (i32.add (local.get $baseL) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-            (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-            (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (v128.load (local.get $p))))
-            (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (v128.load offset=16 (local.get $p))))
-            (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-            (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-          )
-          (else
-            (if (local.get $modeL)
-              (then
-                (local.set $lo (v128.load (local.get $p)))
-                (local.set $hi (v128.load offset=16 (local.get $p)))
-                (local.set $b (i32x4.trunc_sat_f64x2_s_zero (f64x2.pmax (f64x2.pmin (f64x2.mul (f64x2.sub (f64x2.add (f64x2.promote_low_f32x4 (local.get $lo)) (f64x2.promote_low_f32x4 (local.get $hi))) (local.get $lxyL)) (local.get $sxyL)) (local.get $lastxyL)) (f64x2.splat (f64.const 0)))))
-                (local.set $w (i32x4.extract_lane 0 (local.get $b)))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                (local.set $w (i32.add (i32.const 16) (i32x4.extract_lane 1 (local.get $b))))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                (local.set $v
-                  (f64.mul
-                    (f64.sub
-                      (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $p) (i32.const 8)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $p) (i32.const 8)))))
-                      (local.get $lzL))
-                    (local.get $szL)))
-                (local.set $v (select (local.get $lastL) (local.get $v) (f64.lt (local.get $lastL) (local.get $v))))
-                (local.set $w (i32.add (i32.const 32) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                (local.set $wq (i32.add (local.get $blkL) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-        ))))
-        (if (i32.eq (local.get $modeR) (i32.const 1))
-          (then
-            (local.set $v
-              (f64.mul
-                (f64.sub
-                  (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $q) (local.get $a4R)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $q) (local.get $a4R)))))
-                  (local.get $lo2R))
-                (local.get $scaleR)))
-            (local.set $v (select (local.get $lastR) (local.get $v) (f64.lt (local.get $lastR) (local.get $v))))
-            (local.set $w (i32.add (local.get $baseR) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-            (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-            (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (v128.load (local.get $q))))
-            (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (v128.load offset=16 (local.get $q))))
-            (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-            (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-          )
-          (else
-            (if (local.get $modeR)
-              (then
-                (local.set $lo (v128.load (local.get $q)))
-                (local.set $hi (v128.load offset=16 (local.get $q)))
-                (local.set $b (i32x4.trunc_sat_f64x2_s_zero (f64x2.pmax (f64x2.pmin (f64x2.mul (f64x2.sub (f64x2.add (f64x2.promote_low_f32x4 (local.get $lo)) (f64x2.promote_low_f32x4 (local.get $hi))) (local.get $lxyR)) (local.get $sxyR)) (local.get $lastxyR)) (f64x2.splat (f64.const 0)))))
-                (local.set $w (i32x4.extract_lane 0 (local.get $b)))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                (local.set $w (i32.add (i32.const 16) (i32x4.extract_lane 1 (local.get $b))))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-                (local.set $v
-                  (f64.mul
-                    (f64.sub
-                      (f64.add (f64.promote_f32 (f32.load (i32.add (local.get $q) (i32.const 8)))) (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $q) (i32.const 8)))))
-                      (local.get $lzR))
-                    (local.get $szR)))
-                (local.set $v (select (local.get $lastR) (local.get $v) (f64.lt (local.get $lastR) (local.get $v))))
-                (local.set $w (i32.add (i32.const 32) (i32.trunc_sat_f64_s (select (f64.const 0) (local.get $v) (f64.lt (local.get $v) (f64.const 0))))))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 5))))
-                (v128.store (local.get $wq) (f32x4.pmin (v128.load (local.get $wq)) (local.get $lo)))
-                (v128.store offset=16 (local.get $wq) (f32x4.pmax (v128.load offset=16 (local.get $wq)) (local.get $hi)))
-                (local.set $wq (i32.add (local.get $blkR) (i32.shl (local.get $w) (i32.const 2))))
-                (i32.store offset=1536 (local.get $wq) (i32.add (i32.load offset=1536 (local.get $wq)) (i32.const 1)))
-        ))))
-        (local.set $p (i32.add (local.get $p) (i32.const 32)))
-        (local.set $q (i32.sub (local.get $q) (i32.const 32)))
+        (local.set $p (i32.add (local.get $p) (i32.add (i32.const 32) (i32.shl (local.get $axis) (i32.const 2)))))
+        (local.set $q (i32.sub (local.get $q) (i32.sub (i32.const 32) (i32.shl (local.get $axis) (i32.const 2)))))
         (local.set $i (i32.add (local.get $i) (i32.const 1)))
         (local.set $j (i32.sub (local.get $j) (i32.const 1)))
         (br $again)))
     (local.get $i))
 
-  ;; build.ts's splitSAH for the "sah" strategy (node at `depth`, its bins block `block`, filled
-  ;; where `binned`): the first item of the right child, its children's boxes written at nodes
-  ;; $bSize and $bSize + 1, their binning in the records at 0 and 128.
-  (func $bSplit (param $node i32) (param $s i32) (param $e i32) (param $depth i32) (param $block i32) (param $binned i32)
-    (result i32)
-    (local $n i32) (local $bins i32) (local $last i32) (local $lastF f64) (local $blk i32) (local $l i32)
-    (local $longest i32) (local $oneAxis i32) (local $a i32) (local $axis i32) (local $split i32) (local $k i32)
-    (local $best f64) (local $cost f64) (local $i i32) (local $nl i32) (local $lo2 f64) (local $scale f64)
-    (i32.store (i32.const 0) (i32.const 0))
-    (i32.store (i32.const 128) (i32.const 0))
+  ;; build.ts's splitSAH for the "sah" strategy: the first item of the right child, its children's
+  ;; boxes written at nodes $bSize and $bSize + 1.
+  (func $bSplit (param $node i32) (param $s i32) (param $e i32) (result i32)
+    (local $n i32) (local $bins i32) (local $last i32) (local $lastF f64) (local $o i32)
+    (local $lo v128) (local $hi v128)
+    (local $lx f64) (local $ly f64) (local $lz f64) (local $sx f64) (local $sy f64) (local $sz f64)
+    (local $ex f64) (local $ey f64) (local $ez f64) (local $binsF f64)
+    (local $k i32) (local $longest i32) (local $oneAxis i32) (local $a i32) (local $axis i32) (local $split i32)
+    (local $best f64) (local $cost f64) (local $i i32) (local $lo2 f64) (local $scale f64)
     (local.set $n (i32.sub (local.get $e) (local.get $s)))
-    (local.set $l (global.get $bSize))
-    ;; this node's setup into the right child's record, which is set only after the sweep
-    (local.set $bins (call $bSetup (local.get $node) (local.get $n) (i32.const 128)))
+    ;; bins = max(4, min(n, 16))
+    (local.set $bins (select (local.get $n) (i32.const 16) (i32.lt_s (local.get $n) (i32.const 16))))
+    (local.set $bins (select (i32.const 4) (local.get $bins) (i32.lt_s (local.get $bins) (i32.const 4))))
     (local.set $last (i32.sub (local.get $bins) (i32.const 1)))
     (local.set $lastF (f64.convert_i32_s (local.get $last)))
-    (local.set $blk (i32.add (i32.const 8192) (i32.mul (local.get $block) (i32.const 1792))))
-    (local.set $longest (call $bLongest (local.get $node)))
+    (local.set $binsF (f64.convert_i32_s (local.get $bins)))
+    (local.set $o (i32.add (global.get $bBounds) (i32.shl (local.get $node) (i32.const 5))))
+    (local.set $lo (v128.load (local.get $o)))
+    (local.set $hi (v128.load offset=16 (local.get $o)))
+    (local.set $lx (f64.promote_f32 (f32x4.extract_lane 0 (local.get $lo))))
+    (local.set $ly (f64.promote_f32 (f32x4.extract_lane 1 (local.get $lo))))
+    (local.set $lz (f64.promote_f32 (f32x4.extract_lane 2 (local.get $lo))))
+    (local.set $ex (f64.sub (f64.promote_f32 (f32x4.extract_lane 0 (local.get $hi))) (local.get $lx)))
+    (local.set $ey (f64.sub (f64.promote_f32 (f32x4.extract_lane 1 (local.get $hi))) (local.get $ly)))
+    (local.set $ez (f64.sub (f64.promote_f32 (f32x4.extract_lane 2 (local.get $hi))) (local.get $lz)))
+    (local.set $sx (f64.div (local.get $binsF) (f64.mul (f64.const 2) (local.get $ex))))
+    (local.set $sy (f64.div (local.get $binsF) (f64.mul (f64.const 2) (local.get $ey))))
+    (local.set $sz (f64.div (local.get $binsF) (f64.mul (f64.const 2) (local.get $ez))))
+    (local.set $lx (f64.mul (f64.const 2) (local.get $lx)))
+    (local.set $ly (f64.mul (f64.const 2) (local.get $ly)))
+    (local.set $lz (f64.mul (f64.const 2) (local.get $lz)))
+    ;; empty bins on all three axes
+    (local.set $a (i32.const 0))
+    (loop $axes
+      (local.set $k (i32.const 0))
+      (loop $clear
+        (local.set $i (i32.add (i32.shl (local.get $a) (i32.const 4)) (local.get $k)))
+        (v128.store (i32.shl (local.get $i) (i32.const 5)) (f32x4.splat (f32.const inf)))
+        (v128.store offset=16 (i32.shl (local.get $i) (i32.const 5)) (f32x4.splat (f32.const -inf)))
+        (i32.store offset=1536 (i32.shl (local.get $i) (i32.const 2)) (i32.const 0))
+        (local.set $k (i32.add (local.get $k) (i32.const 1)))
+        (br_if $clear (i32.lt_s (local.get $k) (local.get $bins))))
+      (local.set $a (i32.add (local.get $a) (i32.const 1)))
+      (br_if $axes (i32.lt_s (local.get $a) (i32.const 3))))
+    (local.set $longest
+      (select (i32.const 0)
+        (select (i32.const 1) (i32.const 2) (f64.ge (local.get $ey) (local.get $ez)))
+        (i32.and (f64.ge (local.get $ex) (local.get $ey)) (f64.ge (local.get $ex) (local.get $ez)))))
     (local.set $oneAxis (i32.ge_s (local.get $n) (i32.const 128)))
-    (if (i32.eqz (local.get $binned))
+    (if (local.get $oneAxis)
       (then
-        (call $bClear (local.get $blk) (local.get $bins))
-        (if (local.get $oneAxis)
-          (then
-            (call $bBin1 (local.get $s) (local.get $e) (local.get $blk) (local.get $longest)
-              (f64.load offset=144 (i32.shl (local.get $longest) (i32.const 3)))
-              (f64.load offset=168 (i32.shl (local.get $longest) (i32.const 3)))
-              (local.get $lastF)))
-          (else
-            (call $bBin3 (local.get $s) (local.get $e) (local.get $blk)
-              (f64.load (i32.const 144)) (f64.load (i32.const 152)) (f64.load (i32.const 160))
-              (f64.load (i32.const 168)) (f64.load (i32.const 176)) (f64.load (i32.const 184))
-              (local.get $lastF))))))
+        (call $bBin1 (local.get $s) (local.get $e) (local.get $longest)
+          (select (local.get $lx) (select (local.get $ly) (local.get $lz) (i32.eq (local.get $longest) (i32.const 1)))
+            (i32.eqz (local.get $longest)))
+          (select (local.get $sx) (select (local.get $sy) (local.get $sz) (i32.eq (local.get $longest) (i32.const 1)))
+            (i32.eqz (local.get $longest)))
+          (local.get $lastF)))
+      (else
+        (call $bBin3 (local.get $s) (local.get $e)
+          (local.get $lx) (local.get $ly) (local.get $lz) (local.get $sx) (local.get $sy) (local.get $sz) (local.get $lastF))))
     (local.set $axis (i32.const -1))
     (local.set $split (i32.const -1))
     (local.set $best (f64.const inf))
@@ -613,7 +355,7 @@
     (loop $axes
       (if (i32.or (i32.eqz (local.get $oneAxis)) (i32.eq (local.get $a) (local.get $longest)))
         (then
-          (local.set $cost (call $bSweep (local.get $blk) (local.get $a) (local.get $last) (local.get $n)))
+          (local.set $cost (call $bSweep (local.get $a) (local.get $last) (local.get $n)))
           (if (f64.lt (local.get $cost) (local.get $best))
             (then
               (local.set $best (local.get $cost))
@@ -622,35 +364,18 @@
       (local.set $a (i32.add (local.get $a) (i32.const 1)))
       (br_if $axes (i32.lt_s (local.get $a) (i32.const 3))))
     (if (i32.lt_s (local.get $split) (i32.const 0))
-      (then
-        (i32.store (i32.const 128) (i32.const 0))
-        (return (call $bMedianSplit (local.get $s) (local.get $e)))))
-    (call $bBinUnion (local.get $blk) (local.get $axis) (i32.const 0) (local.get $split) (local.get $l))
-    (call $bBinUnion (local.get $blk) (local.get $axis) (i32.add (local.get $split) (i32.const 1)) (local.get $last)
-      (i32.add (local.get $l) (i32.const 1)))
-    (local.set $k (i32.const 0))
-    (loop $count
-      (local.set $nl (i32.add (local.get $nl)
-        (i32.load offset=1536 (i32.add (local.get $blk)
-          (i32.shl (i32.add (i32.shl (local.get $axis) (i32.const 4)) (local.get $k)) (i32.const 2))))))
-      (local.set $k (i32.add (local.get $k) (i32.const 1)))
-      (br_if $count (i32.le_s (local.get $k) (local.get $split))))
-    ;; the partition's axis, 2 · minimum and scale (this node's, still in the right record)
-    (local.set $k (i32.shl (local.get $axis) (i32.const 3)))
-    (local.set $lo2 (f64.load offset=144 (local.get $k)))
-    (local.set $scale (f64.load offset=168 (local.get $k)))
-    ;; this block's bins are read: the right child's go there, the left's into the next
-    (call $bPrepare (i32.const 128) (i32.add (local.get $l) (i32.const 1)) (i32.sub (local.get $n) (local.get $nl))
-      (i32.add (local.get $depth) (i32.const 1)) (local.get $block))
-    (call $bPrepare (i32.const 0) (local.get $l) (local.get $nl)
-      (i32.add (local.get $depth) (i32.const 1)) (i32.add (local.get $block) (i32.const 1)))
+      (then (return (call $bMedianSplit (local.get $s) (local.get $e)))))
+    (local.set $lo2 (select (local.get $lx) (select (local.get $ly) (local.get $lz) (i32.eq (local.get $axis) (i32.const 1)))
+      (i32.eqz (local.get $axis))))
+    (local.set $scale (select (local.get $sx) (select (local.get $sy) (local.get $sz) (i32.eq (local.get $axis) (i32.const 1)))
+      (i32.eqz (local.get $axis))))
     (local.set $i (call $bPartition (local.get $s) (local.get $e) (local.get $axis) (local.get $lo2) (local.get $scale)
       (local.get $split)))
     (if (i32.or (i32.eq (local.get $i) (local.get $s)) (i32.eq (local.get $i) (local.get $e)))
-      (then
-        (i32.store (i32.const 0) (i32.const 0))
-        (i32.store (i32.const 128) (i32.const 0))
-        (return (call $bMedianSplit (local.get $s) (local.get $e)))))
+      (then (return (call $bMedianSplit (local.get $s) (local.get $e)))))
+    (call $bBinUnion (local.get $axis) (i32.const 0) (local.get $split) (global.get $bSize))
+    (call $bBinUnion (local.get $axis) (i32.add (local.get $split) (i32.const 1)) (local.get $last)
+      (i32.add (global.get $bSize) (i32.const 1)))
     (local.get $i))
 
   ;; build.ts's buildBinary for the "sah" strategy over n items at `items` (byte addresses of the
@@ -658,14 +383,12 @@
   (func (export "buildBinary") (param $n i32) (param $leafSize i32) (param $items i32) (param $bounds i32)
     (param $left i32) (param $right i32) (param $start i32) (param $count i32) (result i32)
     (local $sp i32) (local $node i32) (local $s i32) (local $e i32) (local $depth i32) (local $m i32) (local $l i32)
-    (local $binned i32)
     (global.set $bItems (local.get $items))
     (global.set $bBounds (local.get $bounds))
     (global.set $bLeft (local.get $left))
     (global.set $bRight (local.get $right))
     (global.set $bStart (local.get $start))
     (global.set $bCount (local.get $count))
-    (global.set $bLeafSize (local.get $leafSize))
     (call $bRangeBounds (i32.const 0) (local.get $n) (i32.const 0))
     (global.set $bSize (i32.const 1))
     (local.set $sp (i32.const 2048))
@@ -673,28 +396,22 @@
     (i32.store offset=4 (local.get $sp) (i32.const 0))
     (i32.store offset=8 (local.get $sp) (local.get $n))
     (i32.store offset=12 (local.get $sp) (i32.const 0))
-    (i32.store offset=16 (local.get $sp) (i32.const 0))
-    (local.set $sp (i32.add (local.get $sp) (i32.const 20)))
+    (local.set $sp (i32.add (local.get $sp) (i32.const 16)))
     (block $done
       (loop $next
         (br_if $done (i32.le_u (local.get $sp) (i32.const 2048)))
-        (local.set $sp (i32.sub (local.get $sp) (i32.const 20)))
+        (local.set $sp (i32.sub (local.get $sp) (i32.const 16)))
         (local.set $node (i32.load (local.get $sp)))
         (local.set $s (i32.load offset=4 (local.get $sp)))
         (local.set $e (i32.load offset=8 (local.get $sp)))
         (local.set $depth (i32.load offset=12 (local.get $sp)))
-        (local.set $binned (i32.load offset=16 (local.get $sp)))
-        (i32.store (i32.const 0) (i32.const 0))
-        (i32.store (i32.const 128) (i32.const 0))
         (local.set $m
           (if (result i32) (i32.le_s (i32.sub (local.get $e) (local.get $s)) (local.get $leafSize))
             (then (i32.const -1))
             (else
               (if (result i32) (i32.ge_s (local.get $depth) (i32.const 48))
                 (then (call $bMedianSplit (local.get $s) (local.get $e)))
-                (else
-                  (call $bSplit (local.get $node) (local.get $s) (local.get $e) (local.get $depth)
-                    (i32.div_u (i32.sub (local.get $sp) (i32.const 2048)) (i32.const 20)) (local.get $binned)))))))
+                (else (call $bSplit (local.get $node) (local.get $s) (local.get $e)))))))
         (if (i32.lt_s (local.get $m) (i32.const 0))
           (then
             (i32.store (i32.add (global.get $bLeft) (i32.shl (local.get $node) (i32.const 2))) (i32.const -1))
@@ -712,13 +429,11 @@
         (i32.store offset=4 (local.get $sp) (local.get $m))
         (i32.store offset=8 (local.get $sp) (local.get $e))
         (i32.store offset=12 (local.get $sp) (i32.add (local.get $depth) (i32.const 1)))
-        (i32.store offset=16 (local.get $sp) (i32.load (i32.const 128)))
-        (i32.store offset=20 (local.get $sp) (local.get $l))
-        (i32.store offset=24 (local.get $sp) (local.get $s))
-        (i32.store offset=28 (local.get $sp) (local.get $m))
-        (i32.store offset=32 (local.get $sp) (i32.add (local.get $depth) (i32.const 1)))
-        (i32.store offset=36 (local.get $sp) (i32.load (i32.const 0)))
-        (local.set $sp (i32.add (local.get $sp) (i32.const 40)))
+        (i32.store offset=16 (local.get $sp) (local.get $l))
+        (i32.store offset=20 (local.get $sp) (local.get $s))
+        (i32.store offset=24 (local.get $sp) (local.get $m))
+        (i32.store offset=28 (local.get $sp) (i32.add (local.get $depth) (i32.const 1)))
+        (local.set $sp (i32.add (local.get $sp) (i32.const 32)))
         (br $next)))
     (global.get $bSize))
 
