@@ -187,42 +187,10 @@ function buildBinaryWasm(items: ItemBounds, wasm: WasmBuild, leafSize: number): 
   };
 }
 
-/**
- * Blocks of bins, one per place on the build's stack: a node's bins (three axes of {@link BINS})
- * are filled while its parent is partitioned, so that no node but the root passes over its
- * items just to bin them. A block's bins start at bin `block · 3 · BINS`.
- */
-const BLOCKS = 128;
-/** Bins per block. */
-const BLOCK_BINS = 3 * BINS;
-// The blocks' counts and bounds (six a bin; made at the first build), and one sweep's areas from the right.
-let binCount = /* @__PURE__ */ new Int32Array(0);
-let binBounds = /* @__PURE__ */ new Float64Array(0);
+// Bins of the node being split: counts and bounds, and the sweep's areas from the right.
+const binCount = /* @__PURE__ */ new Int32Array(3 * BINS);
+const binBounds = /* @__PURE__ */ new Float64Array(3 * 6 * BINS);
 const rightArea = /* @__PURE__ */ new Float64Array(BINS);
-
-/**
- * How a child is binned while its parent is partitioned (src/bvh/build.wat keeps the same in its
- * memory): not (mode 0: a leaf, or split at its median), on one axis (1) or on all three (3),
- * into block `block`, with its bin count less one and each axis's 2 · minimum and scale.
- */
-interface ChildBins {
-  mode: number;
-  block: number;
-  axis: number;
-  last: number;
-  readonly lo2: Float64Array;
-  readonly scale: Float64Array;
-}
-const childOf = (): ChildBins => ({
-  mode: 0,
-  block: 0,
-  axis: 0,
-  last: 0,
-  lo2: new Float64Array(3),
-  scale: new Float64Array(3),
-});
-const leftBins = /* @__PURE__ */ childOf();
-const rightBins = /* @__PURE__ */ childOf();
 
 function halfArea(x0: number, y0: number, z0: number, x1: number, y1: number, z1: number): number {
   const dx = x1 - x0;
@@ -266,11 +234,7 @@ function swap(w: Int32Array, a: number, b: number): void {
   }
 }
 
-/**
- * Partitions items [s, e): those whose bin (as binItems computes it) is ≤ split first; returns
- * where the rest start. Each item is binned into its side's child's bins (`left`, `right`) as its
- * place is settled: passed over on its side, or swapped to it.
- */
+/** Partitions items [s, e): those whose bin (as binItems computes it) is ≤ split first; returns where the rest start. */
 function partition(
   items: ItemBounds,
   s: number,
@@ -280,111 +244,22 @@ function partition(
   scale: number,
   last: number,
   split: number,
-  left: ChildBins,
-  right: ChildBins,
 ): number {
   const f = items.f;
   const w = items.i;
   let i = s;
   let j = e - 1;
   for (;;) {
-    while (i <= j && (Math.min(last, (f[STRIDE * i + axis]! + f[STRIDE * i + axis + 4]! - lo2) * scale) | 0) <= split) {
-      if (left.mode !== 0) binItem(f, STRIDE * i, left);
+    while (i <= j && (Math.min(last, (f[STRIDE * i + axis]! + f[STRIDE * i + axis + 4]! - lo2) * scale) | 0) <= split)
       i++;
-    }
-    while (i <= j && (Math.min(last, (f[STRIDE * j + axis]! + f[STRIDE * j + axis + 4]! - lo2) * scale) | 0) > split) {
-      if (right.mode !== 0) binItem(f, STRIDE * j, right);
+    while (i <= j && (Math.min(last, (f[STRIDE * j + axis]! + f[STRIDE * j + axis + 4]! - lo2) * scale) | 0) > split)
       j--;
-    }
     if (i >= j) break;
     swap(w, i, j);
-    if (left.mode !== 0) binItem(f, STRIDE * i, left);
-    if (right.mode !== 0) binItem(f, STRIDE * j, right);
     i++;
     j--;
   }
   return i;
-}
-
-/** Bins the item at word k into a child's bins (as binItems1 or binItems3 would). */
-function binItem(f: Float32Array, k: number, c: ChildBins): void {
-  const x0 = f[k]!;
-  const y0 = f[k + 1]!;
-  const z0 = f[k + 2]!;
-  const x1 = f[k + 4]!;
-  const y1 = f[k + 5]!;
-  const z1 = f[k + 6]!;
-  const blk = c.block * BLOCK_BINS;
-  const last = c.last;
-  const lo2 = c.lo2;
-  const scale = c.scale;
-  if (c.mode === 1) {
-    const a = c.axis;
-    const bin = blk + a * BINS + (Math.min(last, (f[k + a]! + f[k + a + 4]! - lo2[a]!) * scale[a]!) | 0);
-    binCount[bin]!++;
-    widenBin(binBounds, 6 * bin, x0, y0, z0, x1, y1, z1);
-    return;
-  }
-  const bx = blk + (Math.min(last, (x0 + x1 - lo2[0]!) * scale[0]!) | 0);
-  const by = blk + BINS + (Math.min(last, (y0 + y1 - lo2[1]!) * scale[1]!) | 0);
-  const bz = blk + 2 * BINS + (Math.min(last, (z0 + z1 - lo2[2]!) * scale[2]!) | 0);
-  binCount[bx]!++;
-  binCount[by]!++;
-  binCount[bz]!++;
-  widenBin(binBounds, 6 * bx, x0, y0, z0, x1, y1, z1);
-  widenBin(binBounds, 6 * by, x0, y0, z0, x1, y1, z1);
-  widenBin(binBounds, 6 * bz, x0, y0, z0, x1, y1, z1);
-}
-
-/**
- * Sets up how binary node `node` (n items, its bounds written, at `depth`) is binned while its
- * parent is partitioned, into block `block`, which it empties: as splitSAH would bin it, or not
- * at all where it is a leaf or split at its median.
- */
-function prepareChild(
-  c: ChildBins,
-  b: Float32Array,
-  node: number,
-  n: number,
-  depth: number,
-  leafSize: number,
-  block: number,
-): void {
-  if (n <= leafSize || depth >= MAX_DEPTH) {
-    c.mode = 0;
-    return;
-  }
-  const o = BOUNDS_WORDS * node;
-  const bins = Math.max(4, Math.min(n, BINS));
-  for (let a = 0; a < 3; a++) {
-    c.lo2[a] = 2 * b[o + a]!;
-    c.scale[a] = bins / (2 * (b[o + a + 4]! - b[o + a]!));
-  }
-  c.last = bins - 1;
-  c.block = block;
-  c.axis = longestAxis(b, o);
-  c.mode = n >= ONE_AXIS_FROM ? 1 : 3;
-  clearBins(block * BLOCK_BINS, bins);
-}
-
-/** The longest axis of the bounds at o (the first of equal ones). */
-function longestAxis(b: Float32Array, o: number): number {
-  const ex = b[o + 4]! - b[o]!;
-  const ey = b[o + 5]! - b[o + 1]!;
-  const ez = b[o + 6]! - b[o + 2]!;
-  return ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
-}
-
-/** Empties bins 0 … bins − 1 of each axis of the block from bin `blk`. */
-function clearBins(blk: number, bins: number): void {
-  for (let a = 0; a < 3; a++) {
-    for (let k = blk + a * BINS; k < blk + a * BINS + bins; k++) {
-      binCount[k] = 0;
-      const q = 6 * k;
-      binBounds[q] = binBounds[q + 1] = binBounds[q + 2] = Number.POSITIVE_INFINITY;
-      binBounds[q + 3] = binBounds[q + 4] = binBounds[q + 5] = Number.NEGATIVE_INFINITY;
-    }
-  }
 }
 
 /**
@@ -417,12 +292,11 @@ function widenBin(
   // biome-ignore-end lint/complexity/useMathMinMax: as above
 }
 
-/** Counts items [s, e) into the bins of one axis (bins `blk + axis · BINS …`), and grows each bin's bounds. */
+/** Counts items [s, e) into the bins of one axis (bins `axis · BINS …`), and grows each bin's bounds. */
 function binItems1(
   f: Float32Array,
   s: number,
   e: number,
-  blk: number,
   axis: number,
   lo2: number,
   scale: number,
@@ -430,7 +304,7 @@ function binItems1(
 ): void {
   const C = binCount;
   const B = binBounds;
-  const base = blk + axis * BINS;
+  const base = axis * BINS;
   for (let k = STRIDE * s; k < STRIDE * e; k += STRIDE) {
     const x0 = f[k]!;
     const y0 = f[k + 1]!;
@@ -445,16 +319,8 @@ function binItems1(
   }
 }
 
-/** Counts items [s, e) into the bins of all three axes at once (from bin `blk`), and grows each bin's bounds. */
-function binItems3(
-  f: Float32Array,
-  s: number,
-  e: number,
-  blk: number,
-  lo2: Float64Array,
-  scale: Float64Array,
-  last: number,
-): void {
+/** Counts items [s, e) into the bins of all three axes at once, and grows each bin's bounds. */
+function binItems3(f: Float32Array, s: number, e: number, lo2: Float64Array, scale: Float64Array, last: number): void {
   const lx = lo2[0]!;
   const ly = lo2[1]!;
   const lz = lo2[2]!;
@@ -471,9 +337,9 @@ function binItems3(
     const y1 = f[k + 5]!;
     const z1 = f[k + 6]!;
     // each axis's bin by the centre times 2 (min + max); NaN (an item never hit) goes to bin 0
-    const bx = blk + (Math.min(last, (x0 + x1 - lx) * sx) | 0);
-    const by = blk + BINS + (Math.min(last, (y0 + y1 - ly) * sy) | 0);
-    const bz = blk + 2 * BINS + (Math.min(last, (z0 + z1 - lz) * sz) | 0);
+    const bx = Math.min(last, (x0 + x1 - lx) * sx) | 0;
+    const by = BINS + (Math.min(last, (y0 + y1 - ly) * sy) | 0);
+    const bz = 2 * BINS + (Math.min(last, (z0 + z1 - lz) * sz) | 0);
     C[bx]!++;
     C[by]!++;
     C[bz]!++;
@@ -484,12 +350,12 @@ function binItems3(
 }
 
 /**
- * The cheapest split of one axis's bins (bins `blk + axis · BINS …`): its cost (the SAH's, relative
+ * The cheapest split of one axis's bins (bins `axis · BINS …`): its cost (the SAH's, relative
  * to one item, without the node's own terms) and, in `sweepSplit`, the last bin of the left side
  * (−1 where no boundary leaves items on both sides).
  */
-function sweepAxis(blk: number, axis: number, last: number, n: number): number {
-  const o = blk + axis * BINS;
+function sweepAxis(axis: number, last: number, n: number): number {
+  const o = axis * BINS;
   const B = binBounds;
   // biome-ignore-start lint/complexity/useMathMinMax: conditional expressions compile without branches (measured)
   // from the right: the area of bins k … last
@@ -537,7 +403,7 @@ function sweepAxis(blk: number, axis: number, last: number, n: number): number {
 let sweepSplit = -1;
 
 /** The union of bins `from … to` of one axis (in that order) into `out` at `o`. */
-function binUnion(blk: number, axis: number, from: number, to: number, out: Float32Array, o: number): void {
+function binUnion(axis: number, from: number, to: number, out: Float32Array, o: number): void {
   let x0 = Number.POSITIVE_INFINITY;
   let y0 = x0;
   let z0 = x0;
@@ -547,7 +413,7 @@ function binUnion(blk: number, axis: number, from: number, to: number, out: Floa
   const B = binBounds;
   // biome-ignore-start lint/complexity/useMathMinMax: as widenBin (and build.wat's f32x4.pmin / pmax, ties included)
   for (let k = from; k <= to; k++) {
-    const q = 6 * (blk + axis * BINS + k);
+    const q = 6 * (axis * BINS + k);
     x0 = B[q]! < x0 ? B[q]! : x0;
     y0 = B[q + 1]! < y0 ? B[q + 1]! : y0;
     z0 = B[q + 2]! < z0 ? B[q + 2]! : z0;
@@ -568,12 +434,10 @@ const binLo2 = /* @__PURE__ */ new Float64Array(3);
 const binScale = /* @__PURE__ */ new Float64Array(3);
 
 /**
- * Splits node `node` (items [s, e), bounds already in `tree.bounds`, at `depth`, its place on the
- * stack `block`, its bins already filled where `binned`): the SAH's cheapest bin boundary over
- * all three axes (16 bins each over the node's extent, fewer for small nodes), or for centre
- * splits the middle of the longest axis; partitions the items (binning each child: the left's
- * into block + 1, the right's into block; `leftBins.mode`, `rightBins.mode` say which) and writes
- * the children's bounds; returns the first item of the right child, or −1 to make a leaf.
+ * Splits node `node` (items [s, e), bounds already in `tree.bounds`): the SAH's cheapest bin
+ * boundary over all three axes (16 bins each over the node's extent, fewer for small nodes), or
+ * for centre splits the middle of the longest axis; partitions the items and writes the
+ * children's bounds; returns the first item of the right child, or −1 to make a leaf.
  */
 function splitSAH(
   tree: Binary,
@@ -583,15 +447,11 @@ function splitSAH(
   e: number,
   leafSize: number,
   center: boolean,
-  depth: number,
-  block: number,
-  binned: boolean,
 ): number {
   const f = items.f;
   const b = tree.bounds;
   const o = BOUNDS_WORDS * node;
   const n = e - s;
-  leftBins.mode = rightBins.mode = 0;
   if (n <= leafSize) return -1;
   // fewer bins for small nodes: their setup and sweeps would cost more than the binning
   const bins = center ? 2 : Math.max(4, Math.min(n, BINS));
@@ -600,29 +460,38 @@ function splitSAH(
     binLo2[a] = 2 * b[o + a]!;
     binScale[a] = bins / (2 * (b[o + a + 4]! - b[o + a]!));
   }
-  const l = tree.size;
-  const blk = block * BLOCK_BINS;
   let axis: number;
   let split: number;
   if (center) {
-    axis = longestAxis(b, o);
+    const ex = b[o + 4]! - b[o]!;
+    const ey = b[o + 5]! - b[o + 1]!;
+    const ez = b[o + 6]! - b[o + 2]!;
+    axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     split = 0;
   } else {
+    for (let a = 0; a < 3; a++) {
+      for (let k = a * BINS; k < a * BINS + bins; k++) {
+        binCount[k] = 0;
+        const q = 6 * k;
+        binBounds[q] = binBounds[q + 1] = binBounds[q + 2] = Number.POSITIVE_INFINITY;
+        binBounds[q + 3] = binBounds[q + 4] = binBounds[q + 5] = Number.NEGATIVE_INFINITY;
+      }
+    }
     // large nodes: the longest axis only (the small nodes decide the tree's cost, measured: all
     // three axes from 128 items up changed it by under 0.6%), small ones: all three
-    const longest = longestAxis(b, o);
+    const ex = b[o + 4]! - b[o]!;
+    const ey = b[o + 5]! - b[o + 1]!;
+    const ez = b[o + 6]! - b[o + 2]!;
+    const longest = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     const oneAxis = n >= ONE_AXIS_FROM;
-    if (!binned) {
-      clearBins(blk, bins);
-      if (oneAxis) binItems1(f, s, e, blk, longest, binLo2[longest]!, binScale[longest]!, last);
-      else binItems3(f, s, e, blk, binLo2, binScale, last);
-    }
+    if (oneAxis) binItems1(f, s, e, longest, binLo2[longest]!, binScale[longest]!, last);
+    else binItems3(f, s, e, binLo2, binScale, last);
     axis = -1;
     split = -1;
     let best = Number.POSITIVE_INFINITY;
     for (let a = 0; a < 3; a++) {
       if (oneAxis && a !== longest) continue;
-      const cost = sweepAxis(blk, a, last, n);
+      const cost = sweepAxis(a, last, n);
       if (cost < best) {
         best = cost;
         axis = a;
@@ -630,23 +499,17 @@ function splitSAH(
       }
     }
     if (split < 0) return medianSplit(tree, items, s, e);
-    // the children's bounds: the unions of the chosen axis's bins on each side; their counts
-    binUnion(blk, axis, 0, split, b, BOUNDS_WORDS * l);
-    binUnion(blk, axis, split + 1, last, b, BOUNDS_WORDS * (l + 1));
-    let nl = 0;
-    for (let k = 0; k <= split; k++) nl += binCount[blk + axis * BINS + k]!;
-    // this block's bins are read: the right child's go there, the left's into the next
-    prepareChild(rightBins, b, l + 1, n - nl, depth + 1, leafSize, block);
-    prepareChild(leftBins, b, l, nl, depth + 1, leafSize, block + 1);
   }
-  const i = partition(items, s, e, axis, binLo2[axis]!, binScale[axis]!, last, split, leftBins, rightBins);
-  if (i === s || i === e) {
-    leftBins.mode = rightBins.mode = 0;
-    return medianSplit(tree, items, s, e);
-  }
+  const i = partition(items, s, e, axis, binLo2[axis]!, binScale[axis]!, last, split);
+  if (i === s || i === e) return medianSplit(tree, items, s, e);
+  const l = tree.size;
   if (center) {
     rangeBounds(f, s, i, b, BOUNDS_WORDS * l);
     rangeBounds(f, i, e, b, BOUNDS_WORDS * (l + 1));
+  } else {
+    // the children's bounds: the unions of the chosen axis's bins on each side
+    binUnion(axis, 0, split, b, BOUNDS_WORDS * l);
+    binUnion(axis, split + 1, last, b, BOUNDS_WORDS * (l + 1));
   }
   return i;
 }
@@ -671,33 +534,24 @@ function buildBinaryJs(items: ItemBounds, leafSize: number, center: boolean): Bi
   const tree = allocateBinary(Math.max(1, 2 * n - 1));
   rangeBounds(items.f, 0, n, tree.bounds, 0);
   tree.size = 1;
-  if (binCount.length === 0) {
-    binCount = new Int32Array(BLOCKS * BLOCK_BINS);
-    binBounds = new Float64Array(6 * BLOCKS * BLOCK_BINS);
-  }
-  // explicit stack of (node, first item, end, depth, whether its bins are filled); entry k's
-  // bins are block k
-  const stack = new Int32Array(5 * BLOCKS);
+  // explicit stack of (node, first item, end, depth)
+  const stack = new Int32Array(4 * (MAX_DEPTH + 2) * 2 + 64);
   let sp = 0;
   stack[sp++] = 0;
   stack[sp++] = 0;
   stack[sp++] = n;
   stack[sp++] = 0;
-  stack[sp++] = 0;
   while (sp > 0) {
-    const binned = stack[--sp]! !== 0;
     const depth = stack[--sp]!;
     const e = stack[--sp]!;
     const s = stack[--sp]!;
     const node = stack[--sp]!;
-    const block = sp / 5;
-    leftBins.mode = rightBins.mode = 0;
     const m =
       e - s <= leafSize
         ? -1
         : depth >= MAX_DEPTH
           ? medianSplit(tree, items, s, e)
-          : splitSAH(tree, items, node, s, e, leafSize, center, depth, block, binned);
+          : splitSAH(tree, items, node, s, e, leafSize, center);
     if (m < 0) {
       tree.left[node] = -1;
       tree.start[node] = s;
@@ -713,12 +567,10 @@ function buildBinaryJs(items: ItemBounds, leafSize: number, center: boolean): Bi
     stack[sp++] = m;
     stack[sp++] = e;
     stack[sp++] = depth + 1;
-    stack[sp++] = rightBins.mode;
     stack[sp++] = l;
     stack[sp++] = s;
     stack[sp++] = m;
     stack[sp++] = depth + 1;
-    stack[sp++] = leftBins.mode;
   }
   return tree;
 }
@@ -773,16 +625,16 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
     if (word >= 0) links[word] = at;
     slots[0] = left[from]!;
     slots[1] = left[from]! + 1;
-    areas[0] = left[slots[0]!]! >= 0 ? nodeArea(b, slots[0]!) : LEAF_AREA;
-    areas[1] = left[slots[1]!]! >= 0 ? nodeArea(b, slots[1]!) : LEAF_AREA;
+    areas[0] = left[slots[0]!]! >= 0 ? nodeArea(b, slots[0]!) : Number.NaN;
+    areas[1] = left[slots[1]!]! >= 0 ? nodeArea(b, slots[1]!) : Number.NaN;
     let used = 2;
     while (used < 4) {
-      // the inner child of largest area (the first of equal ones; one of NaN area if it is the first)
+      // the inner child of largest area (NaN: a leaf; the first of equal areas)
       let pick = -1;
       let area = Number.NEGATIVE_INFINITY;
       for (let k = 0; k < used; k++) {
         const a = areas[k]!;
-        if (a !== LEAF_AREA && (a > area || pick < 0)) {
+        if (a === a && (a > area || pick < 0)) {
           area = a;
           pick = k;
         }
@@ -792,8 +644,8 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
       const l = left[c]!;
       slots[pick] = l;
       slots[used] = l + 1;
-      areas[pick] = left[l]! >= 0 ? nodeArea(b, l) : LEAF_AREA;
-      areas[used] = left[l + 1]! >= 0 ? nodeArea(b, l + 1) : LEAF_AREA;
+      areas[pick] = left[l]! >= 0 ? nodeArea(b, l) : Number.NaN;
+      areas[used] = left[l + 1]! >= 0 ? nodeArea(b, l + 1) : Number.NaN;
       used++;
     }
     const o = NODE_WORDS * at;
@@ -822,9 +674,6 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
   }
   return treeOf(kind, nodes.slice(0, count * NODE_WORDS), ids, vertexCount);
 }
-
-/** The area collapse notes for a leaf (no node's half area is negative). */
-const LEAF_AREA = -1;
 
 /** The tree over these nodes and items. */
 function treeOf(kind: TreeKind, nodes: Float32Array, ids: Uint32Array, vertexCount: number): Tree {
