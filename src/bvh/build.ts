@@ -625,16 +625,16 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
     if (word >= 0) links[word] = at;
     slots[0] = left[from]!;
     slots[1] = left[from]! + 1;
-    areas[0] = left[slots[0]!]! >= 0 ? nodeArea(b, slots[0]!) : Number.NaN;
-    areas[1] = left[slots[1]!]! >= 0 ? nodeArea(b, slots[1]!) : Number.NaN;
+    areas[0] = left[slots[0]!]! >= 0 ? nodeArea(b, slots[0]!) : LEAF_AREA;
+    areas[1] = left[slots[1]!]! >= 0 ? nodeArea(b, slots[1]!) : LEAF_AREA;
     let used = 2;
     while (used < 4) {
-      // the inner child of largest area (NaN: a leaf; the first of equal areas)
+      // the inner child of largest area (the first of equal ones; one of NaN area if it is the first)
       let pick = -1;
       let area = Number.NEGATIVE_INFINITY;
       for (let k = 0; k < used; k++) {
         const a = areas[k]!;
-        if (a === a && (a > area || pick < 0)) {
+        if (a !== LEAF_AREA && (a > area || pick < 0)) {
           area = a;
           pick = k;
         }
@@ -644,8 +644,8 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
       const l = left[c]!;
       slots[pick] = l;
       slots[used] = l + 1;
-      areas[pick] = left[l]! >= 0 ? nodeArea(b, l) : Number.NaN;
-      areas[used] = left[l + 1]! >= 0 ? nodeArea(b, l + 1) : Number.NaN;
+      areas[pick] = left[l]! >= 0 ? nodeArea(b, l) : LEAF_AREA;
+      areas[used] = left[l + 1]! >= 0 ? nodeArea(b, l + 1) : LEAF_AREA;
       used++;
     }
     const o = NODE_WORDS * at;
@@ -674,6 +674,9 @@ function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: n
   }
   return treeOf(kind, nodes.slice(0, count * NODE_WORDS), ids, vertexCount);
 }
+
+/** The area collapse notes for a leaf (no node's half area is negative). */
+const LEAF_AREA = -1;
 
 /** The tree over these nodes and items. */
 function treeOf(kind: TreeKind, nodes: Float32Array, ids: Uint32Array, vertexCount: number): Tree {
