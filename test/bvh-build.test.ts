@@ -2,16 +2,26 @@
  * bvh.buildMesh (src/bvh/mesh.ts, src/bvh/build.ts): the tree is laid out as src/bvh/layout.ts
  * says (checked by test/harness/bvh.ts, from the layout's text) on the test meshes, both
  * strategies and every leaf size; the inputs are not changed; bad input gives the documented
- * tree; a tree survives structuredClone.
+ * tree; a tree survives structuredClone; the wasm build (src/bvh/build.wat) gives the JavaScript
+ * build's tree, bit for bit.
  */
-import { describe, expect, it } from "vitest";
-import { DEFAULT_LEAF_SIZE } from "../src/bvh/build.js";
+import { afterEach, describe, expect, it } from "vitest";
+import * as batch from "../src/batch.js";
+import { allocateItemBounds, DEFAULT_LEAF_SIZE } from "../src/bvh/build.js";
 import * as bvh from "../src/bvh.js";
 import { checkTree, triangleBox } from "./harness/bvh.js";
 import { scanned, torusKnot, uvSphere, withDegenerates } from "./harness/meshes.js";
 import { seeded } from "./harness/seeded.js";
 
 const MESHES = [torusKnot(), uvSphere(), scanned(), withDegenerates()];
+
+afterEach(() => batch.setBackend("auto"));
+
+/** A tree's words (nodes as integers, so that −0, +0 and NaN bits count) and items. */
+const bits = (t: bvh.Tree) => [
+  Array.from(new Uint32Array(t.nodes.buffer, t.nodes.byteOffset, t.nodes.length)),
+  Array.from(t.items),
+];
 
 describe("buildMesh", () => {
   it.each(MESHES)("$name: the layout holds, for both strategies and leaf sizes 1, 4, the default and 15", (mesh) => {
@@ -75,6 +85,61 @@ describe("buildMesh", () => {
     expect(sent.nodes.length).toBe(0); // transferred: detached here
     expect(got.links.buffer).toBe(got.nodes.buffer);
     checkTree(got, triangleBox(m.positions, m.indices), DEFAULT_LEAF_SIZE);
+  });
+
+  describe("the wasm build", () => {
+    /** Builds with the JavaScript and the wasm path; expects the same bits. */
+    const same = (build: () => bvh.Tree) => {
+      batch.setBackend("js");
+      const js = build();
+      batch.setBackend("wasm");
+      expect(allocateItemBounds(1).wasm).not.toBeNull(); // the wasm path is taken
+      const wasm = build();
+      expect(bits(wasm)).toEqual(bits(js));
+    };
+    it.each(MESHES)("$name: the JavaScript build's tree, bit for bit, for every leaf size and index type", (mesh) => {
+      for (const leafSize of [1, 2, 4, 9, 15]) {
+        same(() => bvh.buildMesh(mesh.positions, mesh.indices, { leafSize }));
+        same(() => bvh.buildMesh(mesh.positions, Uint16Array.from(mesh.indices), { leafSize }));
+      }
+      const flat = new Float32Array(mesh.indices.length * 3);
+      for (let i = 0; i < mesh.indices.length; i++)
+        flat.set(mesh.positions.subarray(3 * mesh.indices[i]!, 3 * mesh.indices[i]! + 3), 3 * i);
+      same(() => bvh.buildMesh(flat));
+    });
+    it("special coordinates (±0 mixed, ±∞, NaN, subnormals, 1e±30), indices past the end, one point, boxes: the same bits", () => {
+      const rnd = seeded(25);
+      const special = [
+        0,
+        -0,
+        1,
+        -1,
+        0.5,
+        Number.POSITIVE_INFINITY,
+        Number.NEGATIVE_INFINITY,
+        Number.NaN,
+        1e-40,
+        -1e-40,
+        1e30,
+        -1e30,
+        1e-30,
+      ];
+      for (const mix of [0.02, 0.3, 1]) {
+        const nv = 3000;
+        const pos = Float32Array.from({ length: 3 * nv }, () =>
+          rnd() < mix ? special[Math.floor(rnd() * special.length)]! : Math.round((rnd() - 0.5) * 8) / 4,
+        );
+        const idx = Uint32Array.from({ length: 3 * 4000 }, () => (rnd() < 0.01 ? nv + 5 : Math.floor(rnd() * nv)));
+        for (const leafSize of [1, 4, 9]) same(() => bvh.buildMesh(pos, idx, { leafSize }));
+        const boxes = pos.slice(0, 6 * Math.floor(pos.length / 6));
+        same(() => bvh.buildBoxes(boxes));
+      }
+      const point = new Float32Array([1, 2, 3, -0, 2, 3]);
+      const idx = Uint32Array.from({ length: 3 * 2000 }, () => Math.floor(rnd() * 2));
+      same(() => bvh.buildMesh(point, idx, { leafSize: 3 }));
+      same(() => bvh.buildMesh(new Float32Array(0)));
+      same(() => bvh.buildMesh(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0])));
+    });
   });
 
   describe("bad input", () => {

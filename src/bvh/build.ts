@@ -98,7 +98,7 @@ export const WASM_ITEMS = 8192;
  * bit for bit), unless `batch.setBackend("js")`; below, a memory of its own costs more than it
  * saves. `batch.setBackend("wasm")` takes it for every count.
  */
-const WASM_FROM = 256;
+const WASM_FROM = 512;
 
 /**
  * The scratch of a build over `count` items: in a wasm build's memory where that build applies
