@@ -97,16 +97,20 @@ describe("buildMesh", () => {
       const wasm = build();
       expect(bits(wasm)).toEqual(bits(js));
     };
-    it.each(MESHES)("$name: the JavaScript build's tree, bit for bit, for every leaf size and index type", (mesh) => {
-      for (const leafSize of [1, 2, 4, 9, 15]) {
-        same(() => bvh.buildMesh(mesh.positions, mesh.indices, { leafSize }));
-        same(() => bvh.buildMesh(mesh.positions, Uint16Array.from(mesh.indices), { leafSize }));
-      }
-      const flat = new Float32Array(mesh.indices.length * 3);
-      for (let i = 0; i < mesh.indices.length; i++)
-        flat.set(mesh.positions.subarray(3 * mesh.indices[i]!, 3 * mesh.indices[i]! + 3), 3 * i);
-      same(() => bvh.buildMesh(flat));
-    });
+    it.each(MESHES)(
+      "$name: the JavaScript build's tree, bit for bit, for both strategies, every leaf size and index type",
+      (mesh) => {
+        for (const leafSize of [1, 2, 4, 9, 15]) {
+          same(() => bvh.buildMesh(mesh.positions, mesh.indices, { leafSize }));
+          same(() => bvh.buildMesh(mesh.positions, mesh.indices, { leafSize, strategy: "center" }));
+          same(() => bvh.buildMesh(mesh.positions, Uint16Array.from(mesh.indices), { leafSize }));
+        }
+        const flat = new Float32Array(mesh.indices.length * 3);
+        for (let i = 0; i < mesh.indices.length; i++)
+          flat.set(mesh.positions.subarray(3 * mesh.indices[i]!, 3 * mesh.indices[i]! + 3), 3 * i);
+        same(() => bvh.buildMesh(flat));
+      },
+    );
     it("special coordinates (±0 mixed, ±∞, NaN, subnormals, 1e±30), indices past the end, one point, boxes: the same bits", () => {
       const rnd = seeded(25);
       const special = [
@@ -130,7 +134,10 @@ describe("buildMesh", () => {
           rnd() < mix ? special[Math.floor(rnd() * special.length)]! : Math.round((rnd() - 0.5) * 8) / 4,
         );
         const idx = Uint32Array.from({ length: 3 * 4000 }, () => (rnd() < 0.01 ? nv + 5 : Math.floor(rnd() * nv)));
-        for (const leafSize of [1, 4, 9]) same(() => bvh.buildMesh(pos, idx, { leafSize }));
+        for (const leafSize of [1, 4, 9]) {
+          same(() => bvh.buildMesh(pos, idx, { leafSize }));
+          same(() => bvh.buildMesh(pos, idx, { leafSize, strategy: "center" }));
+        }
         const boxes = pos.slice(0, 6 * Math.floor(pos.length / 6));
         same(() => bvh.buildBoxes(boxes));
       }

@@ -87,6 +87,7 @@ export interface BuildKernels {
     right: number,
     start: number,
     count: number,
+    center: number,
   ): number;
   triangleBounds(n: number, nv: number, positions: number, indices: number, indexBytes: number, items: number): void;
 }
@@ -94,7 +95,7 @@ export interface BuildKernels {
 /** Byte address of the items in a wasm build's memory (src/bvh/build.wat: bins, sweep and stack before). */
 export const WASM_ITEMS = 8192;
 /**
- * From this many items on, the SAH build runs on wasm SIMD (src/bvh/build.wat, the same tree
+ * From this many items on, the build runs on wasm SIMD (src/bvh/build.wat, the same tree
  * bit for bit), unless `batch.setBackend("js")`; below, a memory of its own costs more than it
  * saves. `batch.setBackend("wasm")` takes it for every count.
  */
@@ -163,8 +164,8 @@ function allocateBinary(capacity: number): Binary {
   };
 }
 
-/** The SAH build of src/bvh/build.wat over items in its memory: the same tree as {@link buildBinary}'s. */
-function buildBinaryWasm(items: ItemBounds, wasm: WasmBuild, leafSize: number): Binary {
+/** The build of src/bvh/build.wat over items in its memory: the same tree as {@link buildBinaryJs}'s. */
+function buildBinaryWasm(items: ItemBounds, wasm: WasmBuild, leafSize: number, center: boolean): Binary {
   const size = wasm.kernels.buildBinary(
     items.count,
     leafSize,
@@ -174,6 +175,7 @@ function buildBinaryWasm(items: ItemBounds, wasm: WasmBuild, leafSize: number): 
     wasm.right,
     wasm.start,
     wasm.count,
+    center ? 1 : 0,
   );
   const buffer = wasm.memory.buffer;
   const c = wasm.capacity;
@@ -524,8 +526,8 @@ function medianSplit(tree: Binary, items: ItemBounds, s: number, e: number): num
 
 /** Builds the binary tree over all items (reordering them), on wasm where the items are in its memory; node 0 is the root. */
 function buildBinary(items: ItemBounds, leafSize: number, center: boolean): Binary {
-  return items.wasm !== null && !center
-    ? buildBinaryWasm(items, items.wasm, leafSize)
+  return items.wasm !== null
+    ? buildBinaryWasm(items, items.wasm, leafSize, center)
     : buildBinaryJs(items, leafSize, center);
 }
 

@@ -378,10 +378,38 @@
       (i32.add (global.get $bSize) (i32.const 1)))
     (local.get $i))
 
-  ;; build.ts's buildBinary for the "sah" strategy over n items at `items` (byte addresses of the
+  ;; build.ts's splitSAH for the "center" strategy: the middle of the longest axis (two bins),
+  ;; the children's boxes from their items.
+  (func $bSplitCenter (param $node i32) (param $s i32) (param $e i32) (result i32)
+    (local $o i32) (local $lo v128) (local $hi v128) (local $ex f64) (local $ey f64) (local $ez f64)
+    (local $axis i32) (local $a0 f64) (local $a1 f64) (local $i i32)
+    (local.set $o (i32.add (global.get $bBounds) (i32.shl (local.get $node) (i32.const 5))))
+    (local.set $lo (v128.load (local.get $o)))
+    (local.set $hi (v128.load offset=16 (local.get $o)))
+    (local.set $ex (f64.sub (f64.promote_f32 (f32x4.extract_lane 0 (local.get $hi))) (f64.promote_f32 (f32x4.extract_lane 0 (local.get $lo)))))
+    (local.set $ey (f64.sub (f64.promote_f32 (f32x4.extract_lane 1 (local.get $hi))) (f64.promote_f32 (f32x4.extract_lane 1 (local.get $lo)))))
+    (local.set $ez (f64.sub (f64.promote_f32 (f32x4.extract_lane 2 (local.get $hi))) (f64.promote_f32 (f32x4.extract_lane 2 (local.get $lo)))))
+    (local.set $axis
+      (select (i32.const 0)
+        (select (i32.const 1) (i32.const 2) (f64.ge (local.get $ey) (local.get $ez)))
+        (i32.and (f64.ge (local.get $ex) (local.get $ey)) (f64.ge (local.get $ex) (local.get $ez)))))
+    (local.set $a0 (f64.promote_f32 (f32.load (i32.add (local.get $o) (i32.shl (local.get $axis) (i32.const 2))))))
+    (local.set $a1 (f64.promote_f32 (f32.load offset=16 (i32.add (local.get $o) (i32.shl (local.get $axis) (i32.const 2))))))
+    ;; build.ts's 2 · minimum and scale for two bins; split after bin 0
+    (local.set $i (call $bPartition (local.get $s) (local.get $e) (local.get $axis)
+      (f64.mul (f64.const 2) (local.get $a0))
+      (f64.div (f64.const 2) (f64.mul (f64.const 2) (f64.sub (local.get $a1) (local.get $a0))))
+      (i32.const 0)))
+    (if (i32.or (i32.eq (local.get $i) (local.get $s)) (i32.eq (local.get $i) (local.get $e)))
+      (then (return (call $bMedianSplit (local.get $s) (local.get $e)))))
+    (call $bRangeBounds (local.get $s) (local.get $i) (global.get $bSize))
+    (call $bRangeBounds (local.get $i) (local.get $e) (i32.add (global.get $bSize) (i32.const 1)))
+    (local.get $i))
+
+  ;; build.ts's buildBinary (center ≠ 0: the "center" strategy, else "sah") over n items at `items` (byte addresses of the
   ;; arrays in the module comment's order); returns the binary tree's node count.
   (func (export "buildBinary") (param $n i32) (param $leafSize i32) (param $items i32) (param $bounds i32)
-    (param $left i32) (param $right i32) (param $start i32) (param $count i32) (result i32)
+    (param $left i32) (param $right i32) (param $start i32) (param $count i32) (param $center i32) (result i32)
     (local $sp i32) (local $node i32) (local $s i32) (local $e i32) (local $depth i32) (local $m i32) (local $l i32)
     (global.set $bItems (local.get $items))
     (global.set $bBounds (local.get $bounds))
@@ -411,7 +439,10 @@
             (else
               (if (result i32) (i32.ge_s (local.get $depth) (i32.const 48))
                 (then (call $bMedianSplit (local.get $s) (local.get $e)))
-                (else (call $bSplit (local.get $node) (local.get $s) (local.get $e)))))))
+                (else
+                  (if (result i32) (local.get $center)
+                    (then (call $bSplitCenter (local.get $node) (local.get $s) (local.get $e)))
+                    (else (call $bSplit (local.get $node) (local.get $s) (local.get $e)))))))))
         (if (i32.lt_s (local.get $m) (i32.const 0))
           (then
             (i32.store (i32.add (global.get $bLeft) (i32.shl (local.get $node) (i32.const 2))) (i32.const -1))
