@@ -64,7 +64,8 @@ export interface ItemBounds {
 
 /** A wasm build: its memory and kernels, and where the binary tree goes (byte addresses). */
 export interface WasmBuild {
-  readonly memory: WebAssembly.Memory;
+  /** The build's WebAssembly.Memory (typed by what is read of it: its declaration names no WebAssembly type). */
+  readonly memory: { readonly buffer: ArrayBuffer };
   readonly kernels: BuildKernels;
   readonly capacity: number;
   readonly bounds: number;
