@@ -4,11 +4,14 @@
  * collapsed to 4-wide nodes. Shared by `buildMesh` (triangles) and `buildBoxes`.
  * @module
  */
+import { requestedBackend } from "../batch/backend.js";
+import { kernelModule } from "./kernels.js";
 import {
   allocateNodes,
   BVH_FORMAT,
   BVH_VERSION,
   CHILD_WORDS,
+  EMPTY,
   leafWord,
   MAX_ITEMS,
   MAX_LEAF_SIZE,
@@ -41,22 +44,94 @@ const ONE_AXIS_FROM = 128;
 /** Beyond this depth a node is split at its median: a bound on the build's work for any input. */
 const MAX_DEPTH = 48;
 
-/** Words per item in the build's scratch: six float32 bounds, the item number, one spare. */
+/** Words per item in the build's scratch: the minimum (three float32), the item number, the maximum, one spare. */
 const STRIDE = 8;
+/** Words per node of the binary tree's bounds: `[minX, minY, minZ, 0, maxX, maxY, maxZ, 0]`, as the items'. */
+const BOUNDS_WORDS = 8;
 
 /**
- * Item bounds for the builder: {@link STRIDE} words per item, `[minX, minY, minZ, maxX, maxY,
- * maxZ, item, 0]` (item through the Int32 view). An item that can never be hit has the empty box.
+ * Item bounds for the builder: {@link STRIDE} words per item, `[minX, minY, minZ, item, maxX,
+ * maxY, maxZ, 0]` (item through the Int32 view; so each bound is one f32x4 for src/bvh/build.wat).
+ * An item that can never be hit has the empty box.
  */
 export interface ItemBounds {
   readonly f: Float32Array;
   readonly i: Int32Array;
   readonly count: number;
+  /** The wasm build's memory the items are in (src/bvh/build.wat's layout), or null: the JavaScript build. */
+  readonly wasm: WasmBuild | null;
 }
 
-export function allocateItemBounds(count: number): ItemBounds {
+/** A wasm build: its memory and kernels, and where the binary tree goes (byte addresses). */
+export interface WasmBuild {
+  /** The build's WebAssembly.Memory (typed by what is read of it: its declaration names no WebAssembly type). */
+  readonly memory: { readonly buffer: ArrayBuffer };
+  readonly kernels: BuildKernels;
+  readonly capacity: number;
+  readonly bounds: number;
+  readonly left: number;
+  readonly right: number;
+  readonly start: number;
+  readonly count: number;
+  /** Where the caller's extra bytes start. */
+  readonly extra: number;
+}
+
+/** The exports of src/bvh/build.wat. */
+export interface BuildKernels {
+  buildBinary(
+    n: number,
+    leafSize: number,
+    items: number,
+    bounds: number,
+    left: number,
+    right: number,
+    start: number,
+    count: number,
+    center: number,
+  ): number;
+  triangleBounds(n: number, nv: number, positions: number, indices: number, indexBytes: number, items: number): void;
+}
+
+/** Byte address of the items in a wasm build's memory (src/bvh/build.wat: bins, sweep and stack before). */
+export const WASM_ITEMS = 8192;
+/**
+ * From this many items on, the build runs on wasm SIMD (src/bvh/build.wat, the same tree
+ * bit for bit), unless `batch.setBackend("js")`; below, a memory of its own costs more than it
+ * saves. `batch.setBackend("wasm")` takes it for every count.
+ */
+const WASM_FROM = 512;
+
+/**
+ * The scratch of a build over `count` items: in a wasm build's memory where that build applies
+ * (with `extraBytes` more after the tree, at `wasm.extra`, for the caller's inputs), else in an
+ * ArrayBuffer.
+ */
+export function allocateItemBounds(count: number, extraBytes = 0): ItemBounds {
+  const capacity = Math.max(1, 2 * count - 1);
+  const backend = requestedBackend();
+  const m = backend === "js" || (backend === "auto" && count < WASM_FROM) ? null : kernelModule();
+  const end = WASM_ITEMS + 32 * Math.max(count, 1) + 48 * capacity + extraBytes;
+  if (m !== null && end <= 0x100000000) {
+    const pages = Math.ceil(end / 65536);
+    const memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
+    const kernels = new WebAssembly.Instance(m, { env: { memory } }).exports as unknown as BuildKernels;
+    const bounds = WASM_ITEMS + 32 * Math.max(count, 1);
+    const left = bounds + 32 * capacity;
+    const right = left + 4 * capacity;
+    const start = right + 4 * capacity;
+    const extra = start + 8 * capacity;
+    const wasm = { memory, kernels, capacity, bounds, left, right, start, count: start + 4 * capacity, extra };
+    const buffer = memory.buffer;
+    return {
+      f: new Float32Array(buffer, WASM_ITEMS, STRIDE * count),
+      i: new Int32Array(buffer, WASM_ITEMS, STRIDE * count),
+      count,
+      wasm,
+    };
+  }
   const buffer = new ArrayBuffer(4 * STRIDE * Math.max(count, 1));
-  return { f: new Float32Array(buffer), i: new Int32Array(buffer), count };
+  return { f: new Float32Array(buffer), i: new Int32Array(buffer), count, wasm: null };
 }
 
 /** The leafSize option, checked: an integer in 1 … 15. */
@@ -69,21 +144,50 @@ function leafSizeOf(options: BuildOptions | undefined): number {
   return n;
 }
 
-/** Scratch of the binary tree: per node its bounds, children (or −1), and a leaf's range. */
-class Binary {
-  bounds: Float32Array;
-  left: Int32Array;
-  right: Int32Array;
-  start: Int32Array;
-  count: Int32Array;
-  size = 0;
-  constructor(capacity: number) {
-    this.bounds = new Float32Array(6 * capacity);
-    this.left = new Int32Array(capacity);
-    this.right = new Int32Array(capacity);
-    this.start = new Int32Array(capacity);
-    this.count = new Int32Array(capacity);
-  }
+/** The binary tree: per node its bounds ({@link BOUNDS_WORDS} each), children (or −1), and a leaf's range. */
+interface Binary {
+  readonly bounds: Float32Array;
+  readonly left: Int32Array;
+  readonly right: Int32Array;
+  readonly start: Int32Array;
+  readonly count: Int32Array;
+  size: number;
+}
+
+function allocateBinary(capacity: number): Binary {
+  return {
+    bounds: new Float32Array(BOUNDS_WORDS * capacity),
+    left: new Int32Array(capacity),
+    right: new Int32Array(capacity),
+    start: new Int32Array(capacity),
+    count: new Int32Array(capacity),
+    size: 0,
+  };
+}
+
+/** The build of src/bvh/build.wat over items in its memory: the same tree as {@link buildBinaryJs}'s. */
+function buildBinaryWasm(items: ItemBounds, wasm: WasmBuild, leafSize: number, center: boolean): Binary {
+  const size = wasm.kernels.buildBinary(
+    items.count,
+    leafSize,
+    WASM_ITEMS,
+    wasm.bounds,
+    wasm.left,
+    wasm.right,
+    wasm.start,
+    wasm.count,
+    center ? 1 : 0,
+  );
+  const buffer = wasm.memory.buffer;
+  const c = wasm.capacity;
+  return {
+    bounds: new Float32Array(buffer, wasm.bounds, BOUNDS_WORDS * c),
+    left: new Int32Array(buffer, wasm.left, c),
+    right: new Int32Array(buffer, wasm.right, c),
+    start: new Int32Array(buffer, wasm.start, c),
+    count: new Int32Array(buffer, wasm.count, c),
+    size,
+  };
 }
 
 // Bins of the node being split: counts and bounds, and the sweep's areas from the right.
@@ -110,19 +214,19 @@ function rangeBounds(f: Float32Array, s: number, e: number, out: Float32Array, o
     if (f[k]! < x0) x0 = f[k]!;
     if (f[k + 1]! < y0) y0 = f[k + 1]!;
     if (f[k + 2]! < z0) z0 = f[k + 2]!;
-    if (f[k + 3]! > x1) x1 = f[k + 3]!;
-    if (f[k + 4]! > y1) y1 = f[k + 4]!;
-    if (f[k + 5]! > z1) z1 = f[k + 5]!;
+    if (f[k + 4]! > x1) x1 = f[k + 4]!;
+    if (f[k + 5]! > y1) y1 = f[k + 5]!;
+    if (f[k + 6]! > z1) z1 = f[k + 6]!;
   }
   out[o] = x0;
   out[o + 1] = y0;
   out[o + 2] = z0;
-  out[o + 3] = x1;
-  out[o + 4] = y1;
-  out[o + 5] = z1;
+  out[o + 4] = x1;
+  out[o + 5] = y1;
+  out[o + 6] = z1;
 }
 
-/** Swaps items a and b (all eight words, as integers: no float canonicalizes them). */
+/** Swaps items a and b (their seven used words, as integers: no float canonicalizes them). */
 function swap(w: Int32Array, a: number, b: number): void {
   const p = STRIDE * a;
   const q = STRIDE * b;
@@ -149,9 +253,9 @@ function partition(
   let i = s;
   let j = e - 1;
   for (;;) {
-    while (i <= j && (Math.min(last, (f[STRIDE * i + axis]! + f[STRIDE * i + axis + 3]! - lo2) * scale) | 0) <= split)
+    while (i <= j && (Math.min(last, (f[STRIDE * i + axis]! + f[STRIDE * i + axis + 4]! - lo2) * scale) | 0) <= split)
       i++;
-    while (i <= j && (Math.min(last, (f[STRIDE * j + axis]! + f[STRIDE * j + axis + 3]! - lo2) * scale) | 0) > split)
+    while (i <= j && (Math.min(last, (f[STRIDE * j + axis]! + f[STRIDE * j + axis + 4]! - lo2) * scale) | 0) > split)
       j--;
     if (i >= j) break;
     swap(w, i, j);
@@ -208,11 +312,11 @@ function binItems1(
     const x0 = f[k]!;
     const y0 = f[k + 1]!;
     const z0 = f[k + 2]!;
-    const x1 = f[k + 3]!;
-    const y1 = f[k + 4]!;
-    const z1 = f[k + 5]!;
+    const x1 = f[k + 4]!;
+    const y1 = f[k + 5]!;
+    const z1 = f[k + 6]!;
     // the same bin as binItems3 gives on this axis
-    const bin = base + (Math.min(last, (f[k + axis]! + f[k + axis + 3]! - lo2) * scale) | 0);
+    const bin = base + (Math.min(last, (f[k + axis]! + f[k + axis + 4]! - lo2) * scale) | 0);
     C[bin]!++;
     widenBin(B, 6 * bin, x0, y0, z0, x1, y1, z1);
   }
@@ -232,9 +336,9 @@ function binItems3(f: Float32Array, s: number, e: number, lo2: Float64Array, sca
     const x0 = f[k]!;
     const y0 = f[k + 1]!;
     const z0 = f[k + 2]!;
-    const x1 = f[k + 3]!;
-    const y1 = f[k + 4]!;
-    const z1 = f[k + 5]!;
+    const x1 = f[k + 4]!;
+    const y1 = f[k + 5]!;
+    const z1 = f[k + 6]!;
     // each axis's bin by the centre times 2 (min + max); NaN (an item never hit) goes to bin 0
     const bx = Math.min(last, (x0 + x1 - lx) * sx) | 0;
     const by = BINS + (Math.min(last, (y0 + y1 - ly) * sy) | 0);
@@ -301,7 +405,7 @@ function sweepAxis(axis: number, last: number, n: number): number {
 }
 let sweepSplit = -1;
 
-/** The union of bins `from … to` of one axis into `out` at `o`. */
+/** The union of bins `from … to` of one axis (in that order) into `out` at `o`. */
 function binUnion(axis: number, from: number, to: number, out: Float32Array, o: number): void {
   let x0 = Number.POSITIVE_INFINITY;
   let y0 = x0;
@@ -309,21 +413,24 @@ function binUnion(axis: number, from: number, to: number, out: Float32Array, o: 
   let x1 = Number.NEGATIVE_INFINITY;
   let y1 = x1;
   let z1 = x1;
+  const B = binBounds;
+  // biome-ignore-start lint/complexity/useMathMinMax: as widenBin (and build.wat's f32x4.pmin / pmax, ties included)
   for (let k = from; k <= to; k++) {
     const q = 6 * (axis * BINS + k);
-    x0 = Math.min(x0, binBounds[q]!);
-    y0 = Math.min(y0, binBounds[q + 1]!);
-    z0 = Math.min(z0, binBounds[q + 2]!);
-    x1 = Math.max(x1, binBounds[q + 3]!);
-    y1 = Math.max(y1, binBounds[q + 4]!);
-    z1 = Math.max(z1, binBounds[q + 5]!);
+    x0 = B[q]! < x0 ? B[q]! : x0;
+    y0 = B[q + 1]! < y0 ? B[q + 1]! : y0;
+    z0 = B[q + 2]! < z0 ? B[q + 2]! : z0;
+    x1 = B[q + 3]! > x1 ? B[q + 3]! : x1;
+    y1 = B[q + 4]! > y1 ? B[q + 4]! : y1;
+    z1 = B[q + 5]! > z1 ? B[q + 5]! : z1;
   }
+  // biome-ignore-end lint/complexity/useMathMinMax: as above
   out[o] = x0;
   out[o + 1] = y0;
   out[o + 2] = z0;
-  out[o + 3] = x1;
-  out[o + 4] = y1;
-  out[o + 5] = z1;
+  out[o + 4] = x1;
+  out[o + 5] = y1;
+  out[o + 6] = z1;
 }
 
 const binLo2 = /* @__PURE__ */ new Float64Array(3);
@@ -346,7 +453,7 @@ function splitSAH(
 ): number {
   const f = items.f;
   const b = tree.bounds;
-  const o = 6 * node;
+  const o = BOUNDS_WORDS * node;
   const n = e - s;
   if (n <= leafSize) return -1;
   // fewer bins for small nodes: their setup and sweeps would cost more than the binning
@@ -354,14 +461,14 @@ function splitSAH(
   const last = bins - 1;
   for (let a = 0; a < 3; a++) {
     binLo2[a] = 2 * b[o + a]!;
-    binScale[a] = bins / (2 * (b[o + a + 3]! - b[o + a]!));
+    binScale[a] = bins / (2 * (b[o + a + 4]! - b[o + a]!));
   }
   let axis: number;
   let split: number;
   if (center) {
-    const ex = b[o + 3]! - b[o]!;
-    const ey = b[o + 4]! - b[o + 1]!;
-    const ez = b[o + 5]! - b[o + 2]!;
+    const ex = b[o + 4]! - b[o]!;
+    const ey = b[o + 5]! - b[o + 1]!;
+    const ez = b[o + 6]! - b[o + 2]!;
     axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     split = 0;
   } else {
@@ -375,9 +482,9 @@ function splitSAH(
     }
     // large nodes: the longest axis only (the small nodes decide the tree's cost, measured: all
     // three axes from 128 items up changed it by under 0.6%), small ones: all three
-    const ex = b[o + 3]! - b[o]!;
-    const ey = b[o + 4]! - b[o + 1]!;
-    const ez = b[o + 5]! - b[o + 2]!;
+    const ex = b[o + 4]! - b[o]!;
+    const ey = b[o + 5]! - b[o + 1]!;
+    const ez = b[o + 6]! - b[o + 2]!;
     const longest = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     const oneAxis = n >= ONE_AXIS_FROM;
     if (oneAxis) binItems1(f, s, e, longest, binLo2[longest]!, binScale[longest]!, last);
@@ -400,12 +507,12 @@ function splitSAH(
   if (i === s || i === e) return medianSplit(tree, items, s, e);
   const l = tree.size;
   if (center) {
-    rangeBounds(f, s, i, b, 6 * l);
-    rangeBounds(f, i, e, b, 6 * l + 6);
+    rangeBounds(f, s, i, b, BOUNDS_WORDS * l);
+    rangeBounds(f, i, e, b, BOUNDS_WORDS * (l + 1));
   } else {
     // the children's bounds: the unions of the chosen axis's bins on each side
-    binUnion(axis, 0, split, b, 6 * l);
-    binUnion(axis, split + 1, last, b, 6 * l + 6);
+    binUnion(axis, 0, split, b, BOUNDS_WORDS * l);
+    binUnion(axis, split + 1, last, b, BOUNDS_WORDS * (l + 1));
   }
   return i;
 }
@@ -413,15 +520,21 @@ function splitSAH(
 /** Splits [s, e) at its middle, in the order the items are in; writes both children's bounds. */
 function medianSplit(tree: Binary, items: ItemBounds, s: number, e: number): number {
   const m = s + ((e - s) >> 1);
-  rangeBounds(items.f, s, m, tree.bounds, 6 * tree.size);
-  rangeBounds(items.f, m, e, tree.bounds, 6 * tree.size + 6);
+  rangeBounds(items.f, s, m, tree.bounds, BOUNDS_WORDS * tree.size);
+  rangeBounds(items.f, m, e, tree.bounds, BOUNDS_WORDS * (tree.size + 1));
   return m;
 }
 
-/** Builds the binary tree over all items (reordering them); node 0 is the root. */
+/** Builds the binary tree over all items (reordering them), on wasm where the items are in its memory; node 0 is the root. */
 function buildBinary(items: ItemBounds, leafSize: number, center: boolean): Binary {
+  return items.wasm !== null
+    ? buildBinaryWasm(items, items.wasm, leafSize, center)
+    : buildBinaryJs(items, leafSize, center);
+}
+
+function buildBinaryJs(items: ItemBounds, leafSize: number, center: boolean): Binary {
   const n = items.count;
-  const tree = new Binary(Math.max(1, 2 * n - 1));
+  const tree = allocateBinary(Math.max(1, 2 * n - 1));
   rangeBounds(items.f, 0, n, tree.bounds, 0);
   tree.size = 1;
   // explicit stack of (node, first item, end, depth)
@@ -467,8 +580,8 @@ function buildBinary(items: ItemBounds, leafSize: number, center: boolean): Bina
 
 /** The half surface area of binary node k. */
 function nodeArea(b: Float32Array, k: number): number {
-  const o = 6 * k;
-  return halfArea(b[o]!, b[o + 1]!, b[o + 2]!, b[o + 3]!, b[o + 4]!, b[o + 5]!);
+  const o = BOUNDS_WORDS * k;
+  return halfArea(b[o]!, b[o + 1]!, b[o + 2]!, b[o + 4]!, b[o + 5]!, b[o + 6]!);
 }
 
 /**
@@ -478,69 +591,106 @@ function nodeArea(b: Float32Array, k: number): number {
 function collapse(bin: Binary, kind: TreeKind, items: ItemBounds, vertexCount: number): Tree {
   const n = items.count;
   const ids = new Uint32Array(n);
-  for (let k = 0; k < n; k++) ids[k] = items.i[STRIDE * k + 6]!;
-  // at most one 4-wide node per binary inner node, and at least one node
+  const iw = items.i;
+  for (let k = 0; k < n; k++) ids[k] = iw[STRIDE * k + 3]!;
+  // at most one 4-wide node per binary inner node, and at least one node; each node is written
+  // whole (empty slots too) as it is made, then the used ones copied out
   let inner = 0;
-  for (let k = 0; k < bin.size; k++) if (bin.left[k]! >= 0) inner++;
-  const { nodes, links } = allocateNodes(Math.max(1, inner));
+  const left = bin.left;
+  for (let k = 0; k < bin.size; k++) if (left[k]! >= 0) inner++;
   let count = 1;
   const b = bin.bounds;
-  if (n > 0 && bin.left[0]! < 0) {
-    // the whole tree is one leaf
-    for (let a = 0; a < 6; a++) nodes[4 * a] = b[a]!;
-    links[CHILD_WORDS] = leafWord(bin.start[0]!, bin.count[0]!);
-  } else if (n > 0) {
-    // stack of (binary node, the parent's child word to point at it); a node's number is given
-    // when it is taken off the stack: depth-first order, each subtree contiguous
-    const stack: number[] = [0, -1];
-    const slots = [0, 0, 0, 0];
-    count = 0;
-    while (stack.length > 0) {
-      const word = stack.pop()!;
-      const from = stack.pop()!;
-      const at = count++;
-      if (word >= 0) links[word] = at;
-      slots[0] = bin.left[from]!;
-      slots[1] = bin.right[from]!;
-      let used = 2;
-      while (used < 4) {
-        let pick = -1;
-        let area = Number.NEGATIVE_INFINITY;
-        for (let k = 0; k < used; k++) {
-          const c = slots[k]!;
-          if (bin.left[c]! >= 0) {
-            const a = nodeArea(b, c);
-            if (a > area || pick < 0) {
-              area = a;
-              pick = k;
-            }
-          }
+  if (n === 0 || left[0]! < 0) {
+    const { nodes, links } = allocateNodes(1);
+    if (n > 0) {
+      // the whole tree is one leaf
+      for (let a = 0; a < 6; a++) nodes[4 * a] = b[a < 3 ? a : a + 1]!;
+      links[CHILD_WORDS] = leafWord(bin.start[0]!, bin.count[0]!);
+    }
+    return treeOf(kind, nodes, ids, vertexCount);
+  }
+  const scratch = new ArrayBuffer(4 * NODE_WORDS * inner);
+  const nodes = new Float32Array(scratch);
+  const links = new Uint32Array(scratch);
+  // stack of (binary node, the parent's child word to point at it); a node's number is given
+  // when it is taken off the stack: depth-first order, each subtree contiguous
+  const stack = new Int32Array(2 * (3 * (MAX_DEPTH + 32) + 8));
+  let sp = 0;
+  stack[sp++] = 0;
+  stack[sp++] = -1;
+  const slots = [0, 0, 0, 0];
+  const areas = [0, 0, 0, 0];
+  count = 0;
+  while (sp > 0) {
+    const word = stack[--sp]!;
+    const from = stack[--sp]!;
+    const at = count++;
+    if (word >= 0) links[word] = at;
+    slots[0] = left[from]!;
+    slots[1] = left[from]! + 1;
+    areas[0] = left[slots[0]!]! >= 0 ? nodeArea(b, slots[0]!) : LEAF_AREA;
+    areas[1] = left[slots[1]!]! >= 0 ? nodeArea(b, slots[1]!) : LEAF_AREA;
+    let used = 2;
+    while (used < 4) {
+      // the inner child of largest area (the first of equal ones; one of NaN area if it is the first)
+      let pick = -1;
+      let area = Number.NEGATIVE_INFINITY;
+      for (let k = 0; k < used; k++) {
+        const a = areas[k]!;
+        if (a !== LEAF_AREA && (a > area || pick < 0)) {
+          area = a;
+          pick = k;
         }
-        if (pick < 0) break;
-        const c = slots[pick]!;
-        slots[pick] = bin.left[c]!;
-        slots[used++] = bin.right[c]!;
       }
-      const o = NODE_WORDS * at;
-      for (let k = used - 1; k >= 0; k--) {
-        const c = slots[k]!;
-        for (let a = 0; a < 6; a++) nodes[o + 4 * a + k] = b[6 * c + a]!;
-        // pushed last to first, so that slot 0's subtree is numbered first
-        if (bin.left[c]! >= 0) stack.push(c, o + CHILD_WORDS + k);
-        else links[o + CHILD_WORDS + k] = leafWord(bin.start[c]!, bin.count[c]!);
+      if (pick < 0) break;
+      const c = slots[pick]!;
+      const l = left[c]!;
+      slots[pick] = l;
+      slots[used] = l + 1;
+      areas[pick] = left[l]! >= 0 ? nodeArea(b, l) : LEAF_AREA;
+      areas[used] = left[l + 1]! >= 0 ? nodeArea(b, l + 1) : LEAF_AREA;
+      used++;
+    }
+    const o = NODE_WORDS * at;
+    for (let k = 3; k >= used; k--) {
+      for (let a = 0; a < 3; a++) {
+        nodes[o + 4 * a + k] = Number.POSITIVE_INFINITY;
+        nodes[o + 12 + 4 * a + k] = Number.NEGATIVE_INFINITY;
       }
+      links[o + CHILD_WORDS + k] = EMPTY;
+    }
+    for (let k = used - 1; k >= 0; k--) {
+      const c = slots[k]!;
+      const q = BOUNDS_WORDS * c;
+      nodes[o + k] = b[q]!;
+      nodes[o + 4 + k] = b[q + 1]!;
+      nodes[o + 8 + k] = b[q + 2]!;
+      nodes[o + 12 + k] = b[q + 4]!;
+      nodes[o + 16 + k] = b[q + 5]!;
+      nodes[o + 20 + k] = b[q + 6]!;
+      // pushed last to first, so that slot 0's subtree is numbered first
+      if (left[c]! >= 0) {
+        stack[sp++] = c;
+        stack[sp++] = o + CHILD_WORDS + k;
+      } else links[o + CHILD_WORDS + k] = leafWord(bin.start[c]!, bin.count[c]!);
     }
   }
-  const used = count * NODE_WORDS;
-  const trimmed = used === nodes.length ? nodes : nodes.slice(0, used);
+  return treeOf(kind, nodes.slice(0, count * NODE_WORDS), ids, vertexCount);
+}
+
+/** The area collapse notes for a leaf (no node's half area is negative). */
+const LEAF_AREA = -1;
+
+/** The tree over these nodes and items. */
+function treeOf(kind: TreeKind, nodes: Float32Array, ids: Uint32Array, vertexCount: number): Tree {
   return {
     format: BVH_FORMAT,
     version: BVH_VERSION,
     kind,
-    nodes: trimmed,
-    links: new Uint32Array(trimmed.buffer, trimmed.byteOffset, trimmed.length),
+    nodes,
+    links: new Uint32Array(nodes.buffer, nodes.byteOffset, nodes.length),
     items: ids,
-    itemCount: n,
+    itemCount: ids.length,
     vertexCount,
   };
 }

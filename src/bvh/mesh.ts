@@ -3,7 +3,8 @@
  * tree was built over these positions and indices).
  * @module
  */
-import { allocateItemBounds, type BuildOptions, buildTree, type ItemBounds } from "./build.js";
+import { put, span } from "../batch/backend.js";
+import { allocateItemBounds, type BuildOptions, buildTree, type ItemBounds, WASM_ITEMS } from "./build.js";
 import { isTree, type Tree } from "./layout.js";
 
 /** Triangle vertex indices: 2 or 4 bytes each, three per triangle. */
@@ -50,7 +51,19 @@ export function buildMesh(positions: Float32Array, indices?: TriangleIndices, op
 export function triangleBounds(positions: Float32Array, indices: TriangleIndices | undefined): ItemBounds {
   const nv = Math.floor(positions.length / 3);
   const n = triangleCount(positions, indices);
-  const items = allocateItemBounds(n);
+  // on wasm: the positions (16 bytes readable past the last vertex) and indices after the tree
+  const positionBytes = Math.ceil((12 * nv + 16) / 16) * 16;
+  const items = allocateItemBounds(n, positionBytes + (indices === undefined ? 0 : indices.BYTES_PER_ELEMENT * 3 * n));
+  const wasm = items.wasm;
+  if (wasm !== null) {
+    const buffer = wasm.memory.buffer;
+    put(new Float32Array(buffer, wasm.extra, 3 * nv), span(positions, 0, 3 * nv), 0);
+    const at = wasm.extra + positionBytes;
+    if (indices instanceof Uint16Array) new Uint16Array(buffer, at, 3 * n).set(indices.subarray(0, 3 * n));
+    else if (indices !== undefined) put(new Uint32Array(buffer, at, 3 * n), span(indices, 0, 3 * n), 0);
+    wasm.kernels.triangleBounds(n, nv, wasm.extra, at, indices?.BYTES_PER_ELEMENT ?? 0, WASM_ITEMS);
+    return items;
+  }
   const f = items.f;
   const w = items.i;
   const p = positions;
@@ -59,7 +72,7 @@ export function triangleBounds(positions: Float32Array, indices: TriangleIndices
     const ia = indices === undefined ? 3 * t : indices[3 * t]!;
     const ib = indices === undefined ? 3 * t + 1 : indices[3 * t + 1]!;
     const ic = indices === undefined ? 3 * t + 2 : indices[3 * t + 2]!;
-    w[o + 6] = t;
+    w[o + 3] = t;
     if (ia < nv && ib < nv && ic < nv) {
       const ax = p[3 * ia]!;
       const ay = p[3 * ia + 1]!;
@@ -90,14 +103,14 @@ export function triangleBounds(positions: Float32Array, indices: TriangleIndices
         f[o] = x0;
         f[o + 1] = y0;
         f[o + 2] = z0;
-        f[o + 3] = x1;
-        f[o + 4] = y1;
-        f[o + 5] = z1;
+        f[o + 4] = x1;
+        f[o + 5] = y1;
+        f[o + 6] = z1;
         continue;
       }
     }
     f[o] = f[o + 1] = f[o + 2] = Number.POSITIVE_INFINITY;
-    f[o + 3] = f[o + 4] = f[o + 5] = Number.NEGATIVE_INFINITY;
+    f[o + 4] = f[o + 5] = f[o + 6] = Number.NEGATIVE_INFINITY;
   }
   return items;
 }
