@@ -14,7 +14,7 @@ import { DEFAULT_LEAF_SIZE } from "../src/bvh/build.js";
 import * as bvh from "../src/bvh.js";
 import * as geometry from "../src/geometry.js";
 import * as mat4 from "../src/mat4.js";
-import { bandScene, checkTree, type ItemBox } from "./harness/bvh.js";
+import { bandScene, checkTree, frusta, type ItemBox, randomBoxes } from "./harness/bvh.js";
 import { seeded } from "./harness/seeded.js";
 
 beforeAll(() => batch.setBackend("js"));
@@ -30,49 +30,6 @@ function boxItemBox(boxes: Float32Array): ItemBox {
     for (let a = 0; a < 3; a++) out[a + 3] = ceilToFloat32(v[a]! + Math.abs(v[a + 3]!));
     return out;
   };
-}
-
-function randomBoxes(n: number, seed: number, spread = 100, size = 1): Float32Array {
-  const rnd = seeded(seed);
-  const boxes = new Float32Array(6 * n);
-  for (let i = 0; i < n; i++) {
-    // clusters and loners, small and large boxes
-    const cluster = rnd() < 0.5;
-    for (let a = 0; a < 3; a++)
-      boxes[6 * i + a] = cluster ? 10 * Math.sin(i * 0.01 + a) + rnd() : (rnd() * 2 - 1) * spread;
-    for (let a = 0; a < 3; a++) boxes[6 * i + 3 + a] = rnd() < 0.05 ? rnd() * 20 * size : rnd() * size;
-  }
-  return boxes;
-}
-
-/** Frusta: perspective (NO and ZO), reverse-Z with an infinite far plane, orthographic, from several cameras. */
-function frusta(): Float64Array[] {
-  const out: Float64Array[] = [];
-  const eyes: [number, number, number][] = [
-    [0, 0, 150],
-    [40, 30, -20],
-    [0, 0, 0],
-    [-120, 5, 3],
-  ];
-  for (const eye of eyes) {
-    const view = mat4.lookAt(new Float64Array(16), eye, [1, 2, 3], [0, 1, 0]);
-    const projs = [
-      mat4.perspectiveNO(new Float64Array(16), 1, 1.3, 0.1, 1000),
-      mat4.perspectiveZO(new Float64Array(16), 0.3, 1, 1, 60),
-      mat4.perspectiveReverseZ(new Float64Array(16), 0.8, 1.5, 0.5, Number.POSITIVE_INFINITY),
-      mat4.ortho(new Float64Array(16), -30, 30, -20, 20, 0.1, 500),
-    ];
-    for (const proj of projs) {
-      const vp = mat4.multiply(new Float64Array(16), proj, view);
-      const planes = new Float64Array(24);
-      mat4.getFrustumPlanesNO(planes, vp);
-      out.push(planes);
-      const zo = new Float64Array(24);
-      mat4.getFrustumPlanesZO(zo, vp);
-      out.push(zo);
-    }
-  }
-  return out;
 }
 
 function expectCullsAsBatch(

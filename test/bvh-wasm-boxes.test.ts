@@ -12,48 +12,10 @@ import * as batch from "../src/batch.js";
 import { residentBoxesOf } from "../src/bvh/wasm.js";
 import * as bvh from "../src/bvh.js";
 import * as mat4 from "../src/mat4.js";
-import { bandScene } from "./harness/bvh.js";
+import { bandScene, frusta, randomBoxes } from "./harness/bvh.js";
 import { seeded } from "./harness/seeded.js";
 
 afterEach(() => batch.setBackend("auto"));
-
-function randomBoxes(n: number, seed: number, spread = 100, size = 1): Float32Array {
-  const rnd = seeded(seed);
-  const boxes = new Float32Array(6 * n);
-  for (let i = 0; i < n; i++) {
-    const cluster = rnd() < 0.5;
-    for (let a = 0; a < 3; a++)
-      boxes[6 * i + a] = cluster ? 10 * Math.sin(i * 0.01 + a) + rnd() : (rnd() * 2 - 1) * spread;
-    for (let a = 0; a < 3; a++)
-      boxes[6 * i + 3 + a] = (rnd() < 0.05 ? rnd() * 20 : rnd()) * size * (rnd() < 0.02 ? -1 : 1);
-  }
-  return boxes;
-}
-
-/** Frusta of perspective (NO, ZO, reverse-Z with an infinite far plane) and orthographic cameras, planes NO and ZO. */
-function frusta(): Float64Array[] {
-  const out: Float64Array[] = [];
-  const eyes: [number, number, number][] = [
-    [0, 0, 150],
-    [40, 30, -20],
-    [0, 0, 0],
-    [-120, 5, 3],
-  ];
-  for (const eye of eyes) {
-    const view = mat4.lookAt(new Float64Array(16), eye, [1, 2, 3], [0, 1, 0]);
-    for (const proj of [
-      mat4.perspectiveNO(new Float64Array(16), 1, 1.3, 0.1, 1000),
-      mat4.perspectiveZO(new Float64Array(16), 0.3, 1, 1, 60),
-      mat4.perspectiveReverseZ(new Float64Array(16), 0.8, 1.5, 0.5, Number.POSITIVE_INFINITY),
-      mat4.ortho(new Float64Array(16), -30, 30, -20, 20, 0.1, 500),
-    ]) {
-      const vp = mat4.multiply(new Float64Array(16), proj, view);
-      out.push(mat4.getFrustumPlanesNO(new Float64Array(24), vp) as Float64Array);
-      out.push(mat4.getFrustumPlanesZO(new Float64Array(24), vp) as Float64Array);
-    }
-  }
-  return out;
-}
 
 /** bvh.cullBoxes on the placed arrays against batch.cullBoxes on the js backend. */
 function expectCullsAsBatch(
@@ -78,7 +40,7 @@ function expectCullsAsBatch(
 }
 
 describe("placeBoxes + the wasm cull", () => {
-  const boxes = randomBoxes(20000, 2);
+  const boxes = randomBoxes(20000, 2, 100, 1, true);
   const tree = bvh.buildBoxes(boxes);
   const placed = bvh.placeBoxes(tree, boxes);
 
@@ -125,7 +87,7 @@ describe("placeBoxes + the wasm cull", () => {
   it("boxes whose positive or negative vertex lies on a plane, or one float32 step either side; dyadic planes exactly through boxes", () => {
     const rnd = seeded(5);
     for (const planes of frusta().slice(0, 12)) {
-      const b = randomBoxes(3000, 6);
+      const b = randomBoxes(3000, 6, 100, 1, true);
       for (let i = 0; i < 3000; i++) {
         const j = 4 * Math.floor(rnd() * 6);
         const [a, bb, c, d] = [planes[j]!, planes[j + 1]!, planes[j + 2]!, planes[j + 3]!];
@@ -180,7 +142,7 @@ describe("placeBoxes + the wasm cull", () => {
   });
 
   it("NaN boxes, NaN planes, an infinite far plane, huge and tiny scenes, a short outVisible", () => {
-    const b = randomBoxes(3000, 8);
+    const b = randomBoxes(3000, 8, 100, 1, true);
     for (let i = 0; i < 3000; i += 97) b[6 * i + (i % 6)] = Number.NaN;
     const p = bvh.placeBoxes(bvh.buildBoxes(b), b);
     for (const planes of frusta().slice(0, 6)) expectCullsAsBatch(p, b, planes);
@@ -201,7 +163,7 @@ describe("placeBoxes + the wasm cull", () => {
   });
 
   it("refitBoxes on the placed arrays, then the cull is exact on the moved boxes", () => {
-    const b = randomBoxes(5000, 9);
+    const b = randomBoxes(5000, 9, 100, 1, true);
     const p = bvh.placeBoxes(bvh.buildBoxes(b), b);
     const rnd = seeded(10);
     for (let i = 0; i < p.boxes.length; i++) p.boxes[i] = p.boxes[i]! + (i % 6 < 3 ? (rnd() - 0.5) * 40 : 0);
@@ -210,7 +172,7 @@ describe("placeBoxes + the wasm cull", () => {
   });
 
   it("garbage trees (random link words, items past the end) never trap nor hang; placeBoxes refuses a tree over more boxes; setBackend('js') takes the arrays off the wasm path", () => {
-    const b = randomBoxes(2000, 11);
+    const b = randomBoxes(2000, 11, 100, 1, true);
     const rnd = seeded(12);
     for (let trial = 0; trial < 40; trial++) {
       const t = bvh.buildBoxes(b);

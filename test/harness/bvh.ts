@@ -3,6 +3,7 @@
  * text, not from the builder: used by the build, refit and box tests.
  */
 import type { Tree } from "../../src/bvh/layout.js";
+import * as mat4 from "../../src/mat4.js";
 import { seeded } from "./seeded.js";
 
 /** The bounds `[minX, minY, minZ, maxX, maxY, maxZ]` of one item, exactly as the layout defines them. */
@@ -162,4 +163,48 @@ export function bandScene(n = 4000): { planes: Float64Array; boxes: Float32Array
     boxes[q + 5] = rnd();
   }
   return { planes, boxes, inBand };
+}
+
+/**
+ * Boxes `[cx, cy, cz, ex, ey, ez]`: half in clusters, half loners, small and a few large; with
+ * `negatives`, 2% of the extents negative (a box is c ∓ |e|).
+ */
+export function randomBoxes(n: number, seed: number, spread = 100, size = 1, negatives = false): Float32Array {
+  const rnd = seeded(seed);
+  const boxes = new Float32Array(6 * n);
+  for (let i = 0; i < n; i++) {
+    const cluster = rnd() < 0.5;
+    for (let a = 0; a < 3; a++)
+      boxes[6 * i + a] = cluster ? 10 * Math.sin(i * 0.01 + a) + rnd() : (rnd() * 2 - 1) * spread;
+    for (let a = 0; a < 3; a++) {
+      const e = rnd() < 0.05 ? rnd() * 20 * size : rnd() * size;
+      boxes[6 * i + 3 + a] = negatives && rnd() < 0.02 ? -e : e;
+    }
+  }
+  return boxes;
+}
+
+/** Frusta, planes NO and ZO: perspective (NO and ZO), reverse-Z with an infinite far plane, orthographic, from several cameras. */
+export function frusta(): Float64Array[] {
+  const out: Float64Array[] = [];
+  const eyes: [number, number, number][] = [
+    [0, 0, 150],
+    [40, 30, -20],
+    [0, 0, 0],
+    [-120, 5, 3],
+  ];
+  for (const eye of eyes) {
+    const view = mat4.lookAt(new Float64Array(16), eye, [1, 2, 3], [0, 1, 0]);
+    for (const proj of [
+      mat4.perspectiveNO(new Float64Array(16), 1, 1.3, 0.1, 1000),
+      mat4.perspectiveZO(new Float64Array(16), 0.3, 1, 1, 60),
+      mat4.perspectiveReverseZ(new Float64Array(16), 0.8, 1.5, 0.5, Number.POSITIVE_INFINITY),
+      mat4.ortho(new Float64Array(16), -30, 30, -20, 20, 0.1, 500),
+    ]) {
+      const vp = mat4.multiply(new Float64Array(16), proj, view);
+      out.push(mat4.getFrustumPlanesNO(new Float64Array(24), vp) as Float64Array);
+      out.push(mat4.getFrustumPlanesZO(new Float64Array(24), vp) as Float64Array);
+    }
+  }
+  return out;
 }
