@@ -36,30 +36,12 @@ export const cullSlack = (t: number): number => t * 4 * (CULL_JS_SLACK / 4) + 2 
 
 /**
  * Whether the box of centre `(x, y, z)` and half-extent `(ex, ey, ez)` may be visible against
- * the six planes `[a, b, c, d]` of `planes` (24 numbers), of scales `n` and `d` ({@link
- * planeScales}): 0 where some plane has the box's positive vertex below −w ({@link
- * CULL_JS_SLACK}), in float64 in this order of operations, `a·x + b·y + c·z + d + (|a|·ex +
- * |b|·ey + |c|·ez)`. NaN keeps the box.
+ * the planes `[a, b, c, d]` of `planes` (24 numbers) that `mask` names (bit k: plane k; 63: all
+ * six; the others known to keep the box), of scales `n` and `d` ({@link planeScales}): 0 where
+ * some plane has the box's positive vertex below −w ({@link CULL_JS_SLACK}), in float64 in this
+ * order of operations, `a·x + b·y + c·z + d + (|a|·ex + |b|·ey + |c|·ez)`. NaN keeps the box.
  */
 export function boxVisible(
-  planes: ArrayLike<number>,
-  n: number,
-  d: number,
-  x: number,
-  y: number,
-  z: number,
-  ex: number,
-  ey: number,
-  ez: number,
-): number {
-  return boxVisibleMasked(planes, 63, n, d, x, y, z, ex, ey, ez);
-}
-
-/**
- * {@link boxVisible} over the planes of `mask` only (bit k: plane k): the same answer where the
- * other planes are known to keep the box.
- */
-export function boxVisibleMasked(
   planes: ArrayLike<number>,
   mask: number,
   n: number,

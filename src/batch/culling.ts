@@ -152,7 +152,18 @@ function jsCullBoxes(out: Uint8Array, s: Float32Array, p: ArrayLike<number>, n: 
   let visible = 0;
   for (let i = 0; i < n; i++) {
     // the test of bvh.cullBoxes' leaves too (src/box-tests.ts)
-    const v = boxVisible(p, N, D, s[6 * i]!, s[6 * i + 1]!, s[6 * i + 2]!, s[6 * i + 3]!, s[6 * i + 4]!, s[6 * i + 5]!);
+    const v = boxVisible(
+      p,
+      63,
+      N,
+      D,
+      s[6 * i]!,
+      s[6 * i + 1]!,
+      s[6 * i + 2]!,
+      s[6 * i + 3]!,
+      s[6 * i + 4]!,
+      s[6 * i + 5]!,
+    );
     out[i] = v;
     visible += v;
   }

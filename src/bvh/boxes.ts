@@ -11,7 +11,7 @@
  * @module
  */
 import { objectCount } from "../batch/counts.js";
-import { boxVisibleMasked, planeScales, slabEntry } from "../box-tests.js";
+import { boxVisible, planeScales, slabEntry } from "../box-tests.js";
 import type { ReadonlyVec3, vec4 } from "../types.js";
 import { allocateItemBounds, type BuildOptions, buildTree } from "./build.js";
 import { CHILD_WORDS, EMPTY, isTree, LEAF, NODE_WORDS, type Tree } from "./layout.js";
@@ -379,7 +379,7 @@ export function cullBoxes(outVisible: Uint8Array, tree: Tree, boxes: Float32Arra
           const bx = items[i]!;
           if (bx >= n) continue;
           const q = 6 * bx;
-          const v = boxVisibleMasked(
+          const v = boxVisible(
             planes,
             left,
             N,

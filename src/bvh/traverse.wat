@@ -1294,7 +1294,7 @@
                                   (local.set $pa64 (f64.load offset=0 (local.get $pa)))
                                   (local.set $pb64 (f64.load offset=8 (local.get $pa)))
                                   (local.set $pc64 (f64.load offset=16 (local.get $pa)))
-                                  ;; src/box-tests.ts, boxVisibleMasked: a·x + b·y + c·z + d + (|a|·ex + |b|·ey + |c|·ez)
+                                  ;; src/box-tests.ts, boxVisible: a·x + b·y + c·z + d + (|a|·ex + |b|·ey + |c|·ez)
                                   (local.set $dist
                                     (f64.add
                                       (f64.add
