@@ -11,8 +11,7 @@
  * @module development/domain/bvh
  */
 import { objectCount } from "../../batch/counts.js";
-
-type Check = (args: readonly unknown[]) => string | undefined;
+import { all, type Check, isArrayLike } from "../domain-kit.js";
 
 interface TreeLike {
   format?: unknown;
@@ -24,9 +23,6 @@ interface TreeLike {
   links?: unknown;
   items?: unknown;
 }
-
-const isArrayLike = (x: unknown): x is ArrayLike<number> =>
-  x !== null && typeof x === "object" && typeof (x as { length?: unknown }).length === "number";
 
 /** The tree at `at`: a message unless it is a glmx tree of `kind`. */
 function treeMessage(value: unknown, kind: "triangles" | "boxes"): string | undefined {
@@ -186,16 +182,6 @@ function planes(at: number): Check {
     const p = args[at];
     if (isArrayLike(p) && p.length < 24)
       return `planes has ${p.length} elements: six planes need 24 (mat4.getFrustumPlanesNO/ZO)`;
-    return undefined;
-  };
-}
-
-function all(...checks: Check[]): Check {
-  return (args) => {
-    for (const c of checks) {
-      const m = c(args);
-      if (m !== undefined) return m;
-    }
     return undefined;
   };
 }

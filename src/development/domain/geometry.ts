@@ -7,12 +7,8 @@
  * @module
  */
 import { pointCount } from "../../internal.js";
+import { all, type Check, isArrayLike } from "../domain-kit.js";
 import { readExtents as batchReads } from "./batch-reads.js";
-
-type Check = (args: readonly unknown[]) => string | undefined;
-
-const isArrayLike = (x: unknown): x is ArrayLike<number> =>
-  x !== null && typeof x === "object" && typeof (x as { length?: unknown }).length === "number";
 
 /** A viewport `[x, y, width, height]` that unprojecting divides by. */
 function viewportCheck(at: number): Check {
@@ -34,16 +30,6 @@ function directionCheck(at: number): Check {
     const d = args[at];
     if (!isArrayLike(d) || d.length < 3) return undefined;
     if (d[0] === 0 && d[1] === 0 && d[2] === 0) return "direction is the zero vector: a ray needs a direction";
-    return undefined;
-  };
-}
-
-function all(...checks: Check[]): Check {
-  return (args) => {
-    for (const c of checks) {
-      const m = c(args);
-      if (m !== undefined) return m;
-    }
     return undefined;
   };
 }
