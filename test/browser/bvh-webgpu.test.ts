@@ -982,7 +982,10 @@ describe("bvh.WGSL_RAYCAST in WebGPU (headless Chromium, SwiftShader)", () => {
           clear++;
           expect(Number(d.gpuTriangle)).toBe(cpu.triangle);
           const t = (JSON.parse(d.gpuHit!) as number[])[0]!;
-          expect(Math.abs(t - cpu.hit[0]!)).toBeLessThan(1e-5 * cpu.hit[0]!);
+          // within WGSL_RAYCAST_MAX_ULPS as bounds() states it for this ray
+          const ray: Rays = { kinds: [], data: Float32Array.from([...cpu.origin, 0, ...cpu.direction, 0]) };
+          const mesh: Mesh = { name: "knot", positions: knot.positions, indices: knot.indices };
+          expect(Math.abs(t - cpu.hit[0]!)).toBeLessThanOrEqual(bounds(mesh, ray, 0, cpu.triangle).t);
         }
         if (Number(d.gpuTriangle) === cpu.triangle) same++;
       }
